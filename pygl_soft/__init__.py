@@ -1,0 +1,54 @@
+"""pygl_soft: OpenGL's texture pipeline in software, pixel-exact with Mesa.
+
+>>> import pygl_soft
+>>> from pygl_soft.GL import *
+>>> ctx = pygl_soft.create_context(64, 64)
+>>> tex = glGenTextures(1)
+"""
+from __future__ import annotations
+
+from .core.context import Context
+from .core.entry import current_context, make_current
+
+__all__ = ["create_context", "current_context", "Context", "explain_texture", "GL"]
+__version__ = "0.1.0"
+
+
+def create_context(width: int, height: int) -> Context:
+    """Create a headless GL context and make it current.
+
+    Parameters
+    ----------
+    width, height : int
+        Size of the default framebuffer (RGBA8 colour, 24-bit depth).
+
+    Returns
+    -------
+    Context
+        The new context, now current.
+    """
+    ctx = Context(width, height)
+    make_current(ctx)
+    return ctx
+
+
+def explain_texture(target_or_name: int) -> str:
+    """Say in words what a texture will sample, or why it is incomplete.
+
+    Parameters
+    ----------
+    target_or_name : int
+        A texture target (the object bound to it on the active unit) or a
+        texture name.
+    """
+    from .core.completeness import explain
+
+    return explain(current_context(), target_or_name)
+
+
+def __getattr__(name):
+    if name == "GL":
+        from . import GL
+
+        return GL
+    raise AttributeError(name)

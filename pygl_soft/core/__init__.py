@@ -1,0 +1,1 @@
+"""GL semantics: objects, state, validation and errors. Never touches pixels."""

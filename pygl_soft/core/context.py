@@ -1,0 +1,68 @@
+"""The GL context: the error flag, object namespaces, units and buffers."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import enums as E
+from .limits import LIMITS
+from .names import NameTable
+from .texobj import TEXTURE_TARGETS, TextureObject
+
+
+@dataclass
+class TextureUnit:
+    """One texture image unit: a binding per target and a sampler binding."""
+
+    bound: dict = field(default_factory=dict)
+    sampler: object = None
+
+
+class Context:
+    """A headless GL context with an RGBA8 colour and a 24-bit depth buffer.
+
+    Parameters
+    ----------
+    width, height : int
+        Size of the default framebuffer.
+    """
+
+    def __init__(self, width: int, height: int):
+        if int(width) <= 0 or int(height) <= 0:
+            raise ValueError(f"framebuffer size must be positive, got {width}x{height}")
+        self.width, self.height = int(width), int(height)
+        self.error = E.GL_NO_ERROR
+        #: Message of every error recorded, newest last (for explanations).
+        self.error_messages: list[str] = []
+        #: Every successful-in-Python GL call, for replay on the reference device.
+        self.call_log: list[tuple] = []
+        self.limits = LIMITS
+        self.textures = NameTable()
+        self.samplers = NameTable()
+        # The default texture object of each target is name 0, never in the table.
+        self.default_textures = {}
+        for target in TEXTURE_TARGETS:
+            tex = TextureObject(0)
+            tex.set_target(target)
+            self.default_textures[target] = tex
+        self.units = [TextureUnit() for _ in range(self.limits.max_combined_texture_image_units)]
+        self.active_unit = 0
+        from .pixelstore import PixelStore
+
+        self.unpack = PixelStore()
+        self.pack = PixelStore()
+        #: Rows bottom to top, as GL addresses the window.
+        self.color = np.zeros((self.height, self.width, 4), dtype=np.uint8)
+        self.depth = np.full((self.height, self.width), 0xFFFFFF, dtype=np.uint32)
+
+    def record_error(self, code: int, message: str) -> None:
+        """Record a GL error; only the first one stays until glGetError."""
+        self.error_messages.append(message)
+        if self.error == E.GL_NO_ERROR:
+            self.error = code
+
+    def bound_texture(self, target: int, unit: int | None = None) -> TextureObject:
+        """Return the texture object bound to ``target`` on ``unit`` (default: active)."""
+        unit = self.active_unit if unit is None else unit
+        return self.units[unit].bound.get(target) or self.default_textures[target]

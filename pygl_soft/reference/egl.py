@@ -1,0 +1,88 @@
+"""A headless Mesa context through EGL's surfaceless platform.
+
+The reference device runs on Mesa's llvmpipe: ``EGL_MESA_platform_surfaceless``
+gives a display with no window system, ``eglBindAPI(EGL_OPENGL_API)`` and a
+context created with no attributes give the compatibility profile (4.5 on
+Mesa 22.3), so fixed-function calls work. Nothing here draws; the device
+module attaches an FBO and moderngl.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+
+EGL_PLATFORM_SURFACELESS_MESA = 0x31DD
+EGL_OPENGL_API = 0x30A2
+EGL_RENDERABLE_TYPE = 0x3040
+EGL_OPENGL_BIT = 0x0008
+EGL_SURFACE_TYPE = 0x3033
+EGL_NONE = 0x3038
+
+MISSING_MESA = (
+    "Mesa's EGL/llvmpipe could not be loaded ({why}). The reference device needs the "
+    "Debian packages libegl1, libegl-mesa0 and libgl1-mesa-dri: run the README's set-up "
+    "command (it installs them) or `apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri`."
+)
+
+
+class MesaUnavailable(RuntimeError):
+    """Mesa's EGL or llvmpipe driver is missing or refused to start."""
+
+
+class EGLContext:
+    """A current, surfaceless EGL context on llvmpipe.
+
+    Creating one makes it current on the calling thread; PyOpenGL and
+    moderngl calls made afterwards act on it.
+    """
+
+    def __init__(self):
+        os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+        # Force the software rasterizer even where a GPU driver exists.
+        os.environ.setdefault("LIBGL_ALWAYS_SOFTWARE", "1")
+        os.environ.setdefault("GALLIUM_DRIVER", "llvmpipe")
+        try:
+            egl = ctypes.CDLL("libEGL.so.1")
+        except OSError as exc:
+            raise MesaUnavailable(MISSING_MESA.format(why=exc)) from exc
+        self._egl = egl
+        vp = ctypes.c_void_p
+        egl.eglGetProcAddress.restype = vp
+        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+        egl.eglInitialize.argtypes = [vp, vp, vp]
+        egl.eglBindAPI.argtypes = [ctypes.c_uint]
+        egl.eglChooseConfig.argtypes = [vp, vp, vp, ctypes.c_int, vp]
+        egl.eglCreateContext.restype = vp
+        egl.eglCreateContext.argtypes = [vp, vp, vp, vp]
+        egl.eglMakeCurrent.argtypes = [vp, vp, vp, vp]
+        egl.eglDestroyContext.argtypes = [vp, vp]
+        address = egl.eglGetProcAddress(b"eglGetPlatformDisplayEXT")
+        if not address:
+            raise MesaUnavailable(MISSING_MESA.format(why="no eglGetPlatformDisplayEXT"))
+        get_display = ctypes.CFUNCTYPE(vp, ctypes.c_uint, vp, vp)(address)
+        self.display = get_display(EGL_PLATFORM_SURFACELESS_MESA, None, None)
+        major, minor = ctypes.c_int(), ctypes.c_int()
+        if not self.display or not egl.eglInitialize(self.display, ctypes.byref(major), ctypes.byref(minor)):
+            raise MesaUnavailable(MISSING_MESA.format(why="eglInitialize failed on the surfaceless platform"))
+        if not egl.eglBindAPI(EGL_OPENGL_API):
+            raise MesaUnavailable(MISSING_MESA.format(why="eglBindAPI(EGL_OPENGL_API) failed"))
+        attrs = (ctypes.c_int * 5)(EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE)
+        config, count = ctypes.c_void_p(), ctypes.c_int()
+        if not egl.eglChooseConfig(self.display, attrs, ctypes.byref(config), 1, ctypes.byref(count)) or not count.value:
+            raise MesaUnavailable(MISSING_MESA.format(why="no EGL config for desktop OpenGL"))
+        self.context = egl.eglCreateContext(self.display, config, None, None)
+        if not self.context:
+            raise MesaUnavailable(MISSING_MESA.format(why="eglCreateContext failed"))
+        self.make_current()
+
+    def make_current(self) -> None:
+        """Make this context current on the calling thread."""
+        if not self._egl.eglMakeCurrent(self.display, None, None, self.context):
+            raise MesaUnavailable(MISSING_MESA.format(why="eglMakeCurrent failed"))
+
+    def release(self) -> None:
+        """Destroy the context."""
+        if self.context:
+            self._egl.eglMakeCurrent(self.display, None, None, None)
+            self._egl.eglDestroyContext(self.display, self.context)
+            self.context = None
