@@ -62,6 +62,19 @@ class Context:
         if self.error == E.GL_NO_ERROR:
             self.error = code
 
+    def on_texture_deleted(self, tex) -> None:
+        """Detach a texture being deleted from everything that refers to it.
+
+        Framebuffer attachments join here when framebuffer objects arrive.
+        """
+
+    def on_texture_changed(self, tex, face: int, level) -> None:
+        """Note that an image of ``tex`` changed (``level`` None: all of them).
+
+        Automatic mipmap generation (GL_GENERATE_MIPMAP) and sampler caches
+        hook in here.
+        """
+
     def bound_texture(self, target: int, unit: int | None = None) -> TextureObject:
         """Return the texture object bound to ``target`` on ``unit`` (default: active)."""
         unit = self.active_unit if unit is None else unit

@@ -1,2 +1,130 @@
-"""(to be written)"""
-__all__ = []
+"""glGetError and the simple state queries (glGetIntegerv and friends).
+
+Mesa answers glGet from a table of typed values (``src/mesa/main/get.c``)
+and converts between the query's type and the value's: a float read with
+glGetIntegerv is rounded (``IROUND``), anything read with glGetBooleanv is
+``value != 0``. Modules add their queryable state with :func:`register`.
+"""
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import numpy as np
+
+from . import enums as E
+from .entry import entry
+from .errors import invalid_enum
+from .texobj import TARGET_BINDINGS
+
+__all__ = ["glGetError", "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBooleanv", "glGetString"]
+
+#: pname -> function(ctx) returning a list of ints or floats.
+_GETTERS: dict[int, Callable] = {}
+
+
+def register(pname: int, getter: Callable) -> None:
+    """Make ``getter(ctx) -> list`` the answer to glGet*(``pname``)."""
+    _GETTERS[pname] = getter
+
+
+def _limit(field: str):
+    return lambda ctx: [getattr(ctx.limits, field)]
+
+
+for _pname, _field in (
+    (E.GL_MAX_TEXTURE_SIZE, "max_texture_size"),
+    (E.GL_MAX_3D_TEXTURE_SIZE, "max_3d_texture_size"),
+    (E.GL_MAX_CUBE_MAP_TEXTURE_SIZE, "max_cube_map_texture_size"),
+    (E.GL_MAX_ARRAY_TEXTURE_LAYERS, "max_array_texture_layers"),
+    (E.GL_MAX_RECTANGLE_TEXTURE_SIZE, "max_rectangle_texture_size"),
+    (E.GL_MAX_TEXTURE_UNITS, "max_texture_units"),
+    (E.GL_MAX_TEXTURE_COORDS, "max_texture_coords"),
+    (E.GL_MAX_TEXTURE_IMAGE_UNITS, "max_texture_image_units"),
+    (E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, "max_combined_texture_image_units"),
+    (E.GL_MAX_TEXTURE_LOD_BIAS, "max_texture_lod_bias"),
+    (E.GL_MAX_TEXTURE_MAX_ANISOTROPY, "max_texture_max_anisotropy"),
+):
+    register(_pname, _limit(_field))
+
+register(E.GL_ACTIVE_TEXTURE, lambda ctx: [E.GL_TEXTURE0 + ctx.active_unit])
+
+
+def _binding(target: int):
+    def get(ctx):
+        tex = ctx.units[ctx.active_unit].bound.get(target)
+        return [tex.name if tex is not None else 0]
+
+    return get
+
+
+for _target, _pname in TARGET_BINDINGS.items():
+    register(_pname, _binding(_target))
+
+
+def _lookup(ctx, pname: int, what: str) -> list:
+    getter = _GETTERS.get(int(pname))
+    if getter is None:
+        raise invalid_enum(f"{what}(pname=0x{int(pname):04X})")
+    return getter(ctx)
+
+
+def _as_result(values: list, dtype):
+    array = np.array(values, dtype=dtype)
+    return array[0] if array.size == 1 else array
+
+
+def _to_int(value) -> int:
+    """Mesa's IROUND for float state read as integers (get.c)."""
+    if isinstance(value, float):
+        if math.isnan(value):
+            return 0
+        return int(max(min(math.floor(value + 0.5), 2**31 - 1), -(2**31)))
+    return int(value)
+
+
+@entry(default=E.GL_NO_ERROR, record=True)
+def glGetError(ctx):
+    """Return the recorded error and clear it."""
+    code, ctx.error = ctx.error, E.GL_NO_ERROR
+    return code
+
+
+@entry(default=np.int32(0))
+def glGetIntegerv(ctx, pname):
+    """Return integer state (an int32 scalar, or an array for vectors)."""
+    return _as_result([_to_int(v) for v in _lookup(ctx, pname, "glGetIntegerv")], np.int32)
+
+
+@entry(default=np.float32(0))
+def glGetFloatv(ctx, pname):
+    """Return state as float32."""
+    return _as_result([float(v) for v in _lookup(ctx, pname, "glGetFloatv")], np.float32)
+
+
+@entry(default=np.float64(0))
+def glGetDoublev(ctx, pname):
+    """Return state as float64."""
+    return _as_result([float(v) for v in _lookup(ctx, pname, "glGetDoublev")], np.float64)
+
+
+@entry(default=np.uint8(0))
+def glGetBooleanv(ctx, pname):
+    """Return state as GL booleans (uint8 0 or 1)."""
+    return _as_result([1 if v else 0 for v in _lookup(ctx, pname, "glGetBooleanv")], np.uint8)
+
+
+_STRINGS = {
+    E.GL_VENDOR: b"pygl_soft",
+    E.GL_RENDERER: b"pygl_soft (numpy; llvmpipe profile)",
+    E.GL_VERSION: b"4.5 (Compatibility Profile) pygl_soft 0.1.0",
+    E.GL_SHADING_LANGUAGE_VERSION: b"4.50",
+}
+
+
+@entry(default=None)
+def glGetString(ctx, name):
+    """Return a GL string as bytes, as PyOpenGL does."""
+    if int(name) not in _STRINGS:
+        raise invalid_enum(f"glGetString(name=0x{int(name):04X})")
+    return _STRINGS[int(name)]

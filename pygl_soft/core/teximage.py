@@ -1,2 +1,475 @@
-"""(to be written)"""
-__all__ = []
+"""Texture image specification and read-back.
+
+glTexImage*, glTexSubImage*, glTexStorage*, glGetTexImage and
+glGetTexLevelParameter*, validated in the order Mesa 22.3 validates them
+(``teximage()`` and ``texture_error_check`` in ``src/mesa/main/teximage.c``,
+``texstorage.c``, ``texgetimage.c``, ``get_tex_level_parameter_image`` in
+``texparam.c``). Pixels travel: client memory -> pixel store addressing
+(:mod:`.pixelstore`) -> raw client values (:mod:`pygl_soft.formats.client`)
+-> stored texels (:mod:`pygl_soft.formats.convert`), and back.
+"""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from . import enums as E
+from . import pixelstore
+from . import targets as T
+from .entry import entry
+from .errors import GLErrorSignal, invalid_enum, invalid_operation, invalid_value
+from .texobj import TextureImage, TextureObject
+from ..formats import client, convert, internal
+
+__all__ = [
+    "glTexImage1D", "glTexImage2D", "glTexImage3D",
+    "glTexSubImage1D", "glTexSubImage2D", "glTexSubImage3D",
+    "glTexStorage1D", "glTexStorage2D", "glTexStorage3D",
+    "glGetTexImage", "glGetTexLevelParameteriv", "glGetTexLevelParameterfv",
+]
+
+
+# --------------------------------------------------------------------------
+# Where images live
+
+
+def target_object(ctx, target: int) -> TextureObject:
+    """The object a (possibly face or proxy) target addresses on the active unit."""
+    if target in T.PROXIES:
+        proxies = ctx.__dict__.setdefault("proxy_textures", {})
+        if target not in proxies:
+            tex = TextureObject(0)
+            tex.set_target(T.PROXIES[target])
+            proxies[target] = tex
+        return proxies[target]
+    return ctx.bound_texture(T.object_target(target))
+
+
+def _signal(err) -> None:
+    """Raise a formats-module ``(code, message)`` error, if any."""
+    if err is not None:
+        raise GLErrorSignal(err[0], err[1])
+
+
+def _int(value, what: str) -> int:
+    try:
+        return int(value)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{what} must be an integer, got {value!r}") from exc
+
+
+def _store_texels(fmt, data, format, type, w, h, d, unpack, dims, what):
+    """Decode client pixels into stored texels, shape (d, h, w, channels)."""
+    lay = client.layout(format, type)
+    tight = pixelstore.unpack_image(unpack, data, w, h, d, lay.bytes_per_pixel, lay.element_size,
+                                    dims, type, what=what)
+    count = w * h * d
+    raw = client.decode(np.ascontiguousarray(tight).reshape(-1), format, type, count)
+    stored = convert.to_storage(fmt, raw, format, type)
+    return np.ascontiguousarray(stored).reshape(d, h, w, fmt.channels)
+
+
+def _blank(fmt, w, h, d):
+    """Storage for an image specified with no data (contents undefined in GL)."""
+    return np.zeros((d, h, w, fmt.channels), dtype=fmt.dtype)
+
+
+# --------------------------------------------------------------------------
+# glTexImage
+
+
+def _strip_border(target, w, h, d, unpack):
+    """Mesa drops a texture border on upload (``strip_texture_border``).
+
+    The stored image is the interior; the unpack state skips the border.
+    """
+    store = dataclasses.replace(unpack)
+    if store.row_length == 0:
+        store.row_length = w
+    if store.image_height == 0:
+        store.image_height = h
+    store.skip_pixels += 1
+    w -= 2
+    base = T.object_target(target)
+    if h >= 3 and base != E.GL_TEXTURE_1D_ARRAY:
+        store.skip_rows += 1
+        h -= 2
+    if d >= 3 and base not in (E.GL_TEXTURE_2D_ARRAY, E.GL_TEXTURE_CUBE_MAP_ARRAY):
+        store.skip_images += 1
+        d -= 2
+    return w, h, d, store
+
+
+def _teximage(ctx, dims, target, level, internalformat, width, height, depth, border, format, type,
+              pixels):
+    name = f"glTexImage{dims}D"
+    target, level, internalformat = int(target), _int(level, "level"), int(internalformat)
+    width, height, depth, border = int(width), int(height), int(depth), int(border)
+    format, type = int(format), int(type)
+    if target not in T.TEXIMAGE_TARGETS[dims]:
+        raise invalid_enum(f"{name}(target=0x{target:04X})")
+    tex = target_object(ctx, target)
+    # texture_error_check, in Mesa's order.
+    if not 0 <= level < T.max_levels(ctx, target):
+        raise invalid_value(f"{name}(level={level})")
+    base = T.object_target(target)
+    if border < 0 or border > 1 or (base == E.GL_TEXTURE_RECTANGLE and border != 0):
+        raise invalid_value(f"{name}(border={border})")
+    if width < 0 or height < 0 or depth < 0:
+        raise invalid_value(f"{name}(width, height or depth < 0)")
+    _signal(client.check_format_type(format, type))
+    fmt = internal.lookup(internalformat)
+    if fmt is None:
+        raise invalid_value(f"{name}(internalFormat=0x{internalformat:04X})")
+    if not internal.formats_agree(internalformat, format):
+        raise invalid_operation(f"{name}(incompatible internalFormat = 0x{internalformat:04X}, format = 0x{format:04X})")
+    if not internal.legal_for_target(base, internalformat):
+        raise invalid_operation(f"{name}(bad target for texture)")
+    if internal.integer_mismatch(internalformat, format):
+        raise invalid_operation(f"{name}(integer/non-integer format mismatch)")
+    if tex.immutable_format and target not in T.PROXIES:
+        raise invalid_operation(f"{name}(immutable texture)")
+    dims_ok = T.legal_dimensions(ctx, target, level, width, height, depth, border)
+    face = T.face_index(target)
+    if target in T.PROXIES:
+        if dims_ok:
+            tex.images[face][level] = TextureImage(width, height, depth, border, internalformat, fmt,
+                                                   np.zeros((0,), dtype=fmt.dtype))
+        else:
+            tex.images[face][level] = None
+        return
+    if not dims_ok:
+        raise invalid_value(f"{name}(invalid width={width} or height={height} or depth={depth})")
+    unpack = ctx.unpack
+    if border:
+        width, height, depth, unpack = _strip_border(target, width, height, depth, unpack)
+    if pixels is None or width * height * depth == 0:
+        data = _blank(fmt, width, height, depth)
+    else:
+        data = _store_texels(fmt, pixels, format, type, width, height, depth, unpack, dims, name)
+    tex.images[face][level] = TextureImage(width, height, depth, 0, internalformat, fmt, data)
+    ctx.on_texture_changed(tex, face, level)
+
+
+@entry()
+def glTexImage1D(ctx, target, level, internalformat, width, border, format, type, pixels):
+    """Specify a 1-D texture image."""
+    _teximage(ctx, 1, target, level, internalformat, width, 1, 1, border, format, type, pixels)
+
+
+@entry()
+def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type, pixels):
+    """Specify a 2-D texture image (2D, rectangle, cube face or 1-D array)."""
+    _teximage(ctx, 2, target, level, internalformat, width, height, 1, border, format, type, pixels)
+
+
+@entry()
+def glTexImage3D(ctx, target, level, internalformat, width, height, depth, border, format, type, pixels):
+    """Specify a 3-D texture image (3D or 2-D array)."""
+    _teximage(ctx, 3, target, level, internalformat, width, height, depth, border, format, type, pixels)
+
+
+# --------------------------------------------------------------------------
+# glTexSubImage
+
+
+def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format, type, pixels):
+    name = f"glTexSubImage{dims}D"
+    target, level = int(target), _int(level, "level")
+    x, y, z, width, height, depth = (int(v) for v in (x, y, z, width, height, depth))
+    format, type = int(format), int(type)
+    if target not in T.TEXSUBIMAGE_TARGETS[dims]:
+        raise invalid_enum(f"{name}(target=0x{target:04X})")
+    if not 0 <= level < T.max_levels(ctx, target):
+        raise invalid_value(f"{name}(level={level})")
+    _signal(client.check_format_type(format, type))
+    tex = target_object(ctx, target)
+    face = T.face_index(target)
+    img = tex.image(face, level)
+    if img is None:
+        raise invalid_operation(f"{name}(invalid texture level {level})")
+    if width < 0 or height < 0 or depth < 0:
+        raise invalid_value(f"{name}(width, height or depth < 0)")
+    # error_check_subtexture_dimensions (the border is always stripped here).
+    if x < 0 or x + width > img.width:
+        raise invalid_value(f"{name}(xoffset {x} + width {width} > {img.width})")
+    if dims >= 2 and (y < 0 or y + height > img.height):
+        raise invalid_value(f"{name}(yoffset {y} + height {height} > {img.height})")
+    if dims == 3 and (z < 0 or z + depth > img.depth):
+        raise invalid_value(f"{name}(zoffset {z} + depth {depth} > {img.depth})")
+    if internal.integer_mismatch(img.internal_format, format):
+        raise invalid_operation(f"{name}(integer/non-integer format mismatch)")
+    if width * height * depth == 0 or pixels is None:
+        return
+    texels = _store_texels(img.fmt, pixels, format, type, width, height, depth, ctx.unpack, dims, name)
+    img.data[z:z + depth, y:y + height, x:x + width] = texels
+    ctx.on_texture_changed(tex, face, level)
+
+
+@entry()
+def glTexSubImage1D(ctx, target, level, xoffset, width, format, type, pixels):
+    """Replace part of a 1-D texture image."""
+    _texsubimage(ctx, 1, target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels)
+
+
+@entry()
+def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type, pixels):
+    """Replace part of a 2-D texture image."""
+    _texsubimage(ctx, 2, target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels)
+
+
+@entry()
+def glTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type,
+                    pixels):
+    """Replace part of a 3-D texture image."""
+    _texsubimage(ctx, 3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type,
+                 pixels)
+
+
+# --------------------------------------------------------------------------
+# glTexStorage
+
+
+#: Unsized formats glTexStorage refuses (``_mesa_is_legal_tex_storage_format``).
+_UNSIZED = {
+    E.GL_ALPHA, E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA, E.GL_INTENSITY, E.GL_RED, E.GL_RG, E.GL_RGB,
+    E.GL_RGBA, E.GL_BGRA, E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL, E.GL_COMPRESSED_ALPHA,
+    E.GL_COMPRESSED_LUMINANCE_ALPHA, E.GL_COMPRESSED_LUMINANCE, E.GL_COMPRESSED_INTENSITY,
+    E.GL_COMPRESSED_RGB, E.GL_COMPRESSED_RGBA, E.GL_COMPRESSED_SRGB, E.GL_COMPRESSED_SRGB_ALPHA,
+    E.GL_COMPRESSED_SLUMINANCE, E.GL_COMPRESSED_SLUMINANCE_ALPHA, E.GL_RED_INTEGER, E.GL_GREEN_INTEGER,
+    E.GL_BLUE_INTEGER, E.GL_ALPHA_INTEGER, E.GL_RGB_INTEGER, E.GL_RGBA_INTEGER, E.GL_BGR_INTEGER,
+    E.GL_BGRA_INTEGER, E.GL_LUMINANCE_INTEGER_EXT, E.GL_LUMINANCE_ALPHA_INTEGER_EXT,
+}
+
+
+def _legal_storage_format(internalformat: int) -> bool:
+    return internalformat not in _UNSIZED and internal.lookup(internalformat) is not None
+
+
+def _texstorage(ctx, dims, target, levels, internalformat, width, height, depth):
+    name = f"glTexStorage{dims}D"
+    target, levels, internalformat = int(target), int(levels), int(internalformat)
+    width, height, depth = int(width), int(height), int(depth)
+    if target not in T.TEXSTORAGE_TARGETS[dims]:
+        raise invalid_enum(f"{name}(illegal target=0x{target:04X})")
+    if not _legal_storage_format(internalformat):
+        raise invalid_enum(f"{name}(internalformat = 0x{internalformat:04X})")
+    tex = target_object(ctx, target)
+    proxy = target in T.PROXIES
+    # tex_storage_error_check
+    if width < 1 or height < 1 or depth < 1:
+        raise invalid_value(f"{name}(width, height or depth < 1)")
+    if levels < 1:
+        raise invalid_value(f"{name}(levels < 1)")
+    if levels > T.max_levels(ctx, target):
+        raise invalid_operation(f"{name}(levels too large)")
+    if levels > T.max_chain_levels(target, width, height, depth):
+        raise invalid_operation(f"{name}(too many levels for max texture dimension)")
+    if not proxy and tex.name == 0:
+        raise invalid_operation(f"{name}(texture object 0)")
+    if not proxy and tex.immutable_format:
+        raise invalid_operation(f"{name}(immutable)")
+    base = T.object_target(target)
+    if not internal.legal_for_target(base, internalformat):
+        raise invalid_operation(f"{name}(bad target for texture)")
+    fmt = internal.lookup(internalformat)
+    dims_ok = T.legal_dimensions(ctx, target, 0, width, height, depth, 0)
+    if not dims_ok and not proxy:
+        raise invalid_value(f"{name}(invalid width, height or depth)")
+    faces = len(tex.images)
+    for face in range(faces):
+        for level in range(len(tex.images[face])):
+            if level < levels and dims_ok:
+                w, h, d = T.level_size(target, level, width, height, depth)
+                data = np.zeros((0,), fmt.dtype) if proxy else _blank(fmt, w, h, d)
+                tex.images[face][level] = TextureImage(w, h, d, 0, internalformat, fmt, data)
+            else:
+                tex.images[face][level] = None
+    if not proxy:
+        tex.immutable_format = True
+        tex.immutable_levels = levels
+        for face in range(faces):
+            ctx.on_texture_changed(tex, face, None)
+
+
+@entry()
+def glTexStorage1D(ctx, target, levels, internalformat, width):
+    """Allocate an immutable 1-D texture."""
+    _texstorage(ctx, 1, target, levels, internalformat, width, 1, 1)
+
+
+@entry()
+def glTexStorage2D(ctx, target, levels, internalformat, width, height):
+    """Allocate an immutable 2-D, rectangle, cube or 1-D array texture."""
+    _texstorage(ctx, 2, target, levels, internalformat, width, height, 1)
+
+
+@entry()
+def glTexStorage3D(ctx, target, levels, internalformat, width, height, depth):
+    """Allocate an immutable 3-D or 2-D array texture."""
+    _texstorage(ctx, 3, target, levels, internalformat, width, height, depth)
+
+
+# --------------------------------------------------------------------------
+# glGetTexImage
+
+
+def _cube_complete(tex) -> bool:
+    """``_mesa_cube_complete``: six square base images of one size and format."""
+    base = tex.base_level
+    if not 0 <= base < len(tex.images[0]):
+        return False
+    first = tex.images[0][base]
+    if first is None or first.width == 0 or first.width != first.height:
+        return False
+    for face in range(6):
+        img = tex.images[face][base]
+        if (img is None or (img.width, img.height) != (first.width, first.height)
+                or img.internal_format != first.internal_format):
+            return False
+    return True
+
+
+#: What PyOpenGL's glGetTexImage (no output array) sets before reading:
+#: setupDefaultTransferMode and rankPacking for the image's rank
+#: (OpenGL/images.py, OpenGL/GL/images.py).
+def _pyopengl_pack_defaults(ctx, rank: int) -> None:
+    ctx.pack.swap_bytes = False
+    ctx.pack.lsb_first = False
+    if rank == 2:
+        ctx.pack.row_length = 0
+        ctx.pack.skip_rows = 0
+    elif rank == 3:
+        ctx.pack.skip_images = 0
+        ctx.pack.image_height = 0
+    ctx.pack.alignment = 1
+
+
+def _pyopengl_dims(target, img) -> tuple:
+    """The dims PyOpenGL reads with glGetTexLevelParameter before a read-back."""
+    if target == E.GL_TEXTURE_1D:
+        return (img.width,) if img else (0,)
+    if target == E.GL_TEXTURE_2D:
+        return (img.width, img.height) if img else (0, 0)
+    return (img.width, img.height, img.depth) if img else (0, 0, 0)
+
+
+@entry()
+def glGetTexImage(ctx, target, level, format, type, array=None):
+    """Read a texture image back, with PyOpenGL's conventions.
+
+    With no ``array``, PyOpenGL first resets part of the pack state (as
+    :func:`_pyopengl_pack_defaults` records: swap bytes and LSB-first off,
+    alignment 1, and rows/images skips of the image's rank) and returns
+    ``bytes`` for GL_UNSIGNED_BYTE, else a numpy array shaped
+    ``dims + (components,)``. With ``array`` (a writable buffer) the data is
+    written there under the full pack state and nothing is returned.
+    """
+    target, level, format, type = int(target), _int(level, "level"), int(format), int(type)
+    name = "glGetTexImage"
+    face = T.face_index(target)
+    tex = target_object(ctx, target) if target in T.GETTEXIMAGE_TARGETS else None
+    img = tex.image(face, level) if tex is not None and 0 <= level < 15 else None
+    owned = array is None
+    if owned:
+        dims = _pyopengl_dims(target, img)
+        # PyOpenGL issues these glPixelStorei calls itself, before glGetTexImage.
+        _pyopengl_pack_defaults(ctx, len(dims) + 1)
+    if target not in T.GETTEXIMAGE_TARGETS:
+        raise invalid_enum(f"{name}(target=0x{target:04X})")
+    if not 0 <= level < T.max_levels(ctx, target):
+        raise invalid_value(f"{name}(level = {level})")
+    _signal(client.check_format_type(format, type))
+    if img is None or img.width * img.height * img.depth == 0:
+        return _empty_result(format, type, dims) if owned else None
+    _signal(convert.check_readback(img.fmt, format, type))
+    lay = client.layout(format, type)
+    raw = convert.from_storage(img.fmt, img.data.reshape(-1, img.fmt.channels), format, type)
+    tight = np.frombuffer(client.encode(raw, format, type), dtype=np.uint8)
+    image_dims = 3 if T.object_target(target) in (E.GL_TEXTURE_3D, E.GL_TEXTURE_2D_ARRAY) else 2
+    if owned:
+        size = pixelstore.required_size(ctx.pack, img.width, img.height, img.depth, lay.bytes_per_pixel,
+                                        lay.element_size, image_dims)
+        if size > tight.size:
+            raise ValueError(
+                f"{name}: the pack state (row length {ctx.pack.row_length}, skip pixels "
+                f"{ctx.pack.skip_pixels}, skip rows {ctx.pack.skip_rows}) needs {size} bytes but "
+                f"PyOpenGL's result array holds {tight.size}; pass an output array")
+        return _as_pyopengl_result(tight.tobytes(), format, type, dims)
+    pixelstore.pack_image(ctx.pack, tight, img.width, img.height, img.depth, lay.bytes_per_pixel,
+                          lay.element_size, image_dims, type, out=array)
+    return None
+
+
+def _result_dtype(type: int):
+    return {
+        E.GL_UNSIGNED_BYTE: np.uint8, E.GL_BYTE: np.int8, E.GL_UNSIGNED_SHORT: np.uint16,
+        E.GL_SHORT: np.int16, E.GL_UNSIGNED_INT: np.uint32, E.GL_INT: np.int32,
+        E.GL_FLOAT: np.float32, E.GL_HALF_FLOAT: np.float16,
+    }.get(type)
+
+
+def _as_pyopengl_result(data: bytes, format: int, type: int, dims: tuple):
+    """Shape read-back bytes as PyOpenGL's glGetTexImage returns them."""
+    if type == E.GL_UNSIGNED_BYTE:
+        return data
+    lay = client.layout(format, type)
+    dtype = _result_dtype(type)
+    if dtype is None:  # packed types: one element of the packed size per pixel
+        dtype = {1: np.uint8, 2: np.uint16, 4: np.uint32, 8: np.uint32}[lay.element_size]
+    array = np.frombuffer(data, dtype=dtype).copy()
+    per_pixel = array.size // max(1, int(np.prod(dims)))
+    return array.reshape(dims + ((per_pixel,) if per_pixel > 1 else ()))
+
+
+def _empty_result(format, type, dims):
+    return _as_pyopengl_result(b"", format, type, tuple(0 for _ in dims)) if type != E.GL_UNSIGNED_BYTE else b""
+
+
+# --------------------------------------------------------------------------
+# glGetTexLevelParameter
+
+
+_LEVEL_PNAMES = {
+    E.GL_TEXTURE_WIDTH, E.GL_TEXTURE_HEIGHT, E.GL_TEXTURE_DEPTH, E.GL_TEXTURE_BORDER,
+    E.GL_TEXTURE_INTERNAL_FORMAT,
+}
+
+
+def _level_parameter(ctx, target, level, pname, name):
+    target, level, pname = int(target), _int(level, "level"), int(pname)
+    if target not in T.LEVELPARAM_TARGETS:
+        raise invalid_enum(f"{name}(target=0x{target:04X})")
+    if not 0 <= level < T.max_levels(ctx, target):
+        raise invalid_value(f"{name}(level out of range)")
+    img = target_object(ctx, target).image(T.face_index(target), level)
+    if img is None:
+        # Undefined images answer defaults and check no pname (Mesa).
+        return E.GL_RGBA if pname == E.GL_TEXTURE_INTERNAL_FORMAT else 0
+    if pname == E.GL_TEXTURE_WIDTH:
+        return img.width
+    if pname == E.GL_TEXTURE_HEIGHT:
+        return img.height
+    if pname == E.GL_TEXTURE_DEPTH:
+        return img.depth
+    if pname == E.GL_TEXTURE_BORDER:
+        return img.border
+    value = internal.level_parameter(img.fmt, pname)
+    if value is None:
+        raise invalid_enum(f"{name}(pname=0x{pname:04X})")
+    if isinstance(value, GLErrorSignal):
+        raise value
+    return value
+
+
+@entry(default=np.int32(0))
+def glGetTexLevelParameteriv(ctx, target, level, pname):
+    """Query one parameter of one texture image, as an int32."""
+    return np.int32(_level_parameter(ctx, target, level, pname, "glGetTexLevelParameteriv"))
+
+
+@entry(default=np.float32(0))
+def glGetTexLevelParameterfv(ctx, target, level, pname):
+    """Query one parameter of one texture image, as a float32."""
+    return np.float32(_level_parameter(ctx, target, level, pname, "glGetTexLevelParameterfv"))

@@ -75,7 +75,7 @@ class SamplerState:
     compare_mode: int = E.GL_NONE
     compare_func: int = E.GL_LEQUAL
     max_anisotropy: float = 1.0
-    srgb_decode: int = 0x8A48  # GL_DECODE_EXT
+    srgb_decode: int = E.GL_DECODE_EXT
     cube_map_seamless: bool = False
 
     def copy(self) -> "SamplerState":
