@@ -315,22 +315,6 @@ def glTexStorage3D(ctx, target, levels, internalformat, width, height, depth):
 # glGetTexImage
 
 
-def _cube_complete(tex) -> bool:
-    """``_mesa_cube_complete``: six square base images of one size and format."""
-    base = tex.base_level
-    if not 0 <= base < len(tex.images[0]):
-        return False
-    first = tex.images[0][base]
-    if first is None or first.width == 0 or first.width != first.height:
-        return False
-    for face in range(6):
-        img = tex.images[face][base]
-        if (img is None or (img.width, img.height) != (first.width, first.height)
-                or img.internal_format != first.internal_format):
-            return False
-    return True
-
-
 #: What PyOpenGL's glGetTexImage (no output array) sets before reading:
 #: setupDefaultTransferMode and rankPacking for the image's rank
 #: (OpenGL/images.py, OpenGL/GL/images.py).

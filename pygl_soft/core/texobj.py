@@ -77,6 +77,9 @@ class SamplerState:
     max_anisotropy: float = 1.0
     srgb_decode: int = E.GL_DECODE_EXT
     cube_map_seamless: bool = False
+    #: GL_TEXTURE_REDUCTION_MODE (ARB_texture_filter_minmax): 0x9367 is
+    #: GL_WEIGHTED_AVERAGE; GL_MIN and GL_MAX are the other values.
+    reduction_mode: int = 0x9367
 
     def copy(self) -> "SamplerState":
         """Return an independent copy."""
@@ -88,11 +91,16 @@ class SamplerState:
 
         Rectangle textures start with CLAMP_TO_EDGE and a LINEAR min filter
         (ARB_texture_rectangle; Mesa ``_mesa_initialize_texture_object``).
+        Multisample textures start with CLAMP_TO_EDGE and NEAREST for both
+        filters (measured on Mesa 22.3 with glGetTexParameteriv).
         """
         state = cls()
         if target == E.GL_TEXTURE_RECTANGLE:
             state.wrap_s = state.wrap_t = state.wrap_r = E.GL_CLAMP_TO_EDGE
             state.min_filter = E.GL_LINEAR
+        elif target in (E.GL_TEXTURE_2D_MULTISAMPLE, E.GL_TEXTURE_2D_MULTISAMPLE_ARRAY):
+            state.wrap_s = state.wrap_t = state.wrap_r = E.GL_CLAMP_TO_EDGE
+            state.min_filter = state.mag_filter = E.GL_NEAREST
         return state
 
 
@@ -144,6 +152,15 @@ class TextureObject:
     priority: float = 1.0
     immutable_format: bool = False
     immutable_levels: int = 0
+    #: GL_TEXTURE_TILING_EXT (EXT_memory_object); Mesa keeps it in 16 bits.
+    tiling: int = 0
+    #: ARB_texture_view state (read-only through glGetTexParameter).
+    view_min_level: int = 0
+    view_num_levels: int = 0
+    view_min_layer: int = 0
+    view_num_layers: int = 0
+    #: GL_IMAGE_FORMAT_COMPATIBILITY_TYPE; 0x90C8 is ..._BY_SIZE.
+    image_format_compatibility_type: int = 0x90C8
     #: images[face][level] -> TextureImage or None; one face except cube maps.
     images: list = field(default_factory=list)
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .egl import EGLContext, MesaUnavailable
 
-__all__ = ["open_mesa", "MesaUnavailable"]
+__all__ = ["open_mesa", "fresh_mesa", "MesaUnavailable"]
 
 _state = {}
 
@@ -38,4 +38,18 @@ def open_mesa():
     if b"llvmpipe" not in renderer:
         raise MesaUnavailable(f"the EGL context is not llvmpipe but {renderer!r}")
     _state.update(egl=egl, gl=gl)
+    return gl
+
+
+def fresh_mesa():
+    """Replace the process's Mesa context by a new one (all GL state at defaults).
+
+    Returns
+    -------
+    module
+        ``OpenGL.GL``, now acting on the new context.
+    """
+    gl = open_mesa()
+    _state["egl"].release()
+    _state["egl"] = EGLContext()
     return gl
