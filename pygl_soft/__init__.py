@@ -48,7 +48,7 @@ def explain_texture(target_or_name: int) -> str:
 
 def __getattr__(name):
     if name == "GL":
-        from . import GL
+        import importlib
 
-        return GL
+        return importlib.import_module(".GL", __name__)
     raise AttributeError(name)

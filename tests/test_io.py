@@ -114,9 +114,8 @@ def test_pbm_is_grey_sense():
 
 
 def test_comments_everywhere_in_header():
-    data = b"P5#m\n#a\n\t3#w\n\r\x0b\x0c2 # h\n#\n255#last: the comment is the delimiter\n" + bytes(
-        range(6)
-    )
+    header = b"P5#m\n#a\n\t3#w\n\r\x0b\x0c2 # h\n#\n255#last: the comment is the delimiter\n"
+    data = header + bytes(range(6))
     img = decode_netpbm(data)
     np.testing.assert_array_equal(img.pixels[..., 0], [[0, 1, 2], [3, 4, 5]])
 
@@ -265,7 +264,11 @@ def test_error_negative_numbers(tmp_path):
         (b"P6 1 1 1\n\x01\x01\x02", "value 2 exceeds maxval 1 at row 0, column 0, channel 2"),
         (b"P2 1 1 7\n8\n", "sample value 8 exceeds maxval 7"),
         (b"P3 1 1 65534\n0 0 65535\n", "sample value 65535 exceeds maxval 65534"),
-        (b"P2 1 1 65535\n99999999999999999999\n", "is absurdly large"),
+        (b"P2 1 1 65535\n99999999999999999999\n", "value '99999999999999999999' exceeds"),
+        (
+            b"P2 2 1 65535\n0000000000000000000000012 0000100000\n",
+            "value '0000100000' exceeds maxval 65535 at row 0, column 1",
+        ),
     ],
 )
 def test_error_sample_above_maxval(tmp_path, data, where):
@@ -339,6 +342,7 @@ def test_write_defaults_and_comment(tmp_path):
     assert encode_netpbm(np.zeros((1, 1), np.uint8)).startswith(b"P5\n1 1\n255\n")
     assert encode_netpbm(np.zeros((1, 1), np.uint16)).startswith(b"P5\n1 1\n65535\n")
     assert encode_netpbm(np.zeros((1, 1), bool), pbm=True).startswith(b"P4\n1 1\n")
+    assert encode_netpbm(np.ones((1, 1), bool)) == b"P5\n1 1\n1\n\x01"
     data = encode_netpbm(np.zeros((1, 1, 3), np.uint8), comment="made by\ntest")
     assert data.startswith(b"P6\n# made by\n# test\n1 1\n255\n")
     img = decode_netpbm(encode_netpbm(np.full((1, 1), 7, np.uint8), maxval=9))
@@ -383,7 +387,7 @@ def _pil_save(tmp_path, array, mode, name, **kw):
 @pytest.mark.parametrize(
     "shape,ext",
     [((5, 7), "png"), ((5, 7, 2), "png"), ((5, 7, 3), "png"), ((5, 7, 4), "png"),
-     ((5, 7, 3), "bmp"), ((5, 7, 4), "bmp"), ((5, 7), "bmp"),
+     ((5, 7, 3), "bmp"), ((5, 7), "bmp"),  # (Pillow drops alpha on 32-bit BMP)
      ((5, 7, 3), "tiff"), ((5, 7, 4), "tiff"), ((5, 7, 2), "tiff")],
 )
 def test_pillow_lossless_8bit(tmp_path, shape, ext):
@@ -521,8 +525,9 @@ def test_for_gl_rescale_round_half_up(maxval):
     img = Image(v.astype(np.uint8 if maxval < 256 else np.uint16).reshape(1, -1), maxval)
     got = img.for_gl(flipped=False)[4].reshape(-1).astype(int)
     # Exact reference: floor(v * full / maxval + 1/2) with rationals.
-    want = [int(Fraction(int(x) * full, maxval) + Fraction(1, 2)) for x in v[:: max(1, maxval // 997)]]
-    np.testing.assert_array_equal(got[:: max(1, maxval // 997)], want)
+    step = max(1, maxval // 997)  # about a thousand values each
+    want = [int(Fraction(int(x) * full, maxval) + Fraction(1, 2)) for x in v[::step]]
+    np.testing.assert_array_equal(got[::step], want)
     assert got[0] == 0 and got[-1] == full
     assert img.full_range().dtype == img.pixels.dtype
 
@@ -640,3 +645,8 @@ def test_checkerboard_variants():
 def test_checkerboard_rejects(kw):
     with pytest.raises(ValueError):
         checkerboard(**kw)
+
+
+def test_plain_leading_zeros():
+    img = decode_netpbm(b"P2 3 1 65535\n0000000000000000000000000065535 000007 0\n")
+    np.testing.assert_array_equal(img.pixels[..., 0], [[65535, 7, 0]])

@@ -76,6 +76,31 @@ def _blank(fmt, w, h, d):
 
 
 # --------------------------------------------------------------------------
+# Size limits
+
+#: llvmpipe refuses resources past this size (measured through proxies on
+#: Mesa 22.3.6: a 4096^2 RGBA32F cube map and 512^3 RGBA32F 3-D texture fail,
+#: 8192x8193 RGBA32F and 8192^2 x 5 RGBA8 arrays pass). The model counts the
+#: whole mip chain, each level's width and height rounded up to 4-texel tiles
+#: and each level aligned to 64 bytes; it reproduces those measurements but
+#: its exact boundary is not yet confirmed.
+RESOURCE_LIMIT = 1 << 31
+
+
+def size_ok(fmt, target, width, height, depth) -> bool:
+    """Would llvmpipe create this texture (``st_TestProxyTexImage``)?"""
+    texel = np.dtype(fmt.dtype).itemsize * fmt.channels
+    base = T.object_target(target)
+    layers = 6 if base == E.GL_TEXTURE_CUBE_MAP else 1
+    total = 0
+    for level in range(T.max_chain_levels(target, width, height, depth)):
+        w, h, d = T.level_size(target, level, width, height, depth)
+        size = -(-w // 4) * 4 * (-(-h // 4) * 4) * d * texel * layers
+        total += -(-size // 64) * 64
+    return total <= RESOURCE_LIMIT
+
+
+# --------------------------------------------------------------------------
 # glTexImage
 
 
@@ -131,9 +156,10 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     if tex.immutable_format and target not in T.PROXIES:
         raise invalid_operation(f"{name}(immutable texture)")
     dims_ok = T.legal_dimensions(ctx, target, level, width, height, depth, border)
+    fits = dims_ok and size_ok(fmt, target, width, height, depth)
     face = T.face_index(target)
     if target in T.PROXIES:
-        if dims_ok:
+        if fits:
             tex.images[face][level] = TextureImage(width, height, depth, border, internalformat, fmt,
                                                    np.zeros((0,), dtype=fmt.dtype))
         else:
@@ -141,6 +167,8 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
         return
     if not dims_ok:
         raise invalid_value(f"{name}(invalid width={width} or height={height} or depth={depth})")
+    if not fits:
+        raise GLErrorSignal(E.GL_OUT_OF_MEMORY, f"{name}(image too large: {width} x {height} x {depth})")
     unpack = ctx.unpack
     if border:
         width, height, depth, unpack = _strip_border(target, width, height, depth, unpack)
@@ -277,6 +305,10 @@ def _texstorage(ctx, dims, target, levels, internalformat, width, height, depth)
     dims_ok = T.legal_dimensions(ctx, target, 0, width, height, depth, 0)
     if not dims_ok and not proxy:
         raise invalid_value(f"{name}(invalid width, height or depth)")
+    fits = dims_ok and size_ok(fmt, target, width, height, depth)
+    if not fits and not proxy:
+        raise GLErrorSignal(E.GL_OUT_OF_MEMORY, f"{name}(texture too large)")
+    dims_ok = fits
     faces = len(tex.images)
     for face in range(faces):
         for level in range(len(tex.images[face])):
@@ -330,6 +362,38 @@ def _pyopengl_pack_defaults(ctx, rank: int) -> None:
     ctx.pack.alignment = 1
 
 
+#: Formats and types PyOpenGL can size a result array for
+#: (``OpenGL.images.COMPONENT_COUNTS`` and ``TYPE_TO_ARRAYTYPE``, 3.1.x).
+_PYOPENGL_FORMATS = {
+    E.GL_ALPHA: 1, E.GL_ALPHA_INTEGER: 1, E.GL_BGR: 3, E.GL_BGRA: 4, E.GL_BITMAP: 1, E.GL_BLUE: 1,
+    E.GL_BLUE_INTEGER: 1, E.GL_COLOR_INDEX: 1, E.GL_DEPTH_COMPONENT: 1, E.GL_GREEN: 1, E.GL_GREEN_INTEGER: 1,
+    E.GL_LUMINANCE: 1, E.GL_LUMINANCE_ALPHA: 2, E.GL_RED: 1, E.GL_RED_INTEGER: 1, E.GL_RGB: 3, E.GL_RGBA: 4,
+    E.GL_RGBA_INTEGER: 4, E.GL_RGB_INTEGER: 3, E.GL_STENCIL_INDEX: 1,
+}
+_PYOPENGL_TIGHT = {
+    E.GL_UNSIGNED_BYTE_3_3_2: 3, E.GL_UNSIGNED_BYTE_2_3_3_REV: 3, E.GL_UNSIGNED_SHORT_4_4_4_4: 4,
+    E.GL_UNSIGNED_SHORT_4_4_4_4_REV: 4, E.GL_UNSIGNED_SHORT_5_5_5_1: 4, E.GL_UNSIGNED_SHORT_1_5_5_5_REV: 4,
+    E.GL_UNSIGNED_SHORT_5_6_5: 3, E.GL_UNSIGNED_SHORT_5_6_5_REV: 3, E.GL_UNSIGNED_INT_8_8_8_8: 4,
+    E.GL_UNSIGNED_INT_8_8_8_8_REV: 4, E.GL_UNSIGNED_INT_10_10_10_2: 4, E.GL_UNSIGNED_INT_2_10_10_10_REV: 4,
+    E.GL_BITMAP: 8,
+}
+_PYOPENGL_TYPES = {
+    E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT, E.GL_UNSIGNED_INT, E.GL_FLOAT,
+    E.GL_DOUBLE, E.GL_HALF_FLOAT, *_PYOPENGL_TIGHT,
+}
+
+
+def _pyopengl_result_check(format: int, type: int) -> None:
+    """Refuse what PyOpenGL's glGetTexImage cannot allocate a result for."""
+    if format not in _PYOPENGL_FORMATS:
+        raise ValueError(f"glGetTexImage: unrecognised image format 0x{format:04X} for a returned array "
+                         "(PyOpenGL cannot size it); pass an output array")
+    count = _PYOPENGL_FORMATS[format]
+    if count > 1 and type in _PYOPENGL_TIGHT and _PYOPENGL_TIGHT[type] < count:
+        raise ValueError(f"glGetTexImage: image type 0x{type:04X} supports {_PYOPENGL_TIGHT[type]} components, "
+                         f"but format 0x{format:04X} requires {count}")
+
+
 def _pyopengl_dims(target, img) -> tuple:
     """The dims PyOpenGL reads with glGetTexLevelParameter before a read-back."""
     if target == E.GL_TEXTURE_1D:
@@ -357,9 +421,13 @@ def glGetTexImage(ctx, target, level, format, type, array=None):
     img = tex.image(face, level) if tex is not None and 0 <= level < 15 else None
     owned = array is None
     if owned:
+        if type not in _PYOPENGL_TYPES:
+            raise ValueError(f"glGetTexImage: PyOpenGL has no array type for type 0x{type:04X}; "
+                             "pass an output array")
         dims = _pyopengl_dims(target, img)
         # PyOpenGL issues these glPixelStorei calls itself, before glGetTexImage.
         _pyopengl_pack_defaults(ctx, len(dims) + 1)
+        _pyopengl_result_check(format, type)
     if target not in T.GETTEXIMAGE_TARGETS:
         raise invalid_enum(f"{name}(target=0x{target:04X})")
     if not 0 <= level < T.max_levels(ctx, target):

@@ -166,12 +166,10 @@ def _check_max(values: np.ndarray, maxval: int, width: int, channels: int, src, 
     if bad.any():
         i = int(np.argmax(bad.reshape(-1)))
         v = int(values.reshape(-1)[i])
-        pix, ch = divmod(i, channels)
-        row, col = divmod(pix, width)
         raise ImageFileError(
             src,
-            f"sample value {v} exceeds maxval {maxval} at row {row}, column {col}"
-            f"{', channel %d' % ch if channels > 1 else ''}{where}",
+            f"sample value {v} exceeds maxval {maxval} at "
+            f"{_place(i, (maxval, width, channels))}{where}",
         )
 
 
@@ -191,7 +189,7 @@ def _comment_mask(buf: np.ndarray) -> np.ndarray:
     return np.cumsum(diff[:-1]) > 0
 
 
-def _scan_plain(data, start, stop, count, bits, src, where):
+def _scan_plain(data, start, stop, count, bits, src, where, shape):
     """Read ``count`` plain samples from ``data[start:stop]``.
 
     Returns ``(values, end)`` or ``None`` when the window may be too short.
@@ -247,26 +245,41 @@ def _scan_plain(data, start, stop, count, bits, src, where):
         raise ImageFileError(
             src, f"truncated raster{where}: {starts.size} of {count} samples present"
         )
-    # Decimal values without a Python loop: each digit times 10**(its place
-    # from the token's end), summed per token with reduceat.
-    pos = np.flatnonzero(digit[:last])
+    # Decimal values without a Python loop over samples: add the k-th digit
+    # from each token's end times 10**k, for k = 0..4 (65535 has 5 digits).
     lengths = ends - starts
-    first = np.concatenate(([0], np.cumsum(lengths)[:-1]))
-    token = np.repeat(np.arange(count), lengths)
-    place = ends[token] - 1 - pos
-    dig = buf[pos].astype(np.int64) - 0x30
-    if np.any((place > 12) & (dig != 0)):
-        t = int(token[np.argmax((place > 12) & (dig != 0))])
-        raise ImageFileError(
-            src, f"sample value {_token_text(data, start + int(starts[t]))} is absurdly "
-            f"large at sample {t}{where}",
-        )
-    contrib = dig * np.power(10, np.minimum(place, 12), dtype=np.int64)
-    values = np.add.reduceat(contrib, first)
+    values = np.zeros(count, dtype=np.int64)
+    for k in range(min(int(lengths.max()), 5)):
+        idx = ends - 1 - k
+        ok = idx >= starts
+        d = buf[np.where(ok, idx, starts)].astype(np.int64) - 0x30
+        values += np.where(ok, d, 0) * 10**k
+    long = np.flatnonzero(lengths > 5)
+    if long.size:
+        # Longer tokens are over 65535 (so over maxval) unless every digit
+        # before their last five is a leading zero.
+        mark = np.zeros(buf.size + 1, dtype=np.int32)
+        np.add.at(mark, starts[long], 1)
+        np.add.at(mark, ends[long] - 5, -1)
+        big = np.flatnonzero((np.cumsum(mark[:-1]) > 0) & (buf != 0x30))
+        if big.size:
+            t = int(np.searchsorted(starts, big[0], side="right")) - 1
+            raise ImageFileError(
+                src, f"sample value {_token_text(data, start + int(starts[t]))} exceeds "
+                f"maxval {shape[0]} at {_place(t, shape)}{where}",
+            )
     return values, start + last
 
 
-def _read_plain(data, pos, count, bits, maxval, src, where):
+def _place(i: int, shape) -> str:
+    """'row r, column c[, channel k]' of flat sample index ``i``."""
+    _, width, channels = shape
+    pix, ch = divmod(i, channels)
+    row, col = divmod(pix, width)
+    return f"row {row}, column {col}" + (f", channel {ch}" if channels > 1 else "")
+
+
+def _read_plain(data, pos, count, bits, shape, src, where):
     """Plain raster of ``count`` samples at ``pos``: ``(values, end)``."""
     remaining = len(data) - pos
     need = count if bits else 2 * count - 1  # each sample >= 1 char + separators
@@ -275,10 +288,10 @@ def _read_plain(data, pos, count, bits, maxval, src, where):
             src, f"truncated raster{where}: {count} plain samples need at least {need} "
             f"bytes, {remaining} left in file",
         )
-    width = (1 if bits else len(str(maxval))) + 1
-    window = min(len(data), pos + count * width + 4096)
+    cell = (1 if bits else len(str(shape[0]))) + 1
+    window = min(len(data), pos + count * cell + 4096)
     while True:
-        got = _scan_plain(data, pos, window, count, bits, src, where)
+        got = _scan_plain(data, pos, window, count, bits, src, where, shape)
         if got is not None:
             return got
         window = min(len(data), pos + 2 * (window - pos))
@@ -308,7 +321,7 @@ def _decode_one(data: bytes, pos: int, src, index: int):
         pixels = raw.astype(dtype)  # native byte order, and a private copy
         end = pos + need
     else:
-        values, end = _read_plain(data, pos, count, bits, maxval, src, where)
+        values, end = _read_plain(data, pos, count, bits, (maxval, width, channels), src, where)
         if bits:
             pixels = 1 - values
         else:
@@ -442,7 +455,7 @@ def encode_netpbm(array, *, binary=True, maxval=None, comment=None, pbm=False) -
     if pbm and channels != 1:
         raise ValueError("a PBM (bit) image has one channel")
     if maxval is None:
-        maxval = 1 if pbm else (255 if a.dtype.itemsize == 1 else 65535)
+        maxval = 1 if pbm or a.dtype == bool else (255 if a.dtype.itemsize == 1 else 65535)
     if isinstance(maxval, bool) or not isinstance(maxval, (int, np.integer)):
         raise ValueError(f"maxval must be an integer; got {maxval!r}")
     maxval = int(maxval)
@@ -500,7 +513,8 @@ def write_netpbm(path, array, *, binary=True, maxval=None, comment=None, pbm=Fal
         characters.
     maxval : int, optional
         1..65535; samples take two big-endian bytes when it exceeds 255.
-        Default: 1 for PBM, else 255 for 1-byte dtypes, 65535 for wider.
+        Default: 1 for PBM or a bool array, else 255 for 1-byte dtypes,
+        65535 for wider ones.
     comment : str, optional
         Written as ``# ...`` lines after the magic number (one per line of
         text).
