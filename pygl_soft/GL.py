@@ -10,8 +10,9 @@ from .core import texparam as _texparam
 from .core import samplers as _samplers
 from .core import teximage as _teximage
 from .core import queries as _queries
+from .core import mipmap as _mipmap
 
-_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries)
+_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap)
 for _module in _MODULES:
     for _name in _module.__all__:
         globals()[_name] = getattr(_module, _name)

@@ -27,7 +27,9 @@ def create_context(width: int, height: int) -> Context:
     Context
         The new context, now current.
     """
-    ctx = Context(width, height)
+    from . import soft
+
+    ctx = Context(width, height, device=soft.DEVICE)
     make_current(ctx)
     return ctx
 

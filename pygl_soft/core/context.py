@@ -26,12 +26,18 @@ class Context:
     ----------
     width, height : int
         Size of the default framebuffer.
+    device : object
+        The pixel device: an object with the device operations
+        (``generate_mipmaps``); :func:`pygl_soft.create_context` passes the
+        software device.
     """
 
-    def __init__(self, width: int, height: int):
+    def __init__(self, width: int, height: int, device=None):
         if int(width) <= 0 or int(height) <= 0:
             raise ValueError(f"framebuffer size must be positive, got {width}x{height}")
         self.width, self.height = int(width), int(height)
+        #: The device that does the pixel work (``pygl_soft.soft`` by default).
+        self.device = device
         self.error = E.GL_NO_ERROR
         #: Message of every error recorded, newest last (for explanations).
         self.error_messages: list[str] = []

@@ -589,6 +589,23 @@ def unpack_image(store: PixelStore, data, width, height, depth, bytes_per_pixel,
     return rows
 
 
+def mesa_swap_unpack_broken(store: PixelStore, height, element_size, dims) -> bool:
+    """Whether Mesa 22.3 mishandles this SWAP_BYTES upload (so no result can match).
+
+    ``texstore_rgba`` (``src/mesa/main/texstore.c``) byte-swaps into a
+    temporary image of one image stride starting at the *unskipped* client
+    pointer, then applies SKIP_PIXELS / SKIP_ROWS (and SKIP_IMAGES for 3D) to
+    that temporary: it reads unswapped, uninitialised or out-of-bounds
+    memory. With 0 < IMAGE_HEIGHT < height the swap itself writes past the
+    temporary (heap corruption; measured: later aborts). Only 2- and 4-byte
+    elements take that path; :func:`unpack_image` follows the GL spec there.
+    """
+    if not store.swap_bytes or int(element_size) not in (2, 4):
+        return False
+    skips = store.skip_pixels or store.skip_rows or (dims == 3 and store.skip_images)
+    return bool(skips) or 0 < store.image_height < height
+
+
 def _writable_bytes(out) -> np.ndarray:
     """A writable flat uint8 view of a caller's output buffer."""
     if isinstance(out, np.ndarray):

@@ -15,7 +15,7 @@ import dataclasses
 import numpy as np
 
 from . import enums as E
-from . import pixelstore
+from . import mipmap, pixelstore
 from . import targets as T
 from .entry import entry
 from .errors import GLErrorSignal, invalid_enum, invalid_operation, invalid_value
@@ -178,6 +178,7 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
         data = _store_texels(fmt, pixels, format, type, width, height, depth, unpack, dims, name)
     tex.images[face][level] = TextureImage(width, height, depth, 0, internalformat, fmt, data)
     ctx.on_texture_changed(tex, face, level)
+    mipmap.auto_generate(ctx, tex, target, level)
 
 
 @entry()
@@ -233,6 +234,7 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
     texels = _store_texels(img.fmt, pixels, format, type, width, height, depth, ctx.unpack, dims, name)
     img.data[z:z + depth, y:y + height, x:x + width] = texels
     ctx.on_texture_changed(tex, face, level)
+    mipmap.auto_generate(ctx, tex, target, level)
 
 
 @entry()
