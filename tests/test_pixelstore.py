@@ -16,7 +16,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-import pygl_soft
+from pygl_soft.core.entry import make_current
 from pygl_soft.core import enums as E
 from pygl_soft.core import pixelstore as P
 from pygl_soft.core.pixelstore import PixelStore, client_bytes, pack_image, required_size, unpack_image
@@ -80,11 +80,31 @@ def gl(mesa_clean):
     _mesa_reset(mesa_clean)
 
 
+class _StoreContext:
+    """The part of a context the glPixelStore entry points touch.
+
+    Keeps these tests independent of the rest of the package.
+    """
+
+    def __init__(self):
+        self.error = E.GL_NO_ERROR
+        self.error_messages = []
+        self.call_log = []
+        self.pack = PixelStore()
+        self.unpack = PixelStore()
+
+    def record_error(self, code, message):
+        self.error_messages.append(message)
+        if self.error == E.GL_NO_ERROR:
+            self.error = code
+
+
 @pytest.fixture
 def ctx():
-    context = pygl_soft.create_context(8, 8)
+    context = _StoreContext()
+    make_current(context)
     yield context
-    pygl_soft.make_current(None)
+    make_current(None)
 
 
 def _soft_error(context) -> int:

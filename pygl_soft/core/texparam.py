@@ -726,12 +726,14 @@ def typed_result(values, variant: str, pname: int, out=None):
 GL_ERROR = object()
 
 
-def make_getter(name: str, variant: str, query):
+def make_getter(name: str, variant: str, query, fill_only: bool = False):
     """Build a glGet*Parameter* entry point.
 
     ``query(ctx, handle, pname, variant, name)`` returns the values or raises
     a GL error; the entry point returns them shaped as PyOpenGL does, and
     PyOpenGL's zero-filled buffer (shaped by ``pname``) after a GL error.
+    With ``fill_only`` (the GL 4.5 DSA getters, which PyOpenGL leaves raw)
+    the ``params`` array is required, filled, and None is returned.
     """
 
     def impl(ctx, handle, pname, params=None):
@@ -739,20 +741,29 @@ def make_getter(name: str, variant: str, query):
 
     impl.__name__ = impl.__qualname__ = name
     gl_call = entry(default=GL_ERROR)(impl)
+    kind = {"f": "float32", "UI": "uint32"}.get(variant, "int32")
 
-    def call(handle, pname, params=None):
-        result = gl_call(handle, pname, params)
-        if result is GL_ERROR:
-            return typed_result(None, variant, int(pname), params)
-        return result
+    if fill_only:
 
+        def call(handle, pname, params):
+            if gl_call(handle, pname, params) is GL_ERROR:
+                typed_result(None, variant, int(pname), params)
+
+        call.__doc__ = f"``{name}(texture, pname, params)``: fill ``params`` ({kind}); returns None, as PyOpenGL."
+    else:
+
+        def call(handle, pname, params=None):
+            result = gl_call(handle, pname, params)
+            if result is GL_ERROR:
+                return typed_result(None, variant, int(pname), params)
+            return result
+
+        call.__doc__ = (
+            f"``{name}(target_or_object, pname, params=None)``: the parameter as {kind} "
+            "(a scalar, or a 4-array for BORDER_COLOR and SWIZZLE_RGBA), as PyOpenGL returns it."
+        )
     call.__name__ = call.__qualname__ = name
     call.gl_name = name
-    kind = {"f": "float32", "UI": "uint32"}.get(variant, "int32")
-    call.__doc__ = (
-        f"``{name}(target_or_texture, pname, params=None)``: the parameter as {kind} "
-        "(a scalar, or a 4-array for BORDER_COLOR and SWIZZLE_RGBA), as PyOpenGL returns it."
-    )
     return call
 
 
@@ -768,10 +779,10 @@ glGetTexParameterfv = make_getter("glGetTexParameterfv", "f", _query_bound)
 glGetTexParameteriv = make_getter("glGetTexParameteriv", "i", _query_bound)
 glGetTexParameterIiv = make_getter("glGetTexParameterIiv", "I", _query_bound)
 glGetTexParameterIuiv = make_getter("glGetTexParameterIuiv", "UI", _query_bound)
-glGetTextureParameterfv = make_getter("glGetTextureParameterfv", "f", _query_named)
-glGetTextureParameteriv = make_getter("glGetTextureParameteriv", "i", _query_named)
-glGetTextureParameterIiv = make_getter("glGetTextureParameterIiv", "I", _query_named)
-glGetTextureParameterIuiv = make_getter("glGetTextureParameterIuiv", "UI", _query_named)
+glGetTextureParameterfv = make_getter("glGetTextureParameterfv", "f", _query_named, fill_only=True)
+glGetTextureParameteriv = make_getter("glGetTextureParameteriv", "i", _query_named, fill_only=True)
+glGetTextureParameterIiv = make_getter("glGetTextureParameterIiv", "I", _query_named, fill_only=True)
+glGetTextureParameterIuiv = make_getter("glGetTextureParameterIuiv", "UI", _query_named, fill_only=True)
 
 
 # ---------------------------------------------------------------------------
