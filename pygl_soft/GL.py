@@ -11,8 +11,9 @@ from .core import samplers as _samplers
 from .core import teximage as _teximage
 from .core import queries as _queries
 from .core import mipmap as _mipmap
+from .core import framebuffer as _framebuffer
 
-_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap)
+_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer)
 for _module in _MODULES:
     for _name in _module.__all__:
         globals()[_name] = getattr(_module, _name)

@@ -138,7 +138,7 @@ def _random_size(rng, call_dims):
     return w, h, d
 
 
-def _random_store(rng, w, h, packing=False, invert=False, elem=1, dims=2) -> PixelStore:
+def _random_store(rng, w, h, packing=False, invert=False, bpp=1, elem=1, dims=2, layers=False) -> PixelStore:
     store = PixelStore(
         swap_bytes=bool(rng.integers(2)),
         lsb_first=bool(rng.integers(2)),  # no effect on non-bitmap types
@@ -152,13 +152,16 @@ def _random_store(rng, w, h, packing=False, invert=False, elem=1, dims=2) -> Pix
     if packing and invert:
         store.invert = 1
         store.skip_rows = 0  # with SKIP_ROWS Mesa would write before the pointer
-    if not packing and P.mesa_swap_unpack_broken(store, h, elem, dims):
+    slice_h = 1 if layers else h  # Mesa stores a 1D array layer by layer
+    if not packing and P.mesa_swap_unpack_broken(store, w, slice_h, bpp, elem, dims):
         # Mesa 22.3 reads garbage (or corrupts its heap) here: keep the swap,
         # drop what breaks it (see mesa_swap_unpack_broken).
         store.skip_pixels = store.skip_rows = store.skip_images = 0
-        if store.image_height < h:
+        if store.image_height < slice_h:
             store.image_height = 0
-        assert not P.mesa_swap_unpack_broken(store, h, elem, dims)
+        if store.row_length < w:
+            store.row_length = 0
+        assert not P.mesa_swap_unpack_broken(store, w, slice_h, bpp, elem, dims)
     return store
 
 
@@ -296,7 +299,8 @@ def test_unpack_matches_mesa(gl, target_name, target, dims, call_dims, fmt_name,
     try:
         for case in range(8):
             w, h, d = _random_size(rng, call_dims)
-            store = PixelStore() if case == 0 else _random_store(rng, w, h, elem=elem, dims=dims)
+            store = PixelStore() if case == 0 else _random_store(rng, w, h, bpp=bpp, elem=elem, dims=dims,
+                                                                 layers=target_name == "1D_ARRAY")
             need = required_size(store, w, h, d, bpp, elem, dims)
             data = _client_buffer(rng, need + int(rng.integers(0, 9)), type, store.swap_bytes)
             _mesa_set(gl, "UNPACK", store)
@@ -326,7 +330,8 @@ def test_required_size_matches_mesa_pbo_bounds(gl, target_name, target, dims, ca
         for _ in range(8):
             name, internal, fmt, type, bpp, elem = FORMATS[int(rng.integers(len(FORMATS)))]
             w, h, d = _random_size(rng, call_dims)
-            store = _random_store(rng, w, h, elem=elem, dims=dims)
+            store = _random_store(rng, w, h, bpp=bpp, elem=elem, dims=dims,
+                                                                 layers=target_name == "1D_ARRAY")
             need = required_size(store, w, h, d, bpp, elem, dims)
             _mesa_set(gl, "UNPACK", store)
             for size, error in ((need, E.GL_NO_ERROR), (need - 1, E.GL_INVALID_OPERATION)):
@@ -347,8 +352,8 @@ def test_short_buffer_message():
         unpack_image(store, bytes(1000), 16, 16, 1, 4, 1, 2, E.GL_UNSIGNED_BYTE, what="glTexImage2D",
                      pixel_desc="GL_RGBA/GL_UNSIGNED_BYTE")
     # The end of the last pixel, not of the padded last row: 3 RGB pixels
-    # with alignment 8 and two rows need 24 + 9 bytes.
-    assert required_size(store, 3, 2, 1, 3, 1, 2) == 8 + 9
+    # and two rows need 12 + 9 bytes (16 + 9 with alignment 8).
+    assert required_size(store, 3, 2, 1, 3, 1, 2) == 12 + 9
     assert required_size(PixelStore(alignment=8), 3, 2, 1, 3, 1, 2) == 16 + 9
     assert unpack_image(PixelStore(alignment=8), bytes(25), 3, 2, 1, 3, 1, 2, E.GL_UNSIGNED_BYTE).shape == (1, 2, 9)
     with pytest.raises(ValueError, match="25 bytes needed.*24 given"):
@@ -411,13 +416,12 @@ def test_pack_1d_array_layer_stride_is_image_height(gl):
         _tex_image(gl, E.GL_TEXTURE_1D_ARRAY, 2, E.GL_RGBA8, E.GL_RGBA, E.GL_UNSIGNED_BYTE, 3, 2, 1,
                    _ptr(tight))
         store = PixelStore(image_height=3, skip_rows=1, invert=1)
+        with pytest.raises(ValueError, match="12 bytes before the start"):
+            pack_image(store, tight, 3, 1, 2, 4, 1, 2, E.GL_UNSIGNED_BYTE)
+        store.invert = 0
         need = required_size(store, 3, 1, 2, 4, 1, 2)
         assert need == 12 + 36 + 12  # skip one row, layer 1 three rows on
         mesa_out = np.zeros(need, dtype=np.uint8)
-        _mesa_set(gl, "PACK", store)
-        with pytest.raises(ValueError, match="before the start"):
-            pack_image(store, tight, 3, 1, 2, 4, 1, 2, E.GL_UNSIGNED_BYTE)
-        store.invert = 0
         _mesa_set(gl, "PACK", store)
         _get_tex_image(E.GL_TEXTURE_1D_ARRAY, E.GL_RGBA, E.GL_UNSIGNED_BYTE, mesa_out)
         assert pack_image(store, tight, 3, 1, 2, 4, 1, 2, E.GL_UNSIGNED_BYTE) == mesa_out.tobytes()
@@ -598,5 +602,7 @@ def test_client_bytes_forms():
     import array
 
     assert client_bytes(array.array("H", [1, 2]), E.GL_UNSIGNED_BYTE).tolist() == [1, 0, 2, 0]
-    mv = memoryview(np.arange(12, dtype=np.uint8).reshape(3, 4))[:, ::2]
+    mv = memoryview(bytes(range(12)))[::2]
     assert client_bytes(mv, E.GL_UNSIGNED_BYTE).tolist() == [0, 2, 4, 6, 8, 10]
+    mv2 = memoryview(np.arange(6, dtype=np.uint16).reshape(2, 3))
+    assert client_bytes(mv2, E.GL_UNSIGNED_BYTE).tobytes() == np.arange(6, dtype=np.uint16).tobytes()

@@ -589,21 +589,29 @@ def unpack_image(store: PixelStore, data, width, height, depth, bytes_per_pixel,
     return rows
 
 
-def mesa_swap_unpack_broken(store: PixelStore, height, element_size, dims) -> bool:
-    """Whether Mesa 22.3 mishandles this SWAP_BYTES upload (so no result can match).
+def mesa_swap_unpack_broken(store: PixelStore, width, height, bytes_per_pixel, element_size,
+                            dims) -> bool:
+    """Whether Mesa 22.3 mishandles this SWAP_BYTES upload (no result can match).
 
-    ``texstore_rgba`` (``src/mesa/main/texstore.c``) byte-swaps into a
-    temporary image of one image stride starting at the *unskipped* client
-    pointer, then applies SKIP_PIXELS / SKIP_ROWS (and SKIP_IMAGES for 3D) to
-    that temporary: it reads unswapped, uninitialised or out-of-bounds
-    memory. With 0 < IMAGE_HEIGHT < height the swap itself writes past the
-    temporary (heap corruption; measured: later aborts). Only 2- and 4-byte
-    elements take that path; :func:`unpack_image` follows the GL spec there.
+    ``texstore_rgba`` (``src/mesa/main/texstore.c``) byte-swaps ``height``
+    rows of ``width`` pixels, one row stride apart, from the *unskipped*
+    client pointer into a temporary of one image stride
+    (``_mesa_image_image_stride``), then applies SKIP_PIXELS / SKIP_ROWS
+    (and SKIP_IMAGES for 3D) to that temporary. So any skip reads unswapped,
+    uninitialised or out-of-bounds memory, and when the swapped rows do not
+    fit in one image stride (ROW_LENGTH < width, or 0 < IMAGE_HEIGHT <
+    height) the swap writes past the temporary: heap corruption (measured:
+    the process aborts later). Only 2- and 4-byte elements take that path;
+    :func:`unpack_image` follows the GL spec. Mesa stores a 1D array one
+    layer at a time: pass ``height=1`` for it.
     """
     if not store.swap_bytes or int(element_size) not in (2, 4):
         return False
-    skips = store.skip_pixels or store.skip_rows or (dims == 3 and store.skip_images)
-    return bool(skips) or 0 < store.image_height < height
+    if store.skip_pixels or store.skip_rows or (dims == 3 and store.skip_images):
+        return True
+    lay = _layout(store, int(width), int(height), 1, bytes_per_pixel, dims, 0, packing=False)
+    rows_per_image = store.image_height if store.image_height > 0 else int(height)
+    return lay.extent()[1] > lay.row_stride * rows_per_image
 
 
 def _writable_bytes(out) -> np.ndarray:
@@ -626,20 +634,48 @@ def _writable_bytes(out) -> np.ndarray:
                          dtype=np.uint8)
 
 
-def _scatter_rows(dst: np.ndarray, lay: _Layout, rows: np.ndarray) -> None:
-    """Write ``rows`` (depth, height, row_bytes) where ``lay`` puts them.
+def _write_last(dst: np.ndarray, offsets: np.ndarray, row_bytes: int, rows: np.ndarray) -> None:
+    """Write rows at ``offsets`` in order; where rows share bytes the later row wins."""
+    index = (offsets[..., None] + np.arange(row_bytes, dtype=np.int64)).reshape(-1)
+    values = rows.reshape(-1)
+    _, last_rev = np.unique(index[::-1], return_index=True)
+    keep = index.size - 1 - last_rev
+    dst[index[keep]] = values[keep]
 
-    Rows are written image by image, top row first, as Mesa's pack loops
-    do; where rows share bytes (ROW_LENGTH < width) the later row wins.
+
+def _swap_in_place(dst: np.ndarray, offsets: np.ndarray, row_bytes: int, element_size: int) -> None:
+    """Mesa's in-place ``_mesa_swap_bytes_2d_image`` over rows that may overlap.
+
+    Each row's elements are reversed once; an element covered by an even
+    number of rows ends up unswapped. Rows start element-aligned (the row
+    stride is a multiple of the element size), so elements never straddle.
+    """
+    starts = (offsets.reshape(-1)[:, None]
+              + np.arange(0, row_bytes, element_size, dtype=np.int64)).reshape(-1)
+    unique, counts = np.unique(starts, return_counts=True)
+    odd = unique[counts % 2 == 1]
+    index = odd[:, None] + np.arange(element_size, dtype=np.int64)
+    dst[index] = dst[index[:, ::-1]]
+
+
+def _scatter_rows(dst: np.ndarray, lay: _Layout, rows: np.ndarray, swap_size: int) -> None:
+    """Write ``rows`` (depth, height, row_bytes), in native order, where ``lay`` puts them.
+
+    ``swap_size`` > 1 applies SWAP_BYTES. Mesa's pack loops
+    (``get_tex_rgba_uncompressed`` in texgetimage.c) convert a whole image
+    row by row, top row first, then byte-swap that image's rows in place;
+    this matters only where rows share bytes (ROW_LENGTH < width,
+    IMAGE_HEIGHT < height), which is handled image by image.
     """
     if lay.overlaps():
-        index = (lay.row_offsets()[..., None] + np.arange(lay.row_bytes, dtype=np.int64)).reshape(-1)
-        values = rows.reshape(-1)
-        # Keep only the last write to each byte.
-        _, last_rev = np.unique(index[::-1], return_index=True)
-        keep = index.size - 1 - last_rev
-        dst[index[keep]] = values[keep]
+        offsets = lay.row_offsets()
+        for z in range(lay.depth):  # one numpy pass per image
+            _write_last(dst, offsets[z], lay.row_bytes, rows[z])
+            if swap_size > 1:
+                _swap_in_place(dst, offsets[z], lay.row_bytes, swap_size)
         return
+    if swap_size > 1:
+        rows = _swap_elements(rows, swap_size)
     shape = (lay.depth, lay.height, lay.row_bytes)
     if lay.row_stride >= 0:
         view = np.lib.stride_tricks.as_strided(dst[lay.origin:], shape=shape,
@@ -719,15 +755,19 @@ def pack_image(store: PixelStore, tight, width, height, depth, bytes_per_pixel, 
     if low < 0:
         raise ValueError(f"{what}: the pack state addresses {-low} bytes before the start of the "
                          f"buffer (GL_PACK_INVERT_MESA with GL_PACK_SKIP_ROWS)")
+    swap_size = 1
     if bitmap:
         rows = _bitmap_rows(store, bits.reshape(depth, height, width), width, lay.row_bytes)
     else:
         rows = data.reshape(depth, height, lay.row_bytes)
         if store.swap_bytes:
-            rows = _swap_elements(rows, element_size)
+            swap_size = int(element_size)
+            if swap_size > 1 and lay.row_bytes % swap_size:
+                raise ValueError(f"{what}: {bytes_per_pixel}-byte pixels are not whole "
+                                 f"{swap_size}-byte elements")
     if out is None:
         dst = np.zeros(high, dtype=np.uint8)
-        _scatter_rows(dst, lay, rows)
+        _scatter_rows(dst, lay, rows, swap_size)
         return dst.tobytes()
     dst = _writable_bytes(out)
     if dst.size < high:
@@ -735,5 +775,5 @@ def pack_image(store: PixelStore, tight, width, height, depth, bytes_per_pixel, 
             f"{what}: output buffer too short: {high} bytes needed for "
             f"{_describe(width, height, depth, dims, type, bytes_per_pixel, None)} "
             f"with the pack state, {dst.size} given")
-    _scatter_rows(dst, lay, rows)
+    _scatter_rows(dst, lay, rows, swap_size)
     return None

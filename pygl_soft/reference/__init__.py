@@ -41,8 +41,14 @@ def open_mesa():
     return gl
 
 
-def fresh_mesa():
+def fresh_mesa(width: int = 64, height: int = 64):
     """Replace the process's Mesa context by a new one (all GL state at defaults).
+
+    The surfaceless platform has no window, so the new context draws into a
+    framebuffer object standing in for the default framebuffer: RGBA8 colour
+    and 24-bit depth (with 8-bit stencil), ``width`` x ``height``, bound for
+    drawing and reading, viewport set to it. Texture and sampler names are
+    not affected (framebuffers and renderbuffers are other namespaces).
 
     Returns
     -------
@@ -52,4 +58,29 @@ def fresh_mesa():
     gl = open_mesa()
     _state["egl"].release()
     _state["egl"] = EGLContext()
+    attach_window(gl, width, height)
     return gl
+
+
+def attach_window(gl, width: int, height: int) -> None:
+    """Bind an RGBA8 + D24S8 framebuffer object as the context's "window"."""
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    color, depth = gl.glGenRenderbuffers(2)
+    gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, color)
+    gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_RGBA8, width, height)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_RENDERBUFFER, color)
+    gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, depth)
+    gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_DEPTH24_STENCIL8, width, height)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_STENCIL_ATTACHMENT, gl.GL_RENDERBUFFER, depth)
+    gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, 0)
+    status = gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER)
+    if status != gl.GL_FRAMEBUFFER_COMPLETE:
+        raise MesaUnavailable(f"the stand-in window framebuffer is incomplete (0x{int(status):04X})")
+    gl.glViewport(0, 0, width, height)
+    # glClear writes every pixel; a fresh renderbuffer's content is undefined.
+    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+    gl.glClearDepth(1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+    while gl.glGetError():
+        pass

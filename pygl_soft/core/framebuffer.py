@@ -1,0 +1,235 @@
+"""The default framebuffer: clearing, reading pixels, copying into textures.
+
+The colour buffer is RGBA8 (rows bottom to top, as GL addresses windows)
+and the depth buffer 24-bit. glClear converts the clear colour as llvmpipe
+packs it: ``round_half_even(fl(clamp(c, 0, 1) * 255))`` (measured on 4,768
+values, 100%; ``floor(c*255 + 0.5)`` matched 97.3%). glCopyTexImage* and
+glCopyTexSubImage* follow ``copytexture_error_check`` /
+``copytexsubimage_error_check`` in Mesa's ``teximage.c`` and clip the source
+rectangle to the framebuffer (``_mesa_clip_copytexsubimage``): texels whose
+source lies outside keep what they held (zero for a new image).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import enums as E
+from . import targets as T
+from .entry import entry
+from .errors import GLErrorSignal, invalid_enum, invalid_operation, invalid_value
+from .texobj import TextureImage
+from ..formats import client, convert, internal
+
+__all__ = ["glClearColor", "glClearDepth", "glClear", "glReadPixels", "glCopyTexImage1D", "glCopyTexImage2D",
+           "glCopyTexSubImage1D", "glCopyTexSubImage2D", "glCopyTexSubImage3D"]
+
+
+@entry()
+def glClearColor(ctx, red, green, blue, alpha):
+    """Set the clear colour (stored as given; clamped when the buffer is cleared)."""
+    ctx.clear_color = tuple(float(np.float32(v)) for v in (red, green, blue, alpha))
+
+
+@entry()
+def glClearDepth(ctx, depth):
+    """Set the clear depth, clamped to [0, 1] (GL 4.6 section 17.4.3)."""
+    ctx.clear_depth = float(min(max(float(depth), 0.0), 1.0))
+
+
+_CLEAR_BITS = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT | E.GL_ACCUM_BUFFER_BIT
+
+
+@entry()
+def glClear(ctx, mask):
+    """Clear the colour and/or depth buffer of the whole framebuffer."""
+    mask = int(mask)
+    if mask & ~_CLEAR_BITS:
+        raise invalid_value(f"glClear(0x{mask:x})")
+    if mask & E.GL_COLOR_BUFFER_BIT:
+        rgba = np.clip(np.array(getattr(ctx, "clear_color", (0.0, 0.0, 0.0, 0.0)), dtype=np.float32), 0, 1)
+        rgba = np.nan_to_num(rgba, nan=0.0)
+        ctx.color[...] = np.rint(rgba * np.float32(255)).astype(np.uint8)
+    if mask & E.GL_DEPTH_BUFFER_BIT:
+        depth = np.float32(getattr(ctx, "clear_depth", 1.0))
+        ctx.depth[...] = np.uint32(np.rint(depth * np.float32(16777215)))
+
+
+def _color_format():
+    return internal.lookup(E.GL_RGBA8)
+
+
+@entry()
+def glReadPixels(ctx, x, y, width, height, format, type, array=None):
+    """Read a rectangle of the colour buffer, with PyOpenGL's conventions.
+
+    Without ``array`` the pack state is reset first as PyOpenGL's wrapper
+    does (swap bytes, LSB first, skip images and image height to 0,
+    alignment 1) and the result is ``bytes`` for GL_UNSIGNED_BYTE, else an
+    array shaped ``(width, height, components)``.
+    """
+    from .teximage import _as_pyopengl_result, _pyopengl_pack_defaults
+    from . import pixelstore
+
+    x, y, width, height, format, type = (int(v) for v in (x, y, width, height, format, type))
+    if array is None:
+        _pyopengl_pack_defaults(ctx, 3)
+    if width < 0 or height < 0:
+        raise invalid_value("glReadPixels(width=%d height=%d)" % (width, height))
+    err = client.check_format_type(format, type)
+    if err is not None:
+        raise GLErrorSignal(*err)
+    fmt = _color_format()
+    err = convert.check_readback(fmt, format, type)
+    if err is not None:
+        raise GLErrorSignal(*err)
+    region = np.zeros((height, width, 4), dtype=np.uint8)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+    if x1 > x0 and y1 > y0:
+        region[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.color[y0:y1, x0:x1]
+    lay = client.layout(format, type)
+    raw = convert.from_storage(fmt, region.reshape(-1, 4), format, type)
+    tight = np.frombuffer(client.encode(raw, format, type), dtype=np.uint8)
+    if array is None:
+        return _as_pyopengl_result(tight.tobytes(), format, type, (width, height))
+    pixelstore.pack_image(ctx.pack, tight, width, height, 1, lay.bytes_per_pixel, lay.element_size, 2, type,
+                          out=array)
+    return None
+
+
+# --------------------------------------------------------------------------
+# Copies from the framebuffer into textures
+
+
+def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
+    """The source rectangle converted to ``fmt``, and the mask of texels inside the framebuffer."""
+    inside = np.zeros((height, width), dtype=bool)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+    if is_depth:
+        region = np.zeros((height, width), dtype=np.uint32)
+        if x1 > x0 and y1 > y0:
+            region[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
+        raw = region.reshape(-1, 1)
+        stored = convert.to_storage(fmt, (raw << 8).astype(np.uint32), E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT)
+    else:
+        region = np.zeros((height, width, 4), dtype=np.uint8)
+        if x1 > x0 and y1 > y0:
+            region[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.color[y0:y1, x0:x1]
+        stored = convert.to_storage(fmt, region.reshape(-1, 4), E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+    if x1 > x0 and y1 > y0:
+        inside[y0 - y:y1 - y, x0 - x:x1 - x] = True
+    return np.asarray(stored).reshape(height, width, fmt.channels), inside
+
+
+@entry()
+def glCopyTexImage1D(ctx, target, level, internalformat, x, y, width, border):
+    """Define a 1-D texture image from a row of the framebuffer."""
+    _copyteximage(ctx, 1, target, level, internalformat, x, y, width, 1, border)
+
+
+@entry()
+def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, border):
+    """Define a 2-D texture image from a rectangle of the framebuffer."""
+    _copyteximage(ctx, 2, target, level, internalformat, x, y, width, height, border)
+
+
+def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height, border):
+    from .teximage import size_ok, target_object
+    from .mipmap import auto_generate
+
+    name = f"glCopyTexImage{dims}D"
+    target, level, internalformat = int(target), int(level), int(internalformat)
+    x, y, width, height, border = int(x), int(y), int(width), int(height), int(border)
+    if target not in T.COPYTEXIMAGE_TARGETS[dims]:
+        raise invalid_enum(f"{name}(target=0x{target:04X})")
+    if not 0 <= level < T.max_levels(ctx, target):
+        raise invalid_value(f"{name}(level={level})")
+    base = T.object_target(target)
+    if border < 0 or border > 1 or (base == E.GL_TEXTURE_RECTANGLE and border != 0):
+        raise invalid_value(f"{name}(border={border})")
+    fmt = internal.lookup(internalformat)
+    if fmt is None:
+        raise invalid_enum(f"{name}(internalFormat=0x{internalformat:04X})")
+    if fmt.base_format in (E.GL_STENCIL_INDEX,):
+        raise invalid_operation(f"{name}(read buffer)")
+    if fmt.is_integer:
+        raise invalid_operation(f"{name}(integer vs non-integer)")
+    if not internal.legal_for_target(base, internalformat):
+        raise invalid_operation(f"{name}(bad target for texture)")
+    tex = target_object(ctx, target)
+    if tex.immutable_format:
+        raise invalid_operation(f"{name}(immutable texture)")
+    if border:
+        x, width = x + border, width - 2 * border
+        if dims == 2:
+            y, height = y + border, height - 2 * border
+        border = 0
+    if not T.legal_dimensions(ctx, target, level, width, height, 1, 0):
+        raise invalid_value(f"{name}(invalid width={width} or height={height})")
+    if not size_ok(fmt, target, width, height, 1):
+        raise GLErrorSignal(E.GL_OUT_OF_MEMORY, f"{name}(image too large)")
+    data = np.zeros((1, height, width, fmt.channels), dtype=fmt.dtype)
+    if width * height:
+        texels, inside = _framebuffer_texels(ctx, fmt, x, y, width, height, fmt.is_depth)
+        data[0][inside] = texels[inside]
+    face = T.face_index(target)
+    tex.images[face][level] = TextureImage(width, height, 1, 0, internalformat, fmt, data)
+    ctx.on_texture_changed(tex, face, level)
+    auto_generate(ctx, tex, target, level)
+
+
+def _copytexsubimage(ctx, dims, target, level, xoffset, yoffset, zoffset, x, y, width, height):
+    from .teximage import target_object
+    from .mipmap import auto_generate
+
+    name = f"glCopyTexSubImage{dims}D"
+    target, level = int(target), int(level)
+    xoffset, yoffset, zoffset, x, y, width, height = (int(v) for v in (xoffset, yoffset, zoffset, x, y, width,
+                                                                       height))
+    if target not in T.TEXSUBIMAGE_TARGETS[dims]:
+        raise invalid_enum(f"{name}(target=0x{target:04X})")
+    if not 0 <= level < T.max_levels(ctx, target):
+        raise invalid_value(f"{name}(level={level})")
+    tex = target_object(ctx, target)
+    face = T.face_index(target)
+    img = tex.image(face, level)
+    if img is None:
+        raise invalid_operation(f"{name}(invalid texture level {level})")
+    if width < 0 or height < 0:
+        raise invalid_value(f"{name}(width={width}, height={height})")
+    # The copied rectangle is one row (1-D), or a 2-D slice at zoffset (3-D / arrays).
+    if xoffset < 0 or xoffset + width > img.width:
+        raise invalid_value(f"{name}(xoffset {xoffset} + width {width} > {img.width})")
+    if dims >= 2 and (yoffset < 0 or yoffset + height > img.height):
+        raise invalid_value(f"{name}(yoffset {yoffset} + height {height} > {img.height})")
+    if dims == 3 and (zoffset < 0 or zoffset + 1 > img.depth):
+        raise invalid_value(f"{name}(zoffset {zoffset} + depth 1 > {img.depth})")
+    if img.fmt.is_integer:
+        raise invalid_operation(f"{name}(integer vs non-integer)")
+    if width * height == 0:
+        return
+    texels, inside = _framebuffer_texels(ctx, img.fmt, x, y, width, height, img.fmt.is_depth)
+    # A 1-D array takes successive source rows as layers: its layers are rows here too.
+    dst = img.data[zoffset, yoffset:yoffset + height, xoffset:xoffset + width]
+    dst[inside] = texels[inside]
+    ctx.on_texture_changed(tex, face, level)
+    auto_generate(ctx, tex, target, level)
+
+
+@entry()
+def glCopyTexSubImage1D(ctx, target, level, xoffset, x, y, width):
+    """Replace part of a 1-D texture image from the framebuffer."""
+    _copytexsubimage(ctx, 1, target, level, xoffset, 0, 0, x, y, width, 1)
+
+
+@entry()
+def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height):
+    """Replace part of a 2-D texture image from the framebuffer."""
+    _copytexsubimage(ctx, 2, target, level, xoffset, yoffset, 0, x, y, width, height)
+
+
+@entry()
+def glCopyTexSubImage3D(ctx, target, level, xoffset, yoffset, zoffset, x, y, width, height):
+    """Replace a rectangle of one slice of a 3-D or array texture from the framebuffer."""
+    _copytexsubimage(ctx, 3, target, level, xoffset, yoffset, zoffset, x, y, width, height)
