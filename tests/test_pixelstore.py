@@ -297,7 +297,7 @@ def test_unpack_matches_mesa(gl, target_name, target, dims, call_dims, fmt_name,
     tex = gl.glGenTextures(1)
     gl.glBindTexture(target, tex)
     try:
-        for case in range(8):
+        for case in range(16):
             w, h, d = _random_size(rng, call_dims)
             store = PixelStore() if case == 0 else _random_store(rng, w, h, bpp=bpp, elem=elem, dims=dims,
                                                                  layers=target_name == "1D_ARRAY")
@@ -327,7 +327,7 @@ def test_required_size_matches_mesa_pbo_bounds(gl, target_name, target, dims, ca
     pbo = gl.glGenBuffers(1)
     gl.glBindBuffer(E.GL_PIXEL_UNPACK_BUFFER, pbo)
     try:
-        for _ in range(8):
+        for _ in range(12):
             name, internal, fmt, type, bpp, elem = FORMATS[int(rng.integers(len(FORMATS)))]
             w, h, d = _random_size(rng, call_dims)
             store = _random_store(rng, w, h, bpp=bpp, elem=elem, dims=dims,
@@ -382,7 +382,7 @@ def test_pack_matches_mesa(gl, target_name, target, dims, call_dims, fmt_name, i
     tex = gl.glGenTextures(1)
     gl.glBindTexture(target, tex)
     try:
-        for case in range(6):
+        for case in range(16):
             w, h, d = _random_size(rng, call_dims)
             tight = _client_buffer(rng, w * h * d * bpp, type, False)
             _mesa_set(gl, "UNPACK", PixelStore(alignment=1))
@@ -483,7 +483,7 @@ def _random_bitmap_store(rng) -> PixelStore:
 def test_bitmap_unpack_matches_mesa_polygon_stipple(gl):
     r0, _, _ = _raw()
     rng = np.random.default_rng(4)
-    for case in range(40):
+    for case in range(60):
         store = PixelStore() if case == 0 else _random_bitmap_store(rng)
         need = required_size(store, 32, 32, 1, 1, 1, 2, type=E.GL_BITMAP)
         data = rng.integers(0, 256, need + int(rng.integers(0, 4)), dtype=np.uint8)
@@ -503,11 +503,12 @@ def test_bitmap_unpack_matches_mesa_polygon_stipple(gl):
 def test_bitmap_pack_matches_mesa_polygon_stipple(gl):
     r0, _, _ = _raw()
     rng = np.random.default_rng(5)
-    for case in range(40):
+    for case in range(60):
         pattern = rng.integers(0, 256, 128, dtype=np.uint8)
         _mesa_set(gl, "UNPACK", PixelStore())
         r0.glPolygonStipple(_ptr(pattern))
         store = PixelStore() if case == 0 else _random_bitmap_store(rng)
+        store.invert = int(rng.integers(2))  # not applied to bitmaps
         need = required_size(store, 32, 32, 1, 1, 1, 2, type=E.GL_BITMAP, packing=True)
         mesa = np.full(need + 8, 0xAB, dtype=np.uint8)
         _mesa_set(gl, "PACK", store)

@@ -227,7 +227,9 @@ def set_sampler_parameter(state: SamplerState, pname: int, value, ctx) -> None:
         limit = float(ctx.limits.max_texture_max_anisotropy)
         state.max_anisotropy = value if value < limit else limit  # MIN2: NaN -> limit
     elif pname in _FLOAT_FIELDS:
-        setattr(state, _FLOAT_FIELDS[pname], value)
+        # Unchanged when equal, so -0.0 over 0.0 leaves +0.0.
+        if getattr(state, _FLOAT_FIELDS[pname]) != value:
+            setattr(state, _FLOAT_FIELDS[pname], value)
     elif pname == E.GL_TEXTURE_CUBE_MAP_SEAMLESS:
         if int(state.cube_map_seamless) == value:
             return

@@ -532,7 +532,9 @@ def set_tex_parameterf(ctx, tex: TextureObject, pname: int, params, dsa: bool) -
     if pname in (E.GL_TEXTURE_MIN_LOD, E.GL_TEXTURE_MAX_LOD, E.GL_TEXTURE_LOD_BIAS):
         _allow_sampler_state(tex, pname, dsa)
         field = {E.GL_TEXTURE_MIN_LOD: "min_lod", E.GL_TEXTURE_MAX_LOD: "max_lod", E.GL_TEXTURE_LOD_BIAS: "lod_bias"}
-        setattr(s, field[pname], p)
+        # "if (old == new) return": -0.0 over 0.0 leaves +0.0 (measured).
+        if getattr(s, field[pname]) != p:
+            setattr(s, field[pname], p)
     elif pname == E.GL_TEXTURE_PRIORITY:
         tex.priority = clamp01(p)
     elif pname == E.GL_TEXTURE_MAX_ANISOTROPY:
