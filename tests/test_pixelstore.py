@@ -112,13 +112,17 @@ def _soft_error(context) -> int:
     return err
 
 
-# (name, internal format, format, type, bytes per pixel, element size)
+# (name, internal format, format, type, bytes per pixel, element size,
+#  whether Mesa copies with memcpy under SWAP_BYTES: RGBA8 is what
+#  GL_RGBA/GL_UNSIGNED_INT_8_8_8_8 describes with its bytes swapped)
 FORMATS = [
-    ("RGBA8", E.GL_RGBA8, E.GL_RGBA, E.GL_UNSIGNED_BYTE, 4, 1),
-    ("RGB8", E.GL_RGB8, E.GL_RGB, E.GL_UNSIGNED_BYTE, 3, 1),
-    ("RGBA16", E.GL_RGBA16, E.GL_RGBA, E.GL_UNSIGNED_SHORT, 8, 2),
-    ("RGB565", E.GL_RGB565, E.GL_RGB, E.GL_UNSIGNED_SHORT_5_6_5, 2, 2),
-    ("R32F", E.GL_R32F, E.GL_RED, E.GL_FLOAT, 4, 4),
+    ("RGBA8", E.GL_RGBA8, E.GL_RGBA, E.GL_UNSIGNED_BYTE, 4, 1, False),
+    ("RGB8", E.GL_RGB8, E.GL_RGB, E.GL_UNSIGNED_BYTE, 3, 1, False),
+    ("RGBA16", E.GL_RGBA16, E.GL_RGBA, E.GL_UNSIGNED_SHORT, 8, 2, False),
+    ("RGB565", E.GL_RGB565, E.GL_RGB, E.GL_UNSIGNED_SHORT_5_6_5, 2, 2, False),
+    ("R32F", E.GL_R32F, E.GL_RED, E.GL_FLOAT, 4, 4, False),
+    ("RGBA8_8888", E.GL_RGBA8, E.GL_RGBA, E.GL_UNSIGNED_INT_8_8_8_8, 4, 4, True),
+    ("RGBA8_BGRA_8888REV", E.GL_RGBA8, E.GL_BGRA, E.GL_UNSIGNED_INT_8_8_8_8_REV, 4, 4, False),
 ]
 
 # (name, target, dims for the pixel store, glTexImage dimensionality)
@@ -138,12 +142,14 @@ def _random_size(rng, call_dims):
     return w, h, d
 
 
-def _random_store(rng, w, h, packing=False, invert=False, bpp=1, elem=1, dims=2, layers=False) -> PixelStore:
+def _random_store(rng, w, h, packing=False, invert=False, bpp=1, elem=1, dims=2, layers=False,
+                  memcpy=False) -> PixelStore:
     store = PixelStore(
         swap_bytes=bool(rng.integers(2)),
         lsb_first=bool(rng.integers(2)),  # no effect on non-bitmap types
         alignment=int(rng.choice([1, 2, 4, 8])),
-        row_length=int(rng.choice([0, 0, w, w + int(rng.integers(1, 5)), max(1, w - int(rng.integers(1, w + 1)))])),
+        row_length=int(rng.choice([0, 0, w, w + int(rng.integers(1, 5)),
+                                   max(1, w - int(rng.integers(1, w + 1)))])),
         skip_pixels=int(rng.integers(0, 4)),
         skip_rows=int(rng.integers(0, 4)),
         image_height=int(rng.choice([0, 0, h, h + int(rng.integers(1, 4)), max(1, h - 1)])),
@@ -153,7 +159,7 @@ def _random_store(rng, w, h, packing=False, invert=False, bpp=1, elem=1, dims=2,
         store.invert = 1
         store.skip_rows = 0  # with SKIP_ROWS Mesa would write before the pointer
     slice_h = 1 if layers else h  # Mesa stores a 1D array layer by layer
-    if not packing and P.mesa_swap_unpack_broken(store, w, slice_h, bpp, elem, dims):
+    if not packing and P.mesa_swap_unpack_broken(store, w, slice_h, bpp, elem, dims, memcpy):
         # Mesa 22.3 reads garbage (or corrupts its heap) here: keep the swap,
         # drop what breaks it (see mesa_swap_unpack_broken).
         store.skip_pixels = store.skip_rows = store.skip_images = 0
@@ -290,17 +296,17 @@ def test_storei_argument_conversion(ctx):
 
 
 @pytest.mark.parametrize("target_name,target,dims,call_dims", TARGETS, ids=[t[0] for t in TARGETS])
-@pytest.mark.parametrize("fmt_name,internal,fmt,type,bpp,elem", FORMATS, ids=[f[0] for f in FORMATS])
+@pytest.mark.parametrize("fmt_name,internal,fmt,type,bpp,elem,memcpy", FORMATS, ids=[f[0] for f in FORMATS])
 def test_unpack_matches_mesa(gl, target_name, target, dims, call_dims, fmt_name, internal, fmt, type,
-                             bpp, elem):
+                             bpp, elem, memcpy):
     rng = np.random.default_rng([1, target, type])
     tex = gl.glGenTextures(1)
     gl.glBindTexture(target, tex)
     try:
         for case in range(16):
             w, h, d = _random_size(rng, call_dims)
-            store = PixelStore() if case == 0 else _random_store(rng, w, h, bpp=bpp, elem=elem, dims=dims,
-                                                                 layers=target_name == "1D_ARRAY")
+            store = PixelStore() if case == 0 else _random_store(
+                rng, w, h, bpp=bpp, elem=elem, dims=dims, layers=target_name == "1D_ARRAY", memcpy=memcpy)
             need = required_size(store, w, h, d, bpp, elem, dims)
             data = _client_buffer(rng, need + int(rng.integers(0, 9)), type, store.swap_bytes)
             _mesa_set(gl, "UNPACK", store)
@@ -328,10 +334,10 @@ def test_required_size_matches_mesa_pbo_bounds(gl, target_name, target, dims, ca
     gl.glBindBuffer(E.GL_PIXEL_UNPACK_BUFFER, pbo)
     try:
         for _ in range(12):
-            name, internal, fmt, type, bpp, elem = FORMATS[int(rng.integers(len(FORMATS)))]
+            name, internal, fmt, type, bpp, elem, memcpy = FORMATS[int(rng.integers(len(FORMATS)))]
             w, h, d = _random_size(rng, call_dims)
             store = _random_store(rng, w, h, bpp=bpp, elem=elem, dims=dims,
-                                                                 layers=target_name == "1D_ARRAY")
+                                  layers=target_name == "1D_ARRAY", memcpy=memcpy)
             need = required_size(store, w, h, d, bpp, elem, dims)
             _mesa_set(gl, "UNPACK", store)
             for size, error in ((need, E.GL_NO_ERROR), (need - 1, E.GL_INVALID_OPERATION)):
@@ -355,7 +361,8 @@ def test_short_buffer_message():
     # and two rows need 12 + 9 bytes (16 + 9 with alignment 8).
     assert required_size(store, 3, 2, 1, 3, 1, 2) == 12 + 9
     assert required_size(PixelStore(alignment=8), 3, 2, 1, 3, 1, 2) == 16 + 9
-    assert unpack_image(PixelStore(alignment=8), bytes(25), 3, 2, 1, 3, 1, 2, E.GL_UNSIGNED_BYTE).shape == (1, 2, 9)
+    tight = unpack_image(PixelStore(alignment=8), bytes(25), 3, 2, 1, 3, 1, 2, E.GL_UNSIGNED_BYTE)
+    assert tight.shape == (1, 2, 9)
     with pytest.raises(ValueError, match="25 bytes needed.*24 given"):
         unpack_image(PixelStore(alignment=8), bytes(24), 3, 2, 1, 3, 1, 2, E.GL_UNSIGNED_BYTE)
     assert unpack_image(store, None, 4, 4, 1, 4, 1, 2, E.GL_UNSIGNED_BYTE) is None
@@ -375,9 +382,9 @@ def test_skip_images_only_for_3d_and_image_height_for_slices():
 
 
 @pytest.mark.parametrize("target_name,target,dims,call_dims", TARGETS, ids=[t[0] for t in TARGETS])
-@pytest.mark.parametrize("fmt_name,internal,fmt,type,bpp,elem", FORMATS, ids=[f[0] for f in FORMATS])
+@pytest.mark.parametrize("fmt_name,internal,fmt,type,bpp,elem,memcpy", FORMATS, ids=[f[0] for f in FORMATS])
 def test_pack_matches_mesa(gl, target_name, target, dims, call_dims, fmt_name, internal, fmt, type, bpp,
-                           elem):
+                           elem, memcpy):
     rng = np.random.default_rng([3, target, type])
     tex = gl.glGenTextures(1)
     gl.glBindTexture(target, tex)
@@ -397,12 +404,67 @@ def test_pack_matches_mesa(gl, target_name, target, dims, call_dims, fmt_name, i
             _mesa_set(gl, "PACK", PixelStore())
             assert gl.glGetError() == E.GL_NO_ERROR
             out = np.full(need + 16, 0xAB, dtype=np.uint8)
-            assert pack_image(store, tight, pw, ph, pd, bpp, elem, pdims, type, out=out) is None
+            args = (store, tight, pw, ph, pd, bpp, elem, pdims, type)
+            # get_tex_memcpy (texgetimage.c) serves only 1D/2D/rect/cube faces
+            folded = memcpy and target_name in ("1D", "2D")
+            assert pack_image(*args, out=out, swap_folded=folded) is None
             assert out.tobytes() == sentinel.tobytes(), f"{w}x{h}x{d} {store}"
             zeros = np.zeros(need, dtype=np.uint8)
-            pack_image(store, tight, pw, ph, pd, bpp, elem, pdims, type, out=zeros)
-            assert pack_image(store, tight, pw, ph, pd, bpp, elem, pdims, type) == zeros.tobytes()
+            pack_image(*args, out=zeros, swap_folded=folded)
+            assert pack_image(*args, swap_folded=folded) == zeros.tobytes()
     finally:
+        gl.glDeleteTextures([tex])
+
+
+_READ_FORMATS = [
+    # (format, type, bytes per pixel, element size, memcpy under SWAP_BYTES from RGBA8)
+    (E.GL_RGBA, E.GL_UNSIGNED_BYTE, 4, 1, False),
+    (E.GL_RGB, E.GL_UNSIGNED_BYTE, 3, 1, False),
+    (E.GL_RGBA, E.GL_UNSIGNED_SHORT, 8, 2, False),
+    (E.GL_RGBA, E.GL_UNSIGNED_INT_8_8_8_8, 4, 4, True),
+    (E.GL_BGRA, E.GL_UNSIGNED_INT_8_8_8_8_REV, 4, 4, False),
+    (E.GL_RGBA, E.GL_FLOAT, 16, 4, False),
+]
+
+
+def test_read_pixels_pack_matches_mesa(gl):
+    """glReadPixels from an RGBA8 framebuffer with random pack states."""
+    r0, _, _ = _raw()
+    rng = np.random.default_rng(6)
+    width, height = 7, 5
+    tex = gl.glGenTextures(1)
+    fbo = gl.glGenFramebuffers(1)
+    try:
+        gl.glBindTexture(E.GL_TEXTURE_2D, tex)
+        colours = rng.integers(0, 256, width * height * 4, dtype=np.uint8)
+        _mesa_set(gl, "UNPACK", PixelStore(alignment=1))
+        _tex_image(gl, E.GL_TEXTURE_2D, 2, E.GL_RGBA8, E.GL_RGBA, E.GL_UNSIGNED_BYTE, width, height, 1,
+                   _ptr(colours))
+        gl.glBindFramebuffer(E.GL_FRAMEBUFFER, fbo)
+        gl.glFramebufferTexture2D(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0, E.GL_TEXTURE_2D, tex, 0)
+        assert gl.glCheckFramebufferStatus(E.GL_FRAMEBUFFER) == E.GL_FRAMEBUFFER_COMPLETE
+        gl.glReadBuffer(E.GL_COLOR_ATTACHMENT0)
+        for case in range(60):
+            fmt, type, bpp, elem, memcpy = _READ_FORMATS[case % len(_READ_FORMATS)]
+            x, y = int(rng.integers(0, 3)), int(rng.integers(0, 2))
+            w, h = int(rng.integers(1, width - x + 1)), int(rng.integers(1, height - y + 1))
+            _mesa_set(gl, "PACK", PixelStore(alignment=1))
+            tight = np.zeros(w * h * bpp, dtype=np.uint8)
+            r0.glReadPixels(x, y, w, h, fmt, type, _ptr(tight))
+            store = _random_store(rng, w, h, packing=True, invert=case % 3 == 0)
+            need = required_size(store, w, h, 1, bpp, elem, 2)
+            mesa = np.full(need + 16, 0xAB, dtype=np.uint8)
+            _mesa_set(gl, "PACK", store)
+            r0.glReadPixels(x, y, w, h, fmt, type, _ptr(mesa))
+            _mesa_set(gl, "PACK", PixelStore())
+            assert gl.glGetError() == E.GL_NO_ERROR
+            out = np.full(need + 16, 0xAB, dtype=np.uint8)
+            pack_image(store, tight, w, h, 1, bpp, elem, 2, type, out=out, what="glReadPixels",
+                       swap_folded=memcpy)
+            assert out.tobytes() == mesa.tobytes(), f"0x{type:04X} {w}x{h} {store}"
+    finally:
+        gl.glBindFramebuffer(E.GL_FRAMEBUFFER, 0)
+        gl.glDeleteFramebuffers(1, [fbo])
         gl.glDeleteTextures([tex])
 
 
@@ -457,10 +519,11 @@ def test_pack_output_checks():
 def test_swap_bytes_unit():
     store = PixelStore(swap_bytes=True)
     data = bytes(range(8))
-    assert unpack_image(store, data, 2, 1, 1, 4, 4, 2, E.GL_FLOAT).tobytes() == bytes([3, 2, 1, 0, 7, 6, 5, 4])
-    assert unpack_image(store, data, 2, 1, 1, 4, 2, 2, E.GL_UNSIGNED_SHORT).tobytes() == bytes([1, 0, 3, 2, 5, 4, 7, 6])
+    swapped4, swapped2 = bytes([3, 2, 1, 0, 7, 6, 5, 4]), bytes([1, 0, 3, 2, 5, 4, 7, 6])
+    assert unpack_image(store, data, 2, 1, 1, 4, 4, 2, E.GL_FLOAT).tobytes() == swapped4
+    assert unpack_image(store, data, 2, 1, 1, 4, 2, 2, E.GL_UNSIGNED_SHORT).tobytes() == swapped2
     assert unpack_image(store, data, 2, 1, 1, 4, 1, 2, E.GL_UNSIGNED_BYTE).tobytes() == data
-    assert pack_image(store, np.frombuffer(data, np.uint8), 2, 1, 1, 4, 4, 2, E.GL_FLOAT) == bytes([3, 2, 1, 0, 7, 6, 5, 4])
+    assert pack_image(store, np.frombuffer(data, np.uint8), 2, 1, 1, 4, 4, 2, E.GL_FLOAT) == swapped4
 
 
 # --------------------------------------------------------------------------

@@ -273,14 +273,16 @@ def mesa_fbo(mesa):
 
 @pytest.fixture
 def soft():
+    """A fresh current context; overrides conftest's ``soft`` to hand out the
+    entry points straight from their modules (:func:`soft_gl`)."""
     pygl_soft.create_context(8, 8)
     yield soft_gl()
     pygl_soft.make_current(None)
 
 
-def _run_target(mesa_gl, soft_ns, target, dsa, setters=SETTERS):
+def _run_target(mesa_gl, soft, target, dsa, setters=SETTERS):
     logs = []
-    for gl in (mesa_gl, soft_ns):
+    for gl in (mesa_gl, soft):
         rec = Recorder(gl, dsa)
         for pname, table in TABLES.items():
             for variant in setters:
@@ -306,10 +308,10 @@ def test_texture_parameter_dsa_tables_match_mesa(mesa_fbo, soft, target):
 # ---------------------------------------------------------------------------
 
 
-def _both(mesa_gl, soft_ns, script):
+def _both(mesa_gl, soft, script):
     """Run ``script(gl, rec)`` on both devices and compare the records."""
     logs = []
-    for gl in (mesa_gl, soft_ns):
+    for gl in (mesa_gl, soft):
         rec = Recorder(gl, dsa=False)
         script(gl, rec)
         logs.append(rec.log)
@@ -330,12 +332,12 @@ def test_bad_targets_and_names(mesa_fbo, soft):
         buf = new_texture(gl, E.GL_TEXTURE_BUFFER)
         gl.glBindTexture(E.GL_TEXTURE_BUFFER, 0)
         rec.dsa = True
-        for name in (0, 987654, fresh, buf):
+        for role, name in (("zero", 0), ("unknown", 987654), ("never bound", fresh), ("buffer", buf)):
             gl.glTextureParameteri(name, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST)
-            rec.error(("dsa seti", name))
+            rec.error(("dsa seti", role))
             gl.glTextureParameterIiv(name, E.GL_TEXTURE_BORDER_COLOR, np.zeros(4, np.int32))
-            rec.error(("dsa Iiv", name))
-            rec.get(name, None, E.GL_TEXTURE_MIN_FILTER, "iv")
+            rec.error(("dsa Iiv", role))
+            rec.get(name, role, E.GL_TEXTURE_MIN_FILTER, "iv")
         gl.glDeleteTextures(np.array([fresh, buf], np.uint32))
 
     _both(mesa_fbo, soft, script)
@@ -383,7 +385,9 @@ def test_immutable_texture_clamps_levels(mesa_fbo, soft):
             gl.glTexStorage2D(E.GL_TEXTURE_2D, 3, E.GL_RGBA8, 4, 4)
         else:
             tex = pygl_soft.current_context().bound_texture(E.GL_TEXTURE_2D)
+            # What glTexStorage2D(levels=3) sets on Mesa (view levels/layers too).
             tex.immutable_format, tex.immutable_levels = True, 3
+            tex.view_num_levels, tex.view_num_layers = 3, 1
         rec.error("storage")
         for pname, value in ((E.GL_TEXTURE_BASE_LEVEL, 7), (E.GL_TEXTURE_MAX_LEVEL, 0),
                              (E.GL_TEXTURE_MAX_LEVEL, 9), (E.GL_TEXTURE_BASE_LEVEL, 1),

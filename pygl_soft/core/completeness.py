@@ -100,14 +100,9 @@ def check(tex, sampler) -> Completeness:
     return Completeness(True, "complete", base, last)
 
 
-def effective_sampler(ctx, unit: int, tex):
-    """The sampling state a draw on ``unit`` uses: a bound sampler object's, else the texture's."""
-    sampler = ctx.units[unit].sampler
-    return sampler.state if sampler is not None else tex.sampler
-
-
 def explain(ctx, target_or_name: int) -> str:
     """Describe in words what a texture will sample, or why it is incomplete."""
+    from .samplers import effective_sampler
     from .texobj import TEXTURE_TARGETS
 
     value = int(target_or_name)

@@ -28,6 +28,16 @@ llvmpipe, and so says the comment in ``_mesa_image_offset``); only
 ``SKIP_IMAGES`` depends on ``dims``. ``IMAGE_HEIGHT`` is used whenever an
 image has more than one slice. With ``GL_PACK_INVERT_MESA`` the rows of each
 image are addressed bottom-up (negative row stride from the last row).
+
+``GL_BITMAP`` data has one bit per pixel: the row stride is
+``ceil(pixels_per_row / (8 * ALIGNMENT)) * ALIGNMENT`` bytes, SKIP_PIXELS
+moves the first bit, LSB_FIRST picks the bit order, and pixels come out as
+one 0/1 byte each (``_mesa_unpack_bitmap`` / ``_mesa_pack_bitmap`` in
+``src/mesa/main/pack.c``).
+
+Where Mesa 22.3 departs from the spec under SWAP_BYTES see
+:func:`mesa_swap_unpack_broken` (uploads) and the ``swap_folded`` argument
+of :func:`pack_image` (read-backs into overlapping rows).
 """
 from __future__ import annotations
 
@@ -242,6 +252,13 @@ def _flat_bytes(arr: np.ndarray) -> np.ndarray:
     return arr.reshape(-1).view(np.uint8)
 
 
+def _memoryview_bytes(view: memoryview) -> np.ndarray:
+    """A C-contiguous memoryview as a flat uint8 array sharing its memory."""
+    if view.ndim == 1 and view.itemsize == 1:
+        return np.frombuffer(view, dtype=np.uint8)
+    return np.frombuffer(view.cast("B"), dtype=np.uint8)
+
+
 def _cast(values, dtype) -> np.ndarray:
     """Cast like C (wrapping integers), without numpy's cast warnings."""
     with np.errstate(all="ignore"):
@@ -313,9 +330,8 @@ def client_bytes(data, type: int, *, raw_arrays: bool = False):
         return np.frombuffer(data, dtype=np.uint8)
     if isinstance(data, memoryview):
         if data.c_contiguous:
-            return np.frombuffer(data.cast("B") if data.ndim != 1 or data.itemsize != 1 else data,
-                                 dtype=np.uint8)
-        return np.frombuffer(data.tobytes(), dtype=np.uint8)
+            return _memoryview_bytes(data)
+        return np.frombuffer(data.tobytes(), dtype=np.uint8)  # C-order copy
     if isinstance(data, np.ndarray):
         if raw_arrays or type in _NO_PYOPENGL_DTYPE or type not in _TYPE_DTYPES:
             return _flat_bytes(np.ascontiguousarray(data))
@@ -590,7 +606,7 @@ def unpack_image(store: PixelStore, data, width, height, depth, bytes_per_pixel,
 
 
 def mesa_swap_unpack_broken(store: PixelStore, width, height, bytes_per_pixel, element_size,
-                            dims) -> bool:
+                            dims, memcpy: bool = False) -> bool:
     """Whether Mesa 22.3 mishandles this SWAP_BYTES upload (no result can match).
 
     ``texstore_rgba`` (``src/mesa/main/texstore.c``) byte-swaps ``height``
@@ -604,8 +620,13 @@ def mesa_swap_unpack_broken(store: PixelStore, width, height, bytes_per_pixel, e
     the process aborts later). Only 2- and 4-byte elements take that path;
     :func:`unpack_image` follows the GL spec. Mesa stores a 1D array one
     layer at a time: pass ``height=1`` for it.
+
+    ``memcpy``: the texture's format equals what (format, type) describe
+    with the bytes swapped (``_mesa_texstore_can_use_memcpy``, e.g. an RGBA8
+    texture from ``GL_RGBA/GL_UNSIGNED_INT_8_8_8_8``); Mesa then copies with
+    the right addressing and nothing is broken (measured).
     """
-    if not store.swap_bytes or int(element_size) not in (2, 4):
+    if memcpy or not store.swap_bytes or int(element_size) not in (2, 4):
         return False
     if store.skip_pixels or store.skip_rows or (dims == 3 and store.skip_images):
         return True
@@ -630,49 +651,36 @@ def _writable_bytes(out) -> np.ndarray:
         raise ValueError("the output buffer is read-only")
     if not view.c_contiguous:
         raise ValueError("the output buffer must be C-contiguous")
-    return np.frombuffer(view.cast("B") if view.ndim != 1 or view.itemsize != 1 else view,
-                         dtype=np.uint8)
+    return _memoryview_bytes(view)
 
 
-def _write_last(dst: np.ndarray, offsets: np.ndarray, row_bytes: int, rows: np.ndarray) -> None:
-    """Write rows at ``offsets`` in order; where rows share bytes the later row wins."""
-    index = (offsets[..., None] + np.arange(row_bytes, dtype=np.int64)).reshape(-1)
-    values = rows.reshape(-1)
-    _, last_rev = np.unique(index[::-1], return_index=True)
-    keep = index.size - 1 - last_rev
-    dst[index[keep]] = values[keep]
-
-
-def _swap_in_place(dst: np.ndarray, offsets: np.ndarray, row_bytes: int, element_size: int) -> None:
-    """Mesa's in-place ``_mesa_swap_bytes_2d_image`` over rows that may overlap.
-
-    Each row's elements are reversed once; an element covered by an even
-    number of rows ends up unswapped. Rows start element-aligned (the row
-    stride is a multiple of the element size), so elements never straddle.
-    """
-    starts = (offsets.reshape(-1)[:, None]
-              + np.arange(0, row_bytes, element_size, dtype=np.int64)).reshape(-1)
-    unique, counts = np.unique(starts, return_counts=True)
-    odd = unique[counts % 2 == 1]
-    index = odd[:, None] + np.arange(element_size, dtype=np.int64)
-    dst[index] = dst[index[:, ::-1]]
-
-
-def _scatter_rows(dst: np.ndarray, lay: _Layout, rows: np.ndarray, swap_size: int) -> None:
+def _scatter_rows(dst: np.ndarray, lay: _Layout, rows: np.ndarray, swap_size: int,
+                  swap_folded: bool = False) -> None:
     """Write ``rows`` (depth, height, row_bytes), in native order, where ``lay`` puts them.
 
     ``swap_size`` > 1 applies SWAP_BYTES. Mesa's pack loops
     (``get_tex_rgba_uncompressed`` in texgetimage.c) convert a whole image
     row by row, top row first, then byte-swap that image's rows in place;
-    this matters only where rows share bytes (ROW_LENGTH < width,
-    IMAGE_HEIGHT < height), which is handled image by image.
+    the order matters only where rows share bytes (ROW_LENGTH < width,
+    IMAGE_HEIGHT < height, bitmap rows with SKIP_PIXELS % 8), and there the
+    writes are replayed in that order. With ``swap_folded`` (Mesa's memcpy
+    paths) rows are swapped before they are written.
     """
+    if swap_size > 1 and swap_folded:
+        rows, swap_size = _swap_elements(rows, swap_size), 1
     if lay.overlaps():
-        offsets = lay.row_offsets()
-        for z in range(lay.depth):  # one numpy pass per image
-            _write_last(dst, offsets[z], lay.row_bytes, rows[z])
-            if swap_size > 1:
-                _swap_in_place(dst, offsets[z], lay.row_bytes, swap_size)
+        # Rows share bytes, so the order of writes decides: replay Mesa's
+        # loops exactly, one numpy slice per row (never per pixel).
+        offsets = lay.row_offsets().tolist()
+        flat_rows = rows.reshape(lay.depth * lay.height, lay.row_bytes) if rows.size else rows
+        for z in range(lay.depth):
+            image = offsets[z]
+            for y, start in enumerate(image):
+                dst[start:start + lay.row_bytes] = flat_rows[z * lay.height + y]
+            if swap_size > 1:  # _mesa_swap_bytes_2d_image, in place, row by row
+                for start in image:
+                    span = dst[start:start + lay.row_bytes]
+                    span[...] = _swap_elements(span.copy(), swap_size)
         return
     if swap_size > 1:
         rows = _swap_elements(rows, swap_size)
@@ -698,7 +706,7 @@ def _bitmap_rows(store: PixelStore, bits: np.ndarray, width: int, row_bytes: int
 
 
 def pack_image(store: PixelStore, tight, width, height, depth, bytes_per_pixel, element_size, dims,
-               type, out=None, what: str = "glGetTexImage"):
+               type, out=None, what: str = "glGetTexImage", swap_folded: bool = False):
     """Write tight pixels into client memory laid out by the pack state.
 
     Parameters
@@ -720,6 +728,16 @@ def pack_image(store: PixelStore, tight, width, height, depth, bytes_per_pixel, 
         bytes GL writes are changed.
     what : str
         The GL call, for error messages.
+    swap_folded : bool
+        Mesa copies the image with ``memcpy`` because the stored format equals
+        what (format, type) describe with SWAP_BYTES (an RGBA8 image read as
+        ``GL_RGBA/GL_UNSIGNED_INT_8_8_8_8``): rows are written already
+        swapped. Otherwise Mesa writes an image, then swaps its rows in
+        place. The two differ only where rows share bytes (ROW_LENGTH <
+        width or IMAGE_HEIGHT < height). Measured: glReadPixels takes the
+        memcpy path whenever the formats match; glGetTexImage only for 1D,
+        2D (and, per ``get_tex_memcpy`` in texgetimage.c, rectangle and cube
+        face) targets, never for 3D or array textures.
 
     Returns
     -------
@@ -767,7 +785,7 @@ def pack_image(store: PixelStore, tight, width, height, depth, bytes_per_pixel, 
                                  f"{swap_size}-byte elements")
     if out is None:
         dst = np.zeros(high, dtype=np.uint8)
-        _scatter_rows(dst, lay, rows, swap_size)
+        _scatter_rows(dst, lay, rows, swap_size, swap_folded)
         return dst.tobytes()
     dst = _writable_bytes(out)
     if dst.size < high:
@@ -775,5 +793,5 @@ def pack_image(store: PixelStore, tight, width, height, depth, bytes_per_pixel, 
             f"{what}: output buffer too short: {high} bytes needed for "
             f"{_describe(width, height, depth, dims, type, bytes_per_pixel, None)} "
             f"with the pack state, {dst.size} given")
-    _scatter_rows(dst, lay, rows, swap_size)
+    _scatter_rows(dst, lay, rows, swap_size, swap_folded)
     return None

@@ -62,6 +62,18 @@ for _target, _pname in TARGET_BINDINGS.items():
     register(_pname, _binding(_target))
 
 
+def _register_modules() -> None:
+    """Queries answered by other modules (imported here to keep them independent)."""
+    from . import pixelstore, samplers
+
+    register(E.GL_SAMPLER_BINDING, samplers.get_sampler_binding)
+    for pname in pixelstore.PIXEL_STORE_PNAMES:
+        register(pname, lambda ctx, pname=pname: [pixelstore.get_pixel_store(ctx, pname)])
+
+
+_register_modules()
+
+
 def _lookup(ctx, pname: int, what: str) -> list:
     getter = _GETTERS.get(int(pname))
     if getter is None:

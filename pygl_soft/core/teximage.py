@@ -129,6 +129,9 @@ def _strip_border(target, w, h, d, unpack):
 def _teximage(ctx, dims, target, level, internalformat, width, height, depth, border, format, type,
               pixels):
     name = f"glTexImage{dims}D"
+    # PyOpenGL's pixel-argument converter resets part of the pack state before
+    # every glTexImage call, whatever follows (ImageInputConverter).
+    _pyopengl_pack_defaults(ctx, dims + 1)
     target, level, internalformat = int(target), _int(level, "level"), int(internalformat)
     width, height, depth, border = int(width), int(height), int(depth), int(border)
     format, type = int(format), int(type)
@@ -205,6 +208,7 @@ def glTexImage3D(ctx, target, level, internalformat, width, height, depth, borde
 
 def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format, type, pixels):
     name = f"glTexSubImage{dims}D"
+    _pyopengl_pack_defaults(ctx, dims + 1)
     target, level = int(target), _int(level, "level")
     x, y, z, width, height, depth = (int(v) for v in (x, y, z, width, height, depth))
     format, type = int(format), int(type)
@@ -323,6 +327,10 @@ def _texstorage(ctx, dims, target, levels, internalformat, width, height, depth)
     if not proxy:
         tex.immutable_format = True
         tex.immutable_levels = levels
+        # _mesa_set_texture_view_state: the whole storage is the view.
+        tex.view_num_levels = levels
+        tex.view_num_layers = {E.GL_TEXTURE_CUBE_MAP: 6, E.GL_TEXTURE_2D_ARRAY: depth,
+                               E.GL_TEXTURE_1D_ARRAY: height}.get(base, 1)
         for face in range(faces):
             ctx.on_texture_changed(tex, face, None)
 
@@ -441,18 +449,21 @@ def glGetTexImage(ctx, target, level, format, type, array=None):
     lay = client.layout(format, type)
     raw = convert.from_storage(img.fmt, img.data.reshape(-1, img.fmt.channels), format, type)
     tight = np.frombuffer(client.encode(raw, format, type), dtype=np.uint8)
-    image_dims = 3 if T.object_target(target) in (E.GL_TEXTURE_3D, E.GL_TEXTURE_2D_ARRAY) else 2
+    base = T.object_target(target)
+    image_dims = 3 if base in (E.GL_TEXTURE_3D, E.GL_TEXTURE_2D_ARRAY) else 2
+    # Mesa reads a 1-D array back as `layers` images of one row each: the
+    # pack IMAGE_HEIGHT is then the layer stride (texgetimage.c).
+    w, h, d = (img.width, 1, img.height) if base == E.GL_TEXTURE_1D_ARRAY else (img.width, img.height, img.depth)
     if owned:
-        size = pixelstore.required_size(ctx.pack, img.width, img.height, img.depth, lay.bytes_per_pixel,
-                                        lay.element_size, image_dims)
+        size = pixelstore.required_size(ctx.pack, w, h, d, lay.bytes_per_pixel, lay.element_size, image_dims)
         if size > tight.size:
             raise ValueError(
                 f"{name}: the pack state (row length {ctx.pack.row_length}, skip pixels "
                 f"{ctx.pack.skip_pixels}, skip rows {ctx.pack.skip_rows}) needs {size} bytes but "
                 f"PyOpenGL's result array holds {tight.size}; pass an output array")
         return _as_pyopengl_result(tight.tobytes(), format, type, dims)
-    pixelstore.pack_image(ctx.pack, tight, img.width, img.height, img.depth, lay.bytes_per_pixel,
-                          lay.element_size, image_dims, type, out=array)
+    pixelstore.pack_image(ctx.pack, tight, w, h, d, lay.bytes_per_pixel, lay.element_size, image_dims, type,
+                          out=array)
     return None
 
 

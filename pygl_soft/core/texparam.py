@@ -149,7 +149,13 @@ _F_AS_INT = frozenset(
 _FV_AS_INT = _F_AS_INT - frozenset(SWIZZLE_PNAMES)
 #: Float-valued pnames that the integer variants convert with ``(GLfloat)``.
 _FLOAT_PNAMES = frozenset(
-    (E.GL_TEXTURE_MIN_LOD, E.GL_TEXTURE_MAX_LOD, E.GL_TEXTURE_PRIORITY, E.GL_TEXTURE_MAX_ANISOTROPY, E.GL_TEXTURE_LOD_BIAS)
+    (
+        E.GL_TEXTURE_MIN_LOD,
+        E.GL_TEXTURE_MAX_LOD,
+        E.GL_TEXTURE_PRIORITY,
+        E.GL_TEXTURE_MAX_ANISOTROPY,
+        E.GL_TEXTURE_LOD_BIAS,
+    )
 )
 #: pnames the scalar variants refuse ("non-scalar pname").
 _VECTOR_PNAMES = frozenset((E.GL_TEXTURE_BORDER_COLOR, E.GL_TEXTURE_SWIZZLE_RGBA))

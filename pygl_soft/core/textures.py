@@ -23,7 +23,7 @@ def as_names(values, what: str) -> list[int]:
 
 
 def gen_names(table, n, what: str):
-    """glGen* as PyOpenGL returns it: an int for n == 1, else a uint32 array.
+    """glGen* as PyOpenGL 3.1.10 returns it: a uint32 scalar for n == 1, else a uint32 array.
 
     PyOpenGL refuses ``n <= 0`` with a ValueError before reaching GL, so the
     GL error for a negative count cannot be reached from Python.
@@ -32,7 +32,7 @@ def gen_names(table, n, what: str):
     if n <= 0:
         raise ValueError(f"Can't generate 0 or fewer {what}")
     names = table.allocate(n)
-    return names, (names[0] if n == 1 else np.array(names, dtype=np.uint32))
+    return names, (np.uint32(names[0]) if n == 1 else np.array(names, dtype=np.uint32))
 
 
 @entry()

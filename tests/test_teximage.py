@@ -1,0 +1,183 @@
+"""Image specification, read-back and level queries against Mesa."""
+import numpy as np
+import pytest
+
+from pygl_soft.core import enums as E
+
+
+def run(gl, steps):
+    """Run steps on ``gl``; return (result, error) per step, results made comparable."""
+    out = []
+    for name, *args in steps:
+        result = getattr(gl, name)(*args)
+        err = int(gl.glGetError())
+        if isinstance(result, bytes):
+            pass
+        elif result is not None:
+            result = np.asarray(result).tolist()
+        out.append((name, result, hex(err)))
+    return out
+
+
+def compare(soft, steps):
+    from pygl_soft.reference import fresh_mesa
+    import pygl_soft
+
+    pygl_soft.create_context(64, 64)
+    ours = run(soft, steps)
+    theirs = run(fresh_mesa(), steps)
+    for a, b, step in zip(ours, theirs, steps):
+        assert a == b, f"{step[0]}{tuple(x if not isinstance(x, bytes) else len(x) for x in step[1:])}"
+
+
+LEVEL_PNAMES = [E.GL_TEXTURE_WIDTH, E.GL_TEXTURE_HEIGHT, E.GL_TEXTURE_DEPTH, E.GL_TEXTURE_BORDER,
+                E.GL_TEXTURE_INTERNAL_FORMAT, E.GL_TEXTURE_RED_SIZE, E.GL_TEXTURE_ALPHA_SIZE]
+
+
+def level_queries(target, level=0):
+    return [("glGetTexLevelParameteriv", target, level, p) for p in LEVEL_PNAMES]
+
+
+def test_border_is_stripped(soft):
+    data = bytes(range(144))
+    steps = [("glBindTexture", E.GL_TEXTURE_2D, 1),
+             ("glTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 6, 6, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             *level_queries(E.GL_TEXTURE_2D),
+             ("glGetTexImage", E.GL_TEXTURE_2D, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+             ("glTexImage2D", E.GL_PROXY_TEXTURE_2D, 0, E.GL_RGBA8, 6, 6, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, None),
+             *level_queries(E.GL_PROXY_TEXTURE_2D)]
+    compare(soft, steps)
+
+
+BAD_TEXIMAGE = [
+    # (target, level, internalformat, w, h, border, format, type)
+    (0x1234, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_CUBE_MAP, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_3D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, -1, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 15, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_RECTANGLE, 0, E.GL_RGBA8, 4, 4, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_RECTANGLE, 1, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, -1, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, 0x1234, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, 0x1234),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_SHORT_5_6_5),
+    (E.GL_TEXTURE_2D, 0, 0x1234, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_DEPTH_COMPONENT, E.GL_FLOAT),
+    (E.GL_TEXTURE_2D, 0, E.GL_DEPTH_COMPONENT24, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_3D, 0, E.GL_DEPTH_COMPONENT24, 4, 4, 0, E.GL_DEPTH_COMPONENT, E.GL_FLOAT),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8UI, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA_INTEGER, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 16385, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 3, E.GL_RGBA8, 4096, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, E.GL_RGBA8, 4, 8, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+    (E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 1, 4, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+]
+
+
+@pytest.mark.parametrize("args", BAD_TEXIMAGE, ids=lambda a: "-".join(hex(v) for v in a))
+def test_teximage2d_errors_and_no_change(soft, args):
+    good = ("glTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 2, 2, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(range(16)))
+    steps = [("glBindTexture", E.GL_TEXTURE_2D, 1), good, ("glTexImage2D", *args, bytes(4 * 4 * 16)),
+             *level_queries(E.GL_TEXTURE_2D), ("glGetTexImage", E.GL_TEXTURE_2D, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE)]
+    compare(soft, steps)
+
+
+def test_subimage_rules(soft):
+    data = bytes(range(64))
+    steps = [("glBindTexture", E.GL_TEXTURE_2D, 1),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 0, 0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             ("glTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(64)),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 0, 1, 1, 2, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 0, 3, 3, 2, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 0, -1, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 0, 0, 0, -1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 1, 0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 0, 0, 0, 1, 1, E.GL_RGBA_INTEGER, E.GL_UNSIGNED_BYTE, data),
+             ("glTexSubImage2D", E.GL_PROXY_TEXTURE_2D, 0, 0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+             ("glGetTexImage", E.GL_TEXTURE_2D, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE)]
+    compare(soft, steps)
+
+
+def test_storage_rules(soft):
+    steps = [("glTexStorage2D", E.GL_TEXTURE_2D, 1, E.GL_RGBA8, 4, 4),  # object 0
+             ("glBindTexture", E.GL_TEXTURE_2D, 1),
+             ("glTexStorage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4),
+             ("glTexStorage2D", E.GL_TEXTURE_2D, 4, E.GL_RGBA8, 4, 4),
+             ("glTexStorage2D", E.GL_TEXTURE_2D, 1, E.GL_RGBA, 4, 4),
+             ("glTexStorage2D", E.GL_TEXTURE_2D, 1, E.GL_RGBA8, 0, 4),
+             ("glTexStorage2D", E.GL_TEXTURE_2D, 3, E.GL_RGBA8, 8, 4),
+             *level_queries(E.GL_TEXTURE_2D, 2), *level_queries(E.GL_TEXTURE_2D, 3),
+             ("glGetTexParameteriv", E.GL_TEXTURE_2D, E.GL_TEXTURE_IMMUTABLE_FORMAT),
+             ("glGetTexParameteriv", E.GL_TEXTURE_2D, E.GL_TEXTURE_IMMUTABLE_LEVELS),
+             ("glTexStorage2D", E.GL_TEXTURE_2D, 1, E.GL_RGBA8, 4, 4),
+             ("glTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 8, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(128)),
+             ("glTexSubImage2D", E.GL_TEXTURE_2D, 1, 0, 0, 4, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(range(32))),
+             ("glGetTexImage", E.GL_TEXTURE_2D, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+             ("glBindTexture", E.GL_TEXTURE_CUBE_MAP, 2),
+             ("glTexStorage2D", E.GL_TEXTURE_CUBE_MAP, 2, E.GL_RGBA8, 4, 2),
+             ("glTexStorage2D", E.GL_TEXTURE_CUBE_MAP, 2, E.GL_RGBA8, 4, 4),
+             *level_queries(E.GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 1)]
+    compare(soft, steps)
+
+
+def test_cube_and_array_targets(soft):
+    face = bytes(range(64))
+    steps = [("glBindTexture", E.GL_TEXTURE_CUBE_MAP, 1)]
+    for f in range(6):
+        steps.append(("glTexImage2D", E.GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA,
+                      E.GL_UNSIGNED_BYTE, face))
+    steps += [*level_queries(E.GL_TEXTURE_CUBE_MAP_POSITIVE_Y),
+              ("glGetTexImage", E.GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+              ("glGetTexLevelParameteriv", E.GL_TEXTURE_CUBE_MAP, 0, E.GL_TEXTURE_WIDTH),
+              ("glBindTexture", E.GL_TEXTURE_1D_ARRAY, 2),
+              ("glTexImage2D", E.GL_TEXTURE_1D_ARRAY, 0, E.GL_RGBA8, 4, 3, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, face),
+              *level_queries(E.GL_TEXTURE_1D_ARRAY),
+              ("glGetTexImage", E.GL_TEXTURE_1D_ARRAY, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+              ("glBindTexture", E.GL_TEXTURE_2D_ARRAY, 3),
+              ("glTexImage3D", E.GL_TEXTURE_2D_ARRAY, 0, E.GL_RGBA8, 2, 2, 3, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, face),
+              *level_queries(E.GL_TEXTURE_2D_ARRAY),
+              ("glGetTexImage", E.GL_TEXTURE_2D_ARRAY, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+              ("glBindTexture", E.GL_TEXTURE_3D, 4),
+              ("glTexImage3D", E.GL_TEXTURE_3D, 1, E.GL_RGBA8, 2, 2, 2, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, face),
+              *level_queries(E.GL_TEXTURE_3D, 1)]
+    compare(soft, steps)
+
+
+def test_generate_mipmap_rules(soft):
+    steps = [("glGenerateMipmap", E.GL_TEXTURE_RECTANGLE), ("glGenerateMipmap", 0x1234),
+             ("glBindTexture", E.GL_TEXTURE_2D, 1), ("glGenerateMipmap", E.GL_TEXTURE_2D),
+             ("glTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8UI, 4, 4, 0, E.GL_RGBA_INTEGER, E.GL_UNSIGNED_BYTE,
+              bytes(64)),
+             ("glGenerateMipmap", E.GL_TEXTURE_2D),
+             ("glTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE,
+              bytes(range(64))),
+             ("glGenerateMipmap", E.GL_TEXTURE_2D), *level_queries(E.GL_TEXTURE_2D, 2),
+             ("glGetTexImage", E.GL_TEXTURE_2D, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE),
+             ("glBindTexture", E.GL_TEXTURE_CUBE_MAP, 2), ("glGenerateMipmap", E.GL_TEXTURE_CUBE_MAP)]
+    compare(soft, steps)
+
+
+def test_short_buffer_is_a_value_error(soft):
+    import pygl_soft
+
+    pygl_soft.create_context(8, 8)
+    soft.glBindTexture(E.GL_TEXTURE_2D, 1)
+    with pytest.raises(ValueError, match=r"64 bytes needed.*63 given"):
+        soft.glTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(63))
+    assert int(soft.glGetTexLevelParameteriv(E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_WIDTH)) == 0
+    assert int(soft.glGetError()) == 0
+
+
+def test_explain_texture(soft):
+    import pygl_soft
+
+    pygl_soft.create_context(8, 8)
+    soft.glBindTexture(E.GL_TEXTURE_2D, 1)
+    soft.glTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(64))
+    text = pygl_soft.explain_texture(E.GL_TEXTURE_2D)
+    assert "incomplete" in text and "level 1" in text and "GL_NEAREST_MIPMAP_LINEAR" in text
+    soft.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_LINEAR)
+    text = pygl_soft.explain_texture(1)
+    assert "is complete" in text and "4x4 GL_RGBA8" in text
