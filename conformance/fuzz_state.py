@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pygl_soft.core import enums as E
+from pygl_soft.reference.calls import call, get_tex_image
 
 TARGETS = [E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP,
            E.GL_TEXTURE_1D_ARRAY, E.GL_TEXTURE_2D_ARRAY, E.GL_TEXTURE_RECTANGLE]
@@ -173,28 +174,42 @@ def _active(rng, model):
     return (E.GL_TEXTURE0 + rng.choice([0, 0, 1, 2, 7, 8, 191, 192, -1]),)
 
 
-def _texparam_i(rng, model):
+def _scalar_param(rng):
+    """(target, pname, value) for a scalar glTexParameter call.
+
+    Mesa 22.3 crashes when GL_GENERATE_MIPMAP is on for a cube map and one
+    face is specified while others are missing (measured: a NULL face), so
+    the generator never turns it on for cube maps.
+    """
+    target = _pick(rng, TARGETS, BAD_ENUMS, 0.05)
     pname = rng.choice(list(PARAM_VALUES))
     value = rng.choice(PARAM_VALUES[pname])
-    return (_pick(rng, TARGETS, BAD_ENUMS, 0.05), pname, int(value))
+    if pname == E.GL_GENERATE_MIPMAP and target == E.GL_TEXTURE_CUBE_MAP:
+        value = E.GL_FALSE
+    return target, pname, value
+
+
+def _texparam_i(rng, model):
+    target, pname, value = _scalar_param(rng)
+    return (target, pname, int(value))
 
 
 def _texparam_f(rng, model):
-    pname = rng.choice(list(PARAM_VALUES))
-    value = rng.choice(PARAM_VALUES[pname])
-    return (_pick(rng, TARGETS, BAD_ENUMS, 0.05), pname, float(value))
+    target, pname, value = _scalar_param(rng)
+    return (target, pname, float(value))
 
 
 def _texparam_fv(rng, model):
-    pname = rng.choice(list(VECTOR_PARAMS) + list(PARAM_VALUES))
+    pname = rng.choice(list(VECTOR_PARAMS) + [p for p in PARAM_VALUES if p != E.GL_GENERATE_MIPMAP])
     values = rng.choice(VECTOR_PARAMS[pname]) if pname in VECTOR_PARAMS else [rng.choice(PARAM_VALUES[pname])]
     return (rng.choice(TARGETS), pname, np.array(values, dtype=np.float32))
 
 
 def _texparam_iv(rng, model):
-    pname = rng.choice(list(VECTOR_PARAMS) + list(PARAM_VALUES))
+    pname = rng.choice(list(VECTOR_PARAMS) + [p for p in PARAM_VALUES if p != E.GL_GENERATE_MIPMAP])
     values = rng.choice(VECTOR_PARAMS[pname]) if pname in VECTOR_PARAMS else [rng.choice(PARAM_VALUES[pname])]
-    return (rng.choice(TARGETS), pname, np.array([int(v) for v in values], dtype=np.int32))
+    ints = [int(min(max(v, -2**31), 2**31 - 1)) for v in values]
+    return (rng.choice(TARGETS), pname, np.array(ints, dtype=np.int32))
 
 
 def _level(rng):
@@ -252,7 +267,20 @@ def _texstorage(dims):
 
 
 def _pixelstore(rng, model):
+    """A glPixelStorei call on the unpack state.
+
+    Mesa 22.3 reads and writes out of bounds when UNPACK_SWAP_BYTES is on
+    together with skips, a short ROW_LENGTH or IMAGE_HEIGHT (measured; see
+    docs/mesa-behaviour.md), so the generator never combines them.
+    """
     pname = rng.choice(UNPACK_PNAMES + [0x1234])
+    u = model.unpack
+    layout = [E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_PIXELS, E.GL_UNPACK_SKIP_ROWS, E.GL_UNPACK_IMAGE_HEIGHT,
+              E.GL_UNPACK_SKIP_IMAGES]
+    if u[E.GL_UNPACK_SWAP_BYTES] and pname in layout:
+        return (pname, rng.choice([0, -1]))
+    if pname == E.GL_UNPACK_SWAP_BYTES and any(u[p] for p in layout):
+        return (pname, 0)
     if pname == E.GL_UNPACK_ALIGNMENT:
         value = rng.choice([1, 2, 4, 8, 3, 0])
     elif pname == E.GL_UNPACK_SWAP_BYTES:
@@ -400,8 +428,9 @@ def _image_queries(soft_gl, unit_count=2):
                     fmt = img.fmt
                     kind = ("depth_stencil" if fmt.base_format == E.GL_DEPTH_STENCIL else
                             "depth" if fmt.is_depth else "integer" if fmt.is_integer else "color")
+                    size = img.width * img.height * img.depth * 16 + 256
                     for format, type in _READBACKS[kind]:
-                        calls.append(("glGetTexImage", (face, level, format, type)))
+                        calls.append(("readback", (face, level, format, type, size)))
     return calls
 
 
@@ -425,11 +454,24 @@ def run_sequence(seq, soft_gl, mesa_gl, new_contexts):
 
     def both(name, args, phase):
         nonlocal compared
-        try:
-            r_soft = getattr(soft_gl, name)(*args)
-        except Exception as exc:  # a Python error on our side is a finding too
-            r_soft = ("exception", type(exc).__name__, str(exc))
-        r_mesa = getattr(mesa_gl, name)(*args)
+        if name == "readback":
+            # glGetTexImage into an explicit buffer on both devices (PyOpenGL
+            # cannot size results for every format): compare the whole buffer.
+            *image, size = args
+            buf = np.full(size, 0xAB, dtype=np.uint8)
+            try:
+                soft_gl.glGetTexImage(*image, buf)
+                r_soft = buf.tobytes()
+            except Exception as exc:
+                r_soft = ("exception", type(exc).__name__, str(exc))
+            r_mesa = get_tex_image(mesa_gl, *image, size)
+            name = "glGetTexImage"
+        else:
+            try:
+                r_soft = getattr(soft_gl, name)(*args)
+            except Exception as exc:  # a Python error on our side is a finding too
+                r_soft = ("exception", type(exc).__name__, str(exc))
+            r_mesa = call(mesa_gl, name, args)
         e_soft, e_mesa = int(soft_gl.glGetError()), int(mesa_gl.glGetError())
         compared += 1
         if isinstance(r_soft, tuple) and r_soft and r_soft[0] == "exception":

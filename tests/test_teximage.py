@@ -5,11 +5,13 @@ import pytest
 from pygl_soft.core import enums as E
 
 
-def run(gl, steps):
+def run(gl, steps, mesa=False):
     """Run steps on ``gl``; return (result, error) per step, results made comparable."""
+    from pygl_soft.reference.calls import call
+
     out = []
     for name, *args in steps:
-        result = getattr(gl, name)(*args)
+        result = call(gl, name, tuple(args)) if mesa else getattr(gl, name)(*args)
         err = int(gl.glGetError())
         if isinstance(result, bytes):
             pass
@@ -25,7 +27,7 @@ def compare(soft, steps):
 
     pygl_soft.create_context(64, 64)
     ours = run(soft, steps)
-    theirs = run(fresh_mesa(), steps)
+    theirs = run(fresh_mesa(), steps, mesa=True)
     for a, b, step in zip(ours, theirs, steps):
         assert a == b, f"{step[0]}{tuple(x if not isinstance(x, bytes) else len(x) for x in step[1:])}"
 

@@ -74,10 +74,12 @@ def test_active_texture_range(soft, mesa, unit):
     assert ours == theirs
 
 
-def test_gen_textures_refuses_zero_like_pyopengl(soft, mesa):
+def test_gen_textures_counts_like_pyopengl(soft, mesa):
     for gl in (soft, mesa):
         with pytest.raises(ValueError):
-            gl.glGenTextures(0)
+            gl.glGenTextures(-1)
+    empty = [gl.glGenTextures(0) for gl in (soft, mesa)]
+    assert [(e.dtype, e.shape) for e in empty] == [(np.dtype(np.uint32), (0,))] * 2
 
 
 LIMITS = [E.GL_MAX_TEXTURE_SIZE, E.GL_MAX_3D_TEXTURE_SIZE, E.GL_MAX_CUBE_MAP_TEXTURE_SIZE,

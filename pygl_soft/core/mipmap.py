@@ -16,7 +16,7 @@ from .texobj import TextureImage
 __all__ = ["glGenerateMipmap"]
 
 _TARGETS = {E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_1D_ARRAY,
-            E.GL_TEXTURE_2D_ARRAY}
+            E.GL_TEXTURE_2D_ARRAY, E.GL_TEXTURE_CUBE_MAP_ARRAY}
 
 
 def _cube_complete(tex) -> bool:
@@ -43,7 +43,9 @@ def generate(ctx, tex, faces) -> None:
                    len(tex.images[face]) - 1)
         if last <= base:
             continue
-        levels = ctx.device.generate_mipmaps(src.fmt, tex.target, src.data, last - base)
+        levels = ctx.device.generate_mipmaps(src.fmt, tex.target, src.data, last - base,
+                                             srgb_decode=tex.sampler.srgb_decode != E.GL_SKIP_DECODE_EXT,
+                                             immutable=tex.immutable_format)
         for offset, data in enumerate(levels, start=1):
             d, h, w = data.shape[:3]
             tex.images[face][base + offset] = TextureImage(w, h, d, 0, src.internal_format, src.fmt, data)
@@ -51,7 +53,8 @@ def generate(ctx, tex, faces) -> None:
 
 
 def _unmipmappable(fmt) -> bool:
-    """Integer, depth-stencil and stencil formats refuse mipmap generation."""
+    """Integer (RGB10_A2UI too), depth-stencil and stencil formats refuse
+    mipmap generation; depth-only formats generate (measured)."""
     return fmt.is_integer or fmt.base_format in (E.GL_DEPTH_STENCIL, E.GL_STENCIL_INDEX)
 
 

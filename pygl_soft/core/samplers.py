@@ -99,15 +99,12 @@ def glGenSamplers(ctx, n):
     uint32 array (``n == 0`` gives an empty one); PyOpenGL raises ValueError
     for ``n < 0`` before reaching GL, and so does this.
     """
-    n = int(n)
-    if n < 0:
-        raise ValueError("glGenSamplers: negative dimensions are not allowed")
-    names = ctx.samplers.allocate(n)
+    from .textures import gen_names
+
+    names, result = gen_names(ctx.samplers, n, "Samplers")
     for name in names:
         ctx.samplers.insert(name, SamplerObject(name, SamplerState()))
-    if n == 1:
-        return np.uint32(names[0])
-    return np.array(names, dtype=np.uint32)
+    return result
 
 
 @entry()

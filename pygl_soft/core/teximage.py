@@ -216,14 +216,17 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
         raise invalid_enum(f"{name}(target=0x{target:04X})")
     if not 0 <= level < T.max_levels(ctx, target):
         raise invalid_value(f"{name}(level={level})")
-    _signal(client.check_format_type(format, type))
+    if width < 0 or height < 0 or depth < 0:
+        raise invalid_value(f"{name}(width, height or depth < 0)")
     tex = target_object(ctx, target)
     face = T.face_index(target)
     img = tex.image(face, level)
     if img is None:
         raise invalid_operation(f"{name}(invalid texture level {level})")
-    if width < 0 or height < 0 or depth < 0:
-        raise invalid_value(f"{name}(width, height or depth < 0)")
+    _signal(client.check_format_type(format, type))
+    if not internal.formats_agree(img.internal_format, format):
+        raise invalid_operation(f"{name}(incompatible internalFormat = 0x{img.internal_format:04X}, "
+                                f"format = 0x{format:04X})")
     # error_check_subtexture_dimensions (the border is always stripped here).
     if x < 0 or x + width > img.width:
         raise invalid_value(f"{name}(xoffset {x} + width {width} > {img.width})")
@@ -231,7 +234,7 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
         raise invalid_value(f"{name}(yoffset {y} + height {height} > {img.height})")
     if dims == 3 and (z < 0 or z + depth > img.depth):
         raise invalid_value(f"{name}(zoffset {z} + depth {depth} > {img.depth})")
-    if internal.integer_mismatch(img.internal_format, format):
+    if img.fmt.is_integer != client.is_integer_format(format):
         raise invalid_operation(f"{name}(integer/non-integer format mismatch)")
     if width * height * depth == 0 or pixels is None:
         return
@@ -496,36 +499,46 @@ def _empty_result(format, type, dims):
 # glGetTexLevelParameter
 
 
-_LEVEL_PNAMES = {
-    E.GL_TEXTURE_WIDTH, E.GL_TEXTURE_HEIGHT, E.GL_TEXTURE_DEPTH, E.GL_TEXTURE_BORDER,
-    E.GL_TEXTURE_INTERNAL_FORMAT,
+#: Format-dependent pnames answered by ``internal.level_parameter``.
+_FORMAT_PNAMES = {
+    E.GL_TEXTURE_RED_SIZE, E.GL_TEXTURE_GREEN_SIZE, E.GL_TEXTURE_BLUE_SIZE, E.GL_TEXTURE_ALPHA_SIZE,
+    E.GL_TEXTURE_INTENSITY_SIZE, E.GL_TEXTURE_LUMINANCE_SIZE, E.GL_TEXTURE_DEPTH_SIZE, E.GL_TEXTURE_STENCIL_SIZE,
+    E.GL_TEXTURE_SHARED_SIZE, E.GL_TEXTURE_COMPRESSED, E.GL_TEXTURE_RED_TYPE, E.GL_TEXTURE_GREEN_TYPE,
+    E.GL_TEXTURE_BLUE_TYPE, E.GL_TEXTURE_ALPHA_TYPE, E.GL_TEXTURE_LUMINANCE_TYPE, E.GL_TEXTURE_INTENSITY_TYPE,
+    E.GL_TEXTURE_DEPTH_TYPE,
+}
+#: Pnames with a fixed answer for every image that is not a buffer texture.
+_FIXED_PNAMES = {
+    E.GL_TEXTURE_SAMPLES: 0, E.GL_TEXTURE_FIXED_SAMPLE_LOCATIONS: E.GL_TRUE,
+    E.GL_TEXTURE_BUFFER_DATA_STORE_BINDING: 0, E.GL_TEXTURE_BUFFER_OFFSET: 0, E.GL_TEXTURE_BUFFER_SIZE: 0,
 }
 
 
 def _level_parameter(ctx, target, level, pname, name):
+    """``get_tex_level_parameter_image`` (texparam.c).
+
+    An undefined image answers from a dummy image (internal format GL_RGBA,
+    sizes 0, types GL_NONE), but the pname is still checked.
+    """
     target, level, pname = int(target), _int(level, "level"), int(pname)
     if target not in T.LEVELPARAM_TARGETS:
         raise invalid_enum(f"{name}(target=0x{target:04X})")
     if not 0 <= level < T.max_levels(ctx, target):
         raise invalid_value(f"{name}(level out of range)")
     img = target_object(ctx, target).image(T.face_index(target), level)
-    if img is None:
-        # Undefined images answer defaults and check no pname (Mesa).
-        return E.GL_RGBA if pname == E.GL_TEXTURE_INTERNAL_FORMAT else 0
-    if pname == E.GL_TEXTURE_WIDTH:
-        return img.width
-    if pname == E.GL_TEXTURE_HEIGHT:
-        return img.height
-    if pname == E.GL_TEXTURE_DEPTH:
-        return img.depth
-    if pname == E.GL_TEXTURE_BORDER:
-        return img.border
-    value = internal.level_parameter(img.fmt, pname)
-    if value is None:
-        raise invalid_enum(f"{name}(pname=0x{pname:04X})")
-    if isinstance(value, GLErrorSignal):
-        raise value
-    return value
+    if pname in _FIXED_PNAMES:
+        return _FIXED_PNAMES[pname]
+    if pname == E.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+        raise invalid_operation(f"{name}(pname=GL_TEXTURE_COMPRESSED_IMAGE_SIZE)")
+    if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
+        return E.GL_RGBA if img is None else img.internal_format
+    sizes = {E.GL_TEXTURE_WIDTH: "width", E.GL_TEXTURE_HEIGHT: "height", E.GL_TEXTURE_DEPTH: "depth",
+             E.GL_TEXTURE_BORDER: "border"}
+    if pname in sizes:
+        return 0 if img is None else getattr(img, sizes[pname])
+    if pname in _FORMAT_PNAMES:
+        return 0 if img is None else internal.level_parameter(img.fmt, pname)
+    raise invalid_enum(f"{name}(pname=0x{pname:04X})")
 
 
 @entry(default=np.int32(0))

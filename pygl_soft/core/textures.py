@@ -23,14 +23,20 @@ def as_names(values, what: str) -> list[int]:
 
 
 def gen_names(table, n, what: str):
-    """glGen* as PyOpenGL 3.1.10 returns it: a uint32 scalar for n == 1, else a uint32 array.
+    """Reserve names for glGen*, returned as PyOpenGL 3.1.10 returns them.
 
-    PyOpenGL refuses ``n <= 0`` with a ValueError before reaching GL, so the
-    GL error for a negative count cannot be reached from Python.
+    One name comes back as a ``numpy.uint32`` scalar, other counts as a
+    uint32 array (``n == 0`` gives an empty one); PyOpenGL raises ValueError
+    for ``n < 0`` before reaching GL, so the GL error cannot be reached.
+
+    Returns
+    -------
+    names : list of int
+    result : numpy.uint32 or numpy.ndarray
     """
     n = int(n)
-    if n <= 0:
-        raise ValueError(f"Can't generate 0 or fewer {what}")
+    if n < 0:
+        raise ValueError(f"glGen{what}: negative dimensions are not allowed")
     names = table.allocate(n)
     return names, (np.uint32(names[0]) if n == 1 else np.array(names, dtype=np.uint32))
 
@@ -38,7 +44,7 @@ def gen_names(table, n, what: str):
 @entry()
 def glGenTextures(ctx, n):
     """Reserve ``n`` texture names; the objects get a target at first bind."""
-    names, result = gen_names(ctx.textures, n, "textures")
+    names, result = gen_names(ctx.textures, n, "Textures")
     for name in names:
         ctx.textures.insert(name, TextureObject(name))
     return result

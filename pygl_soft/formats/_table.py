@@ -193,3 +193,7 @@ TABLE = {
     'A8B8G8R8_SNORM': ('packed', ('sn8', 'sn8', 'sn8', 'sn8'), 'wzyx', 'rgb'),
     'X8B8G8R8_SNORM': ('packed', ('x8', 'sn8', 'sn8', 'sn8'), 'wzy1', 'rgb'),
 }
+
+# MESA_FORMAT_NONE (u_format.csv: one USCALED-like byte): what Mesa packs
+# into when glGetTexImage is asked for GL_COLOR_INDEX.
+TABLE['NONE'] = ('other', ('u8', '', '', ''), 'x001', 'rgb')

@@ -422,6 +422,8 @@ def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: i
                 if isinstance(src, ArrayFmt):
                     return _engine_to_bytes(src, data.astype(src.dtype))
                 return _engine_to_bytes(m, data)
+    if format == E.GL_COLOR_INDEX and (fmt.is_depth or fmt.is_stencil):
+        raise ValueError("glGetTexImage(GL_COLOR_INDEX) of a depth/stencil texture crashes Mesa")
     if format in (E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL, E.GL_STENCIL_INDEX):
         return _download_depthstencil(fmt, stored, format, type)
     # get_tex_rgba
@@ -443,7 +445,10 @@ def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: i
         rebase = None
     dst = client_mformat(format, type)
     if dst is None:
-        raise ValueError("glGetTexImage with GL_COLOR_INDEX is not modelled")
+        # GL_COLOR_INDEX: _mesa_format_from_format_and_type gives
+        # MESA_FORMAT_NONE, one unnormalised byte (R * 1 / 255 for ubyte
+        # input): Mesa writes one byte a pixel, whatever the type.
+        dst = mformat("NONE")
     data = storage_to_engine(fmt, stored)
     if clamp:
         rgba_f = ArrayFmt("f", 32, 4, (0, 1, 2, 3), True)
@@ -454,6 +459,11 @@ def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: i
         out = format_convert(dst, rgba_f, tmp, None)
     else:
         out = format_convert(dst, src_mf, data, rebase)
+    if isinstance(dst, MFormat) and dst.name == "NONE":
+        lay = C.layout(format, type)
+        buf = np.zeros(n * max(lay.bytes_per_pixel, 1), np.uint8)
+        buf[:n] = np.asarray(out).reshape(n)
+        return buf.tobytes()
     return _engine_to_bytes(dst, out)
 
 

@@ -139,7 +139,7 @@ class MFormat:
     @property
     def array_element(self):
         """``format_parser.py`` ``array_element``: the channel, or None."""
-        if self.layout == "other":
+        if self.layout == "other" or self.name == "NONE":
             return None
         ref = self.chans[0]
         if ref.type == "X" and len(self.chans) > 1:
@@ -191,6 +191,8 @@ class MFormat:
     @property
     def datatype(self):
         """``_mesa_get_format_datatype``: 'unorm', 'snorm', 'uint', 'int' or 'float'."""
+        if self.name == "NONE":
+            return "none"
         for i, c in enumerate(self.chans):
             if c.type == "X" and len(self.chans) > 1:
                 continue
@@ -464,7 +466,7 @@ def unpack_rgba(mf: MFormat, data, dst: UChan) -> np.ndarray:
     :data:`UNORM8` (``unpack_rgba_8unorm``), or :data:`UINT32` /
     :data:`SINT32` (the integer formats' ``unpack_rgba``).
     """
-    if mf.layout == "other" or mf.name == "R11G11B10_FLOAT":
+    if mf.name in ("R9G9B9E5_FLOAT", "R11G11B10_FLOAT"):
         return _other_unpack(mf, np.asarray(data), dst)
     vals = _chan_values(mf, data)
     n = len(vals[0])
@@ -488,7 +490,7 @@ def pack_rgba(mf: MFormat, rgba, src: UChan):
     the format's array dtype for an array format.
     """
     rgba = np.asarray(rgba)
-    if mf.layout == "other" or mf.name == "R11G11B10_FLOAT":
+    if mf.name in ("R9G9B9E5_FLOAT", "R11G11B10_FLOAT"):
         rgb = rgba[:, :3]
         if src.key() == UNORM8.key():
             rgb = N.ubyte_to_float(rgb)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .egl import EGLContext, MesaUnavailable
 
-__all__ = ["open_mesa", "fresh_mesa", "MesaUnavailable"]
+__all__ = ["open_mesa", "fresh_mesa", "replay", "MesaUnavailable"]
 
 _state = {}
 
@@ -56,6 +56,9 @@ def fresh_mesa(width: int = 64, height: int = 64):
         ``OpenGL.GL``, now acting on the new context.
     """
     gl = open_mesa()
+    # Let llvmpipe's rasterizer threads finish with the old context first:
+    # destroying it with work in flight crashed Mesa now and then.
+    gl.glFinish()
     _state["egl"].release()
     _state["egl"] = EGLContext()
     attach_window(gl, width, height)
@@ -84,3 +87,10 @@ def attach_window(gl, width: int, height: int) -> None:
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
     while gl.glGetError():
         pass
+
+
+def replay(ctx, width=None, height=None, results=None):
+    """Replay ``ctx``'s call log on a fresh Mesa context (see :mod:`.replay`)."""
+    from .replay import replay as _replay
+
+    return _replay(ctx, width, height, results)

@@ -9,14 +9,14 @@ class SoftDevice:
     context holds a device and calls these methods.
     """
 
-    def generate_mipmaps(self, fmt, target, base, levels):
+    def generate_mipmaps(self, fmt, target, base, levels, *, srgb_decode=True, immutable=False):
         """Levels base+1..base+levels from the base level's stored texels.
 
         See :func:`pygl_soft.soft.mipgen.generate_mipmaps`.
         """
         from .mipgen import generate_mipmaps
 
-        return generate_mipmaps(fmt, target, base, levels)
+        return generate_mipmaps(fmt, target, base, levels, srgb_decode=srgb_decode, immutable=immutable)
 
 
 DEVICE = SoftDevice()
