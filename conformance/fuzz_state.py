@@ -507,3 +507,92 @@ def _short(args):
 def _brief(value):
     text = repr(value)
     return text if len(text) < 120 else text[:117] + "..."
+
+
+# --------------------------------------------------------------------------
+# Many sequences, in crash-proof worker processes
+
+
+def sequence_seed(seed: int, index: int) -> int:
+    """The random seed of sequence ``index`` of a run seeded ``seed``."""
+    return seed * 1_000_003 + index
+
+
+@dataclass
+class RunTotals:
+    """Figures of a fuzzer run."""
+
+    sequences: int = 0
+    calls: int = 0
+    compared: int = 0
+    mismatches: list = field(default_factory=list)
+    #: Sequences that crashed Mesa twice, each time in a fresh process.
+    mesa_crashes: list = field(default_factory=list)
+    #: Worker crashes that did not recur when the sequence ran alone.
+    flaky_crashes: int = 0
+
+
+def _run_worker(seed, length, indices):
+    """Run ``indices`` in a worker process; return (results by index, crashed)."""
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    env = dict(os.environ, PYTHONPATH=str(root) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    proc = subprocess.run([sys.executable, "-m", "conformance.fuzz_worker", str(seed), str(length),
+                           *map(str, indices)], capture_output=True, text=True, env=env, cwd=root)
+    results = {}
+    for line in proc.stdout.splitlines():
+        if line.startswith("{"):
+            item = json.loads(line)
+            results[item["i"]] = item
+    if proc.returncode != 0 and proc.returncode > 0 and not results and "Traceback" in proc.stderr:
+        raise RuntimeError(f"fuzz worker failed:\n{proc.stderr[-3000:]}")
+    return results, proc.returncode != 0
+
+
+def run_many(seed: int, count: int, length: int, workers: int = 2, chunk: int = 40, progress=None) -> RunTotals:
+    """Run sequences 0..count-1 of ``seed`` against Mesa in worker processes.
+
+    A worker that dies (Mesa crashed) is replaced; the sequence it died on is
+    run again alone, and counted as a Mesa crash only if it crashes again.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    totals = RunTotals()
+    pending = [list(range(start, min(start + chunk, count))) for start in range(0, count, chunk)]
+
+    def work(indices):
+        done = {}
+        todo = list(indices)
+        crashes = []
+        flaky = 0
+        while todo:
+            results, crashed = _run_worker(seed, length, todo)
+            done.update(results)
+            todo = [i for i in todo if i not in done]
+            if crashed and todo:
+                suspect = todo.pop(0)
+                alone, crashed_again = _run_worker(seed, length, [suspect])
+                if crashed_again and suspect not in alone:
+                    crashes.append(suspect)
+                else:
+                    done.update(alone)
+                    flaky += 1
+        return done, crashes, flaky
+
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for done, crashes, flaky in pool.map(work, pending):
+            for item in done.values():
+                totals.sequences += 1
+                totals.calls += item["calls"]
+                totals.compared += item["compared"]
+                totals.mismatches += [(item["i"], m) for m in item["mismatches"]]
+            totals.mesa_crashes += crashes
+            totals.flaky_crashes += flaky
+            if progress is not None:
+                progress(totals)
+    return totals

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import random
 import time
 from pathlib import Path
 
@@ -12,33 +11,17 @@ from .report import FamilyResult, Progress, table, write
 
 def run_state_fuzz(sequences: int, length: int, seed: int) -> FamilyResult:
     """The differential fuzzer of texture state: ``sequences`` random sequences."""
-    import pygl_soft
-    from pygl_soft import GL as soft_gl
-    from pygl_soft.reference import fresh_mesa, open_mesa
-
-    mesa_gl = open_mesa()
-    available = {name for name in fuzz_state._GENERATORS if hasattr(soft_gl, name)}
-    result = FamilyResult("texture-state-fuzz", notes=f"seed {seed}, {length} calls per sequence; "
-                                                      f"calls: {', '.join(sorted(available))}")
-
-    def new_contexts():
-        pygl_soft.create_context(64, 64)
-        fresh_mesa()
-
     progress = Progress("state fuzz", sequences)
     start = time.perf_counter()
-    for i in range(sequences):
-        rng = random.Random(seed * 1_000_003 + i)
-        seq = fuzz_state.random_sequence(rng, length, available)
-        out = fuzz_state.run_sequence(seq, soft_gl, mesa_gl, new_contexts)
-        result.cases += 1
-        result.compared += out.compared
-        result.agreed += out.compared - len(out.mismatches)
-        result.mismatches += [(i,) + m for m in out.mismatches]
-        progress.update(i + 1, f"sequences, {result.compared} calls, {len(result.mismatches)} mismatches")
-    result.soft_seconds = time.perf_counter() - start  # both devices interleaved
+    totals = fuzz_state.run_many(seed, sequences, length, progress=lambda t: progress.update(
+        t.sequences, f"sequences, {t.compared} calls compared, {len(t.mismatches)} mismatches"))
+    result = FamilyResult("texture-state-fuzz", cases=totals.sequences, compared=totals.compared,
+                          agreed=totals.compared - len(totals.mismatches), mismatches=totals.mismatches)
+    result.soft_seconds = time.perf_counter() - start
     result.mesa_seconds = float("nan")
-    result.notes += "; time is both devices together (calls interleave)"
+    result.notes = (f"seed {seed}, {length} calls per sequence, {totals.calls} calls issued; "
+                    f"{len(totals.mesa_crashes)} sequences crash Mesa itself {totals.mesa_crashes[:10]}; "
+                    f"{totals.flaky_crashes} one-off Mesa crashes retried; time is both devices, 2 workers")
     return result
 
 

@@ -135,7 +135,7 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
 
 
 def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height, border):
-    from .teximage import size_ok, target_object
+    from .teximage import choose_format, size_ok, target_object
     from .mipmap import auto_generate
 
     name = f"glCopyTexImage{dims}D"
@@ -148,16 +148,14 @@ def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height,
     base = T.object_target(target)
     if border < 0 or border > 1 or (base == E.GL_TEXTURE_RECTANGLE and border != 0):
         raise invalid_value(f"{name}(border={border})")
-    fmt = internal.lookup(internalformat)
-    if fmt is None:
+    if 1 <= internalformat <= 4 or internal.lookup(internalformat) is None:
         raise invalid_enum(f"{name}(internalFormat=0x{internalformat:04X})")
+    tex = target_object(ctx, target)
+    fmt = choose_format(tex, target, level, internalformat)
     if fmt.base_format in (E.GL_STENCIL_INDEX,):
         raise invalid_operation(f"{name}(read buffer)")
     if fmt.is_integer:
         raise invalid_operation(f"{name}(integer vs non-integer)")
-    if not internal.legal_for_target(base, internalformat):
-        raise invalid_operation(f"{name}(bad target for texture)")
-    tex = target_object(ctx, target)
     if tex.immutable_format:
         raise invalid_operation(f"{name}(immutable texture)")
     if border:
@@ -165,6 +163,8 @@ def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height,
         if dims == 2:
             y, height = y + border, height - 2 * border
         border = 0
+    if not internal.legal_for_target(base, internalformat):
+        raise invalid_operation(f"{name}(bad target for texture)")
     if not T.legal_dimensions(ctx, target, level, width, height, 1, 0):
         raise invalid_value(f"{name}(invalid width={width} or height={height})")
     if not size_ok(fmt, target, width, height, 1):

@@ -136,8 +136,8 @@ def max_chain_levels(target: int, width: int, height: int, depth: int) -> int:
     base = object_target(target)
     if base == E.GL_TEXTURE_RECTANGLE:
         return 1
-    if base in (E.GL_TEXTURE_1D, E.GL_TEXTURE_1D_ARRAY):
-        size = width
+    if base in (E.GL_TEXTURE_1D, E.GL_TEXTURE_1D_ARRAY, E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_CUBE_MAP_ARRAY):
+        size = width  # cube maps are square: Mesa looks at the width alone
     elif base == E.GL_TEXTURE_3D:
         size = max(width, height, depth)
     else:

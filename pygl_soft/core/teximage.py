@@ -46,6 +46,20 @@ def target_object(ctx, target: int) -> TextureObject:
     return ctx.bound_texture(T.object_target(target))
 
 
+def choose_format(tex, target: int, level: int, internalformat: int, format: int = 0, type: int = 0):
+    """The storage format of a new image (``_mesa_choose_texture_format``).
+
+    A level above 0 asking for the internal format of the same face's level 0
+    gets level 0's storage, whatever its own client format and type; otherwise
+    the driver chooses, and for unsized formats the client pair can matter.
+    """
+    if level > 0:
+        first = tex.image(T.face_index(target), 0)
+        if first is not None and first.internal_format == internalformat:
+            return first.fmt
+    return internal.lookup(internalformat, format, type)
+
+
 def _signal(err) -> None:
     """Raise a formats-module ``(code, message)`` error, if any."""
     if err is not None:
@@ -147,8 +161,7 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     if width < 0 or height < 0 or depth < 0:
         raise invalid_value(f"{name}(width, height or depth < 0)")
     _signal(client.check_format_type(format, type))
-    fmt = internal.lookup(internalformat)
-    if fmt is None:
+    if internal.lookup(internalformat) is None:
         raise invalid_value(f"{name}(internalFormat=0x{internalformat:04X})")
     if not internal.formats_agree(internalformat, format):
         raise invalid_operation(f"{name}(incompatible internalFormat = 0x{internalformat:04X}, format = 0x{format:04X})")
@@ -158,6 +171,7 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
         raise invalid_operation(f"{name}(integer/non-integer format mismatch)")
     if tex.immutable_format and target not in T.PROXIES:
         raise invalid_operation(f"{name}(immutable texture)")
+    fmt = choose_format(tex, target, level, internalformat, format, type)
     dims_ok = T.legal_dimensions(ctx, target, level, width, height, depth, border)
     fits = dims_ok and size_ok(fmt, target, width, height, depth)
     face = T.face_index(target)
