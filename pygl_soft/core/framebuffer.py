@@ -17,7 +17,6 @@ from . import enums as E
 from . import targets as T
 from .entry import entry
 from .errors import GLErrorSignal, invalid_enum, invalid_operation, invalid_value
-from .texobj import TextureImage
 from ..formats import client, convert, internal
 
 __all__ = ["glClearColor", "glClearDepth", "glClear", "glReadPixels", "glCopyTexImage1D", "glCopyTexImage2D",
@@ -135,7 +134,7 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
 
 
 def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height, border):
-    from .teximage import choose_format, size_ok, target_object
+    from .teximage import choose_format, new_image, size_ok, target_object
     from .mipmap import auto_generate
 
     name = f"glCopyTexImage{dims}D"
@@ -169,12 +168,11 @@ def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height,
         raise invalid_value(f"{name}(invalid width={width} or height={height})")
     if not size_ok(fmt, target, width, height, 1):
         raise GLErrorSignal(E.GL_OUT_OF_MEMORY, f"{name}(image too large)")
-    data = np.zeros((1, height, width, fmt.channels), dtype=fmt.dtype)
+    img = new_image(tex, target, level, width, height, 1, internalformat, fmt)
     if width * height:
         texels, inside = _framebuffer_texels(ctx, fmt, x, y, width, height, fmt.is_depth)
-        data[0][inside] = texels[inside]
+        img.data[0][inside] = texels[inside]
     face = T.face_index(target)
-    tex.images[face][level] = TextureImage(width, height, 1, 0, internalformat, fmt, data)
     ctx.on_texture_changed(tex, face, level)
     auto_generate(ctx, tex, target, level)
 

@@ -33,8 +33,18 @@ def _cube_complete(tex) -> bool:
 
 
 def generate(ctx, tex, faces) -> None:
-    """Build levels base+1..last of ``faces`` from the base level (``st_generate_mipmap``)."""
+    """Build levels base+1..last of ``faces`` from the base level (``st_generate_mipmap``).
+
+    As Mesa does: the missing levels get images (``_mesa_prepare_mipmap_levels``,
+    allocated as for a full chain), the texture is finalized so that every
+    level lives in the object's resource, and the device filters level after
+    level into it. A texture with no resource of its own generates nothing.
+    """
+    from . import residency
+
     base = tex.base_level
+    if tex.resource is None:
+        return
     for face in faces:
         src = tex.images[face][base]
         if src is None or src.width * src.height * src.depth == 0:
@@ -43,12 +53,21 @@ def generate(ctx, tex, faces) -> None:
                    len(tex.images[face]) - 1)
         if last <= base:
             continue
+        for level in range(base + 1, last + 1):
+            w, h, d = T.level_size(tex.target, level - base, src.width, src.height, src.depth)
+            img = tex.images[face][level]
+            if img is None or (img.width, img.height, img.depth, img.border, img.fmt) != (w, h, d, 0, src.fmt):
+                img = TextureImage(w, h, d, 0, src.internal_format, src.fmt, level, face, tex)
+                tex.images[face][level] = img
+                residency.allocate(tex, img, full=True)
+        residency.finalize(tex, last)
         levels = ctx.device.generate_mipmaps(src.fmt, tex.target, src.data, last - base,
                                              srgb_decode=tex.sampler.srgb_decode != E.GL_SKIP_DECODE_EXT,
                                              immutable=tex.immutable_format)
         for offset, data in enumerate(levels, start=1):
-            d, h, w = data.shape[:3]
-            tex.images[face][base + offset] = TextureImage(w, h, d, 0, src.internal_format, src.fmt, data)
+            img = tex.images[face][base + offset]
+            img.resource = tex.resource
+            img.data[...] = data
         ctx.on_texture_changed(tex, face, None)
 
 

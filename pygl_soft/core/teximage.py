@@ -15,7 +15,7 @@ import dataclasses
 import numpy as np
 
 from . import enums as E
-from . import mipmap, pixelstore
+from . import mipmap, pixelstore, residency
 from . import targets as T
 from .entry import entry
 from .errors import GLErrorSignal, invalid_enum, invalid_operation, invalid_value
@@ -84,9 +84,19 @@ def _store_texels(fmt, data, format, type, w, h, d, unpack, dims, what):
     return np.ascontiguousarray(stored).reshape(d, h, w, fmt.channels)
 
 
-def _blank(fmt, w, h, d):
-    """Storage for an image specified with no data (contents undefined in GL)."""
-    return np.zeros((d, h, w, fmt.channels), dtype=fmt.dtype)
+def new_image(tex, target, level, width, height, depth, internalformat, fmt, border=0, proxy=False):
+    """Put a new image at (face, level) of ``tex`` and give it storage.
+
+    The image is in place before its storage is chosen, as in Mesa
+    (``_mesa_init_teximage_fields`` comes before ``st_AllocTextureImageBuffer``).
+    Proxies get no storage.
+    """
+    face = T.face_index(target)
+    img = TextureImage(width, height, depth, border, internalformat, fmt, level, face, None if proxy else tex)
+    tex.images[face][level] = img
+    if not proxy:
+        residency.allocate(tex, img)
+    return img
 
 
 # --------------------------------------------------------------------------
@@ -177,8 +187,7 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     face = T.face_index(target)
     if target in T.PROXIES:
         if fits:
-            tex.images[face][level] = TextureImage(width, height, depth, border, internalformat, fmt,
-                                                   np.zeros((0,), dtype=fmt.dtype))
+            new_image(tex, target, level, width, height, depth, internalformat, fmt, border, proxy=True)
         else:
             tex.images[face][level] = None
         return
@@ -189,11 +198,14 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     unpack = ctx.unpack
     if border:
         width, height, depth, unpack = _strip_border(target, width, height, depth, unpack)
-    if pixels is None or width * height * depth == 0:
-        data = _blank(fmt, width, height, depth)
-    else:
-        data = _store_texels(fmt, pixels, format, type, width, height, depth, unpack, dims, name)
-    tex.images[face][level] = TextureImage(width, height, depth, 0, internalformat, fmt, data)
+    texels = None
+    if pixels is not None and width * height * depth:
+        # Decode first: a short client buffer raises before anything changes.
+        texels = _store_texels(fmt, pixels, format, type, width, height, depth, unpack, dims, name)
+    img = new_image(tex, target, level, width, height, depth, internalformat, fmt)
+    if texels is not None:
+        # No data leaves whatever the storage held (zeros when it is new).
+        img.data[...] = texels
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
 
@@ -333,14 +345,17 @@ def _texstorage(ctx, dims, target, levels, internalformat, width, height, depth)
         raise GLErrorSignal(E.GL_OUT_OF_MEMORY, f"{name}(texture too large)")
     dims_ok = fits
     faces = len(tex.images)
+    if not proxy:
+        tex.resource = residency.Resource(tex.target, fmt, *residency.pipe_dims(tex.target, width, height, depth),
+                                          levels - 1)
     for face in range(faces):
         for level in range(len(tex.images[face])):
+            tex.images[face][level] = None
             if level < levels and dims_ok:
                 w, h, d = T.level_size(target, level, width, height, depth)
-                data = np.zeros((0,), fmt.dtype) if proxy else _blank(fmt, w, h, d)
-                tex.images[face][level] = TextureImage(w, h, d, 0, internalformat, fmt, data)
-            else:
-                tex.images[face][level] = None
+                img = TextureImage(w, h, d, 0, internalformat, fmt, level, face, None if proxy else tex)
+                img.resource = None if proxy else tex.resource
+                tex.images[face][level] = img
     if not proxy:
         tex.immutable_format = True
         tex.immutable_levels = levels

@@ -104,7 +104,7 @@ class SamplerState:
         return state
 
 
-@dataclass
+@dataclass(eq=False)
 class TextureImage:
     """One mip level of one face (or the whole layer stack of an array level).
 
@@ -113,14 +113,18 @@ class TextureImage:
     width, height, depth : int
         Sizes including the border, as GL reports them.
     border : int
-        0 or 1 as given to glTexImage.
+        0 or 1 as given to glTexImage (always 0 once stored: Mesa strips it).
     internal_format : int
         The internal format as the application asked for it (what
         GL_TEXTURE_INTERNAL_FORMAT reports).
     fmt : object
         The :class:`pygl_soft.formats.internal.InternalFormat` chosen for it.
-    data : numpy.ndarray
-        The texels as stored, shape ``(depth, height, width, channels)``.
+    level, face : int
+        Where the image sits in its texture object.
+    owner : TextureObject or None
+        The texture object (None for proxies, which hold no texels).
+    resource : pygl_soft.core.residency.Resource or None
+        The storage the texels live in, as Mesa's state tracker chose it.
     """
 
     width: int
@@ -129,7 +133,20 @@ class TextureImage:
     border: int
     internal_format: int
     fmt: object
-    data: np.ndarray
+    level: int = 0
+    face: int = 0
+    owner: object = None
+    resource: object = None
+
+    @property
+    def data(self) -> np.ndarray:
+        """The stored texels, shape ``(depth, height, width, channels)``, as Mesa maps them.
+
+        A view: writing into it stores texels.
+        """
+        from .residency import view
+
+        return view(self.owner, self)
 
 
 @dataclass
@@ -163,6 +180,8 @@ class TextureObject:
     image_format_compatibility_type: int = 0x90C8
     #: images[face][level] -> TextureImage or None; one face except cube maps.
     images: list = field(default_factory=list)
+    #: The object's own gallium resource (``stObj->pt``), see :mod:`.residency`.
+    resource: object = None
 
     def set_target(self, target: int) -> None:
         """Give a fresh object its target and that target's initial state."""
