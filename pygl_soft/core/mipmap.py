@@ -51,6 +51,8 @@ def generate(ctx, tex, faces) -> None:
             continue
         last = min(base + T.max_chain_levels(tex.target, src.width, src.height, src.depth) - 1, tex.max_level,
                    len(tex.images[face]) - 1)
+        if tex.immutable_format:
+            last = min(last, tex.immutable_levels - 1)
         if last <= base:
             continue
         for level in range(base + 1, last + 1):
