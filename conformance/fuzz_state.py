@@ -224,15 +224,27 @@ def _size(rng):
     return _pick(rng, SIZES, BAD_SIZES, 0.05)
 
 
+_DEPTH_STENCIL_INTERNAL = {E.GL_DEPTH24_STENCIL8, E.GL_DEPTH_STENCIL, E.GL_DEPTH32F_STENCIL8}
+
+
 def _teximage(dims):
     def gen(rng, model):
         target = _pick(rng, IMAGE_TARGETS[dims], BAD_ENUMS, 0.05)
         internal = _pick(rng, INTERNAL_FORMATS, BAD_INTERNAL, 0.05)
         fmt, typ = _format_type(rng)
+        if internal in _DEPTH_STENCIL_INTERNAL and fmt == E.GL_DEPTH_COMPONENT:
+            # A new depth-stencil image given only depth has undefined stencil
+            # (GL 4.6 section 8.5); llvmpipe leaves garbage there on cube and
+            # array targets (measured), so give both.
+            fmt, typ = E.GL_DEPTH_STENCIL, E.GL_UNSIGNED_INT_24_8
         w, h, d = _size(rng), (_size(rng) if dims > 1 else 1), (_size(rng) if dims > 2 else 1)
         if target in FACES and rng.random() < 0.8:
             h = w
         border = rng.choice([0, 0, 0, 0, 1, 2])
+        if border == 1 and model.unpack[E.GL_UNPACK_SWAP_BYTES]:
+            # Mesa strips a border by adding unpack skips, which with
+            # SWAP_BYTES reads out of bounds (see _pixelstore).
+            border = 0
         sizes = [w, h, d][:dims]
         pixels = None if rng.random() < 0.1 else _pixels(rng, model, w, h, d)
         return (target, _level(rng), internal, *sizes, border, fmt, typ, pixels)

@@ -73,15 +73,26 @@ def _int(value, what: str) -> int:
         raise TypeError(f"{what} must be an integer, got {value!r}") from exc
 
 
-def _store_texels(fmt, data, format, type, w, h, d, unpack, dims, what):
-    """Decode client pixels into stored texels, shape (d, h, w, channels)."""
+def _client_values(data, format, type, w, h, d, unpack, dims, what):
+    """Read client pixels as raw client values, shape (count, components).
+
+    Raises ValueError for a short buffer before anything changes.
+    """
     lay = client.layout(format, type)
     tight = pixelstore.unpack_image(unpack, data, w, h, d, lay.bytes_per_pixel, lay.element_size,
                                     dims, type, what=what)
-    count = w * h * d
-    raw = client.decode(np.ascontiguousarray(tight).reshape(-1), format, type, count)
-    stored = convert.to_storage(fmt, raw, format, type)
-    return np.ascontiguousarray(stored).reshape(d, h, w, fmt.channels)
+    return client.decode(np.ascontiguousarray(tight).reshape(-1), format, type, w * h * d)
+
+
+def _store(dst: np.ndarray, fmt, raw, format, type) -> None:
+    """Convert raw client values into the stored texels ``dst`` (a view).
+
+    Components the upload does not carry keep what ``dst`` held, as Mesa's
+    texstore keeps stencil when only depth is given (``_mesa_texstore_z24_s8``).
+    """
+    prev = dst.reshape(-1, fmt.channels)
+    stored = convert.to_storage(fmt, raw, format, type, prev=prev)
+    dst[...] = np.asarray(stored).reshape(dst.shape)
 
 
 def new_image(tex, target, level, width, height, depth, internalformat, fmt, border=0, proxy=False):
@@ -198,14 +209,14 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     unpack = ctx.unpack
     if border:
         width, height, depth, unpack = _strip_border(target, width, height, depth, unpack)
-    texels = None
+    raw = None
     if pixels is not None and width * height * depth:
-        # Decode first: a short client buffer raises before anything changes.
-        texels = _store_texels(fmt, pixels, format, type, width, height, depth, unpack, dims, name)
+        # Read the client memory first: a short buffer raises before anything changes.
+        raw = _client_values(pixels, format, type, width, height, depth, unpack, dims, name)
     img = new_image(tex, target, level, width, height, depth, internalformat, fmt)
-    if texels is not None:
+    if raw is not None:
         # No data leaves whatever the storage held (zeros when it is new).
-        img.data[...] = texels
+        _store(img.data, fmt, raw, format, type)
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
 
@@ -264,8 +275,8 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
         raise invalid_operation(f"{name}(integer/non-integer format mismatch)")
     if width * height * depth == 0 or pixels is None:
         return
-    texels = _store_texels(img.fmt, pixels, format, type, width, height, depth, ctx.unpack, dims, name)
-    img.data[z:z + depth, y:y + height, x:x + width] = texels
+    raw = _client_values(pixels, format, type, width, height, depth, ctx.unpack, dims, name)
+    _store(img.data[z:z + depth, y:y + height, x:x + width], img.fmt, raw, format, type)
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
 
