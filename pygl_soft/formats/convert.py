@@ -422,6 +422,8 @@ def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: i
                 if isinstance(src, ArrayFmt):
                     return _engine_to_bytes(src, data.astype(src.dtype))
                 return _engine_to_bytes(m, data)
+    if format == E.GL_STENCIL_INDEX and type == E.GL_BITMAP:
+        raise ValueError("glGetTexImage(GL_STENCIL_INDEX, GL_BITMAP) hangs Mesa")
     if format == E.GL_COLOR_INDEX and (fmt.is_depth or fmt.is_stencil):
         raise ValueError("glGetTexImage(GL_COLOR_INDEX) of a depth/stencil texture crashes Mesa")
     if format in (E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL, E.GL_STENCIL_INDEX):
