@@ -257,6 +257,11 @@ def _texsubimage(dims):
         target = _pick(rng, [t for t in IMAGE_TARGETS[dims] if t not in (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D,
                                                                          E.GL_PROXY_TEXTURE_3D)], BAD_ENUMS, 0.05)
         fmt, typ = _format_type(rng)
+        if fmt == E.GL_DEPTH_COMPONENT:
+            # Depth alone into a depth-stencil image leaves stencil undefined
+            # (GL 4.6 section 8.6); llvmpipe writes uninitialised bytes there
+            # (measured: different on every run), so only whole pairs go in.
+            fmt, typ = E.GL_DEPTH_STENCIL, E.GL_UNSIGNED_INT_24_8
         offsets = [rng.choice([0, 0, 1, 2, -1]) for _ in range(dims)]
         sizes = [rng.choice([0, 1, 2, 3, 4, 8]) for _ in range(dims)]
         w, h, d = (sizes + [1, 1])[:3]

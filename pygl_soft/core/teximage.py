@@ -359,10 +359,13 @@ def _texstorage(ctx, dims, target, levels, internalformat, width, height, depth)
     if not proxy:
         tex.resource = residency.Resource(tex.target, fmt, *residency.pipe_dims(tex.target, width, height, depth),
                                           levels - 1)
+    # initialize_texture_fields: levels past `levels` keep what they held;
+    # a proxy that does not fit is cleared whole (clear_texture_fields).
     for face in range(faces):
         for level in range(len(tex.images[face])):
-            tex.images[face][level] = None
-            if level < levels and dims_ok:
+            if not dims_ok:
+                tex.images[face][level] = None
+            elif level < levels:
                 w, h, d = T.level_size(target, level, width, height, depth)
                 img = TextureImage(w, h, d, 0, internalformat, fmt, level, face, None if proxy else tex)
                 img.resource = None if proxy else tex.resource
