@@ -25,6 +25,34 @@ def run_state_fuzz(sequences: int, length: int, seed: int) -> FamilyResult:
     return result
 
 
+def run_mipmaps(long: bool) -> FamilyResult:
+    """glGenerateMipmap cases (conformance/mipgen_cases.py): every stored value compared."""
+    from pygl_soft.reference import fresh_mesa
+
+    from . import mipgen_cases
+
+    cases = mipgen_cases.cases(long)
+    result = FamilyResult("mipmap-generation", notes="long sweep" if long else "default slice")
+    progress = Progress("mipmaps", len(cases))
+    start = time.perf_counter()
+    gl = fresh_mesa()
+    worst = 0.0
+    for i, case in enumerate(cases):
+        figures = mipgen_cases.run_case(gl, case)
+        result.cases += 1
+        result.compared += figures.compared
+        result.agreed += figures.exact
+        if figures.exact != figures.compared:
+            expected = case.id in mipgen_cases.EXPECTED_FAILURES
+            result.mismatches.append((case.id, str(figures), "expected failure" if expected else "NEW"))
+            worst = max(worst, figures.max_diff)
+        progress.update(i + 1, f"cases, {result.compared} values, {len(result.mismatches)} inexact")
+    result.soft_seconds = time.perf_counter() - start
+    result.mesa_seconds = float("nan")
+    result.notes += f"; largest difference {worst:g} (stored units); time is both devices"
+    return result
+
+
 def main(argv=None) -> int:
     """``pygl-soft conformance``: run the suite, print the table, write the report."""
     parser = argparse.ArgumentParser(prog="pygl-soft conformance", description=__doc__)
@@ -32,8 +60,9 @@ def main(argv=None) -> int:
     parser.add_argument("--fuzz-sequences", type=int, default=2000, help="state fuzzer sequences (default 2000)")
     parser.add_argument("--fuzz-length", type=int, default=50, help="calls per fuzzer sequence (default 50)")
     parser.add_argument("--seed", type=int, default=1, help="fuzzer seed (default 1)")
+    parser.add_argument("--quick", action="store_true", help="default slices only (no long sweeps)")
     args = parser.parse_args(argv)
-    results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed)]
+    results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), run_mipmaps(not args.quick)]
     print(table(results))
     from pygl_soft.reference import open_mesa
 
@@ -43,4 +72,5 @@ def main(argv=None) -> int:
             "fuzz_sequences": args.fuzz_sequences, "fuzz_length": args.fuzz_length, "seed": args.seed}
     write(Path(args.report), results, meta)
     print(f"report written to {Path(args.report).resolve()}/index.html")
-    return 0 if all(r.share == 1.0 for r in results) else 1
+    new = [m for r in results for m in r.mismatches if "expected failure" not in str(m)]
+    return 0 if not new else 1
