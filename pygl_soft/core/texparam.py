@@ -30,7 +30,7 @@ import numpy as np
 from . import enums as E
 from .entry import entry
 from .errors import invalid_enum, invalid_operation, invalid_value
-from .texobj import SamplerState, TextureObject
+from .texobj import TEXTURE_TARGETS, SamplerState, TextureObject
 
 __all__ = [
     "glTexParameteri",
@@ -66,20 +66,7 @@ INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
 
 #: Targets glTexParameter accepts (``is_texparameteri_target_valid``);
 #: GL_TEXTURE_BUFFER is refused with INVALID_ENUM (measured).
-PARAM_TARGETS = frozenset(
-    (
-        E.GL_TEXTURE_1D,
-        E.GL_TEXTURE_2D,
-        E.GL_TEXTURE_3D,
-        E.GL_TEXTURE_CUBE_MAP,
-        E.GL_TEXTURE_1D_ARRAY,
-        E.GL_TEXTURE_2D_ARRAY,
-        E.GL_TEXTURE_RECTANGLE,
-        E.GL_TEXTURE_CUBE_MAP_ARRAY,
-        E.GL_TEXTURE_2D_MULTISAMPLE,
-        E.GL_TEXTURE_2D_MULTISAMPLE_ARRAY,
-    )
-)
+PARAM_TARGETS = frozenset(TEXTURE_TARGETS) - {E.GL_TEXTURE_BUFFER}
 
 #: Targets whose sampler state cannot be set
 #: (``_mesa_target_allows_setting_sampler_parameters``).
