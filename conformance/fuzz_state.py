@@ -543,7 +543,7 @@ class RunTotals:
     calls: int = 0
     compared: int = 0
     mismatches: list = field(default_factory=list)
-    #: Sequences that crashed Mesa twice, each time in a fresh process.
+    #: Sequences that crashed Mesa every time they ran alone (three fresh processes).
     mesa_crashes: list = field(default_factory=list)
     #: Worker crashes that did not recur when the sequence ran alone.
     flaky_crashes: int = 0
@@ -592,13 +592,17 @@ def run_many(seed: int, count: int, length: int, workers: int = 2, chunk: int = 
             done.update(results)
             todo = [i for i in todo if i not in done]
             if crashed and todo:
+                # The sequence the worker died on runs alone, up to three
+                # times: a crash every time is a finding, else it was flaky.
                 suspect = todo.pop(0)
-                alone, crashed_again = _run_worker(seed, length, [suspect])
-                if crashed_again and suspect not in alone:
-                    crashes.append(suspect)
+                for _ in range(3):
+                    alone, _crashed = _run_worker(seed, length, [suspect])
+                    if suspect in alone:
+                        done.update(alone)
+                        flaky += 1
+                        break
                 else:
-                    done.update(alone)
-                    flaky += 1
+                    crashes.append(suspect)
         return done, crashes, flaky
 
     with ThreadPoolExecutor(max_workers=workers) as pool:

@@ -1,0 +1,200 @@
+"""A GLSL probe of llvmpipe's texture sampler (the reference for pygl_soft.soft.sampler).
+
+The sampler is isolated from the rasteriser: the coordinates (and LODs) are
+packed into an RGBA32F texture that a fragment shader reads with
+``texelFetch`` at its own pixel, so the sampler receives exactly the float32
+values given here; the sampled value is written to an RGBA32F colour
+attachment and read back bit for bit (see
+/work/shared/reference/llvmpipe-texturing.md, "Measuring the reference").
+
+The llvmpipe context is the process's ``pygl_soft.reference.open_mesa()``
+context; moderngl is attached to it (``moderngl.create_context()`` without
+``standalone``) for the shader and framebuffer plumbing, while the sampler
+state moderngl does not expose is set with PyOpenGL on the texture's
+``.glo`` name.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["probe_2d", "GL_ENUMS"]
+
+#: Names accepted in ``sampler_state`` values, mapped to GL enums.
+GL_ENUMS = {
+    "NEAREST": 0x2600,
+    "LINEAR": 0x2601,
+    "NEAREST_MIPMAP_NEAREST": 0x2700,
+    "LINEAR_MIPMAP_NEAREST": 0x2701,
+    "NEAREST_MIPMAP_LINEAR": 0x2702,
+    "LINEAR_MIPMAP_LINEAR": 0x2703,
+    "REPEAT": 0x2901,
+    "CLAMP": 0x2900,
+    "CLAMP_TO_EDGE": 0x812F,
+    "CLAMP_TO_BORDER": 0x812D,
+    "MIRRORED_REPEAT": 0x8370,
+}
+
+_WIDTH = 256  # framebuffer width in texels; rows as needed
+
+_VS = """
+#version 330
+in vec2 pos;
+void main() { gl_Position = vec4(pos, 0.0, 1.0); }
+"""
+
+_FS = """
+#version 330
+uniform sampler2D tex;
+uniform sampler2D coords;   // RGBA32F: (s, t, lod, unused)
+out vec4 color;
+void main() {
+    vec4 c = texelFetch(coords, ivec2(gl_FragCoord.xy), 0);
+    color = %s;
+}
+"""
+
+_state = {}
+
+
+def _context():
+    """The moderngl context attached to open_mesa()'s llvmpipe context, and programs."""
+    from pygl_soft.reference import open_mesa
+
+    gl = open_mesa()  # makes the llvmpipe context current again
+    if "ctx" not in _state:
+        import moderngl
+
+        ctx = moderngl.create_context()
+        quad = np.array([-1, -1, 1, -1, -1, 1, 1, 1], "f4")
+        progs = {
+            "lod": ctx.program(vertex_shader=_VS, fragment_shader=_FS % "textureLod(tex, c.xy, c.z)"),
+            "implicit": ctx.program(vertex_shader=_VS, fragment_shader=_FS % "texture(tex, c.xy)"),
+        }
+        vbo = ctx.buffer(quad.tobytes())
+        vaos = {k: ctx.vertex_array(p, [(vbo, "2f", "pos")]) for k, p in progs.items()}
+        for p in progs.values():
+            p["tex"].value = 0
+            p["coords"].value = 1
+        _state.update(ctx=ctx, progs=progs, vaos=vaos, vbo=vbo)
+    return gl, _state["ctx"], _state["vaos"]
+
+
+def _save_state(gl):
+    """Bindings the probe disturbs, so tests sharing the context see no change."""
+    g = lambda e: int(gl.glGetIntegerv(e))  # noqa: E731
+    unit = g(gl.GL_ACTIVE_TEXTURE)
+    binds = []
+    for u in (0, 1):
+        gl.glActiveTexture(gl.GL_TEXTURE0 + u)
+        binds.append(g(gl.GL_TEXTURE_BINDING_2D))
+    gl.glActiveTexture(unit)
+    return dict(unit=unit, binds=binds, draw=g(gl.GL_DRAW_FRAMEBUFFER_BINDING),
+                read=g(gl.GL_READ_FRAMEBUFFER_BINDING), program=g(gl.GL_CURRENT_PROGRAM),
+                vao=g(gl.GL_VERTEX_ARRAY_BINDING), align=g(gl.GL_UNPACK_ALIGNMENT),
+                viewport=[int(v) for v in gl.glGetIntegerv(gl.GL_VIEWPORT)])
+
+
+def _restore_state(gl, s):
+    for u, name in enumerate(s["binds"]):
+        gl.glActiveTexture(gl.GL_TEXTURE0 + u)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glActiveTexture(s["unit"])
+    gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, s["draw"])
+    gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, s["read"])
+    gl.glUseProgram(s["program"])
+    gl.glBindVertexArray(s["vao"])
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, s["align"])
+    gl.glViewport(*s["viewport"])
+
+
+def _gl_value(v):
+    return GL_ENUMS[v] if isinstance(v, str) else v
+
+
+def probe_2d(texture_rgba8, sampler_state: dict, coords: np.ndarray, lod=None, mode: str = "lod") -> np.ndarray:
+    """Sample a 2D RGBA8 texture on llvmpipe at the given coordinates.
+
+    Parameters
+    ----------
+    texture_rgba8 : numpy.ndarray or list of numpy.ndarray
+        (H, W, 4) uint8 image, or a list of mip levels (level 0 first); row 0
+        is the first row in memory (t = 0). Levels are uploaded as given
+        (``glTexImage2D`` per level), so an incomplete chain is the caller's
+        business (set ``max_level`` to match).
+    sampler_state : dict
+        Any of ``min_filter``, ``mag_filter``, ``wrap_s``, ``wrap_t``
+        (GL enum ints or the names in :data:`GL_ENUMS`), ``border_color``
+        (4 floats), ``min_lod``, ``max_lod``, ``lod_bias``, ``base_level``,
+        ``max_level``. Unset entries keep GL's defaults, except
+        ``max_level`` which defaults to ``len(levels) - 1``.
+    coords : numpy.ndarray
+        (N, 2) float32 texture coordinates (s, t).
+    lod : numpy.ndarray, optional
+        (N,) float32 explicit LODs for ``mode='lod'`` (zero when omitted).
+    mode : {'lod', 'implicit'}
+        ``textureLod(tex, st, lod)`` or ``texture(tex, st)`` (the implicit
+        LOD then comes from the probe's own pixel layout: 256-wide rows).
+
+    Returns
+    -------
+    numpy.ndarray
+        (N, 4) float32, llvmpipe's sampled values bit for bit.
+    """
+    gl, ctx, vaos = _context()
+    levels = [texture_rgba8] if isinstance(texture_rgba8, np.ndarray) else list(texture_rgba8)
+    coords = np.asarray(coords, np.float32).reshape(-1, 2)
+    n = len(coords)
+    rows = max(1, -(-n // _WIDTH))
+    packed = np.zeros((rows * _WIDTH, 4), np.float32)
+    packed[:n, :2] = coords
+    if lod is not None:
+        packed[:n, 2] = np.asarray(lod, np.float32).reshape(-1)
+
+    saved = _save_state(gl)
+    tex = ctx.texture(levels[0].shape[1::-1], 4, np.ascontiguousarray(levels[0], np.uint8).tobytes())
+    ctex = ctx.texture((_WIDTH, rows), 4, packed.tobytes(), dtype="f4")
+    out = ctx.texture((_WIDTH, rows), 4, dtype="f4")
+    fbo = ctx.framebuffer(color_attachments=[out])
+    try:
+        gl.glBindTexture(gl.GL_TEXTURE_2D, ctex.glo)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex.glo)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        for i, lv in enumerate(levels[1:], 1):
+            lv = np.ascontiguousarray(lv, np.uint8)
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, i, gl.GL_RGBA8, lv.shape[1], lv.shape[0], 0,
+                            gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, lv)
+        st = dict(sampler_state)
+        st.setdefault("max_level", len(levels) - 1)
+        T = gl.GL_TEXTURE_2D
+        iparams = {"min_filter": gl.GL_TEXTURE_MIN_FILTER, "mag_filter": gl.GL_TEXTURE_MAG_FILTER,
+                   "wrap_s": gl.GL_TEXTURE_WRAP_S, "wrap_t": gl.GL_TEXTURE_WRAP_T,
+                   "base_level": gl.GL_TEXTURE_BASE_LEVEL, "max_level": gl.GL_TEXTURE_MAX_LEVEL}
+        fparams = {"min_lod": gl.GL_TEXTURE_MIN_LOD, "max_lod": gl.GL_TEXTURE_MAX_LOD,
+                   "lod_bias": gl.GL_TEXTURE_LOD_BIAS}
+        for key, value in st.items():
+            if key in iparams:
+                gl.glTexParameteri(T, iparams[key], _gl_value(value))
+            elif key in fparams:
+                gl.glTexParameterf(T, fparams[key], float(value))
+            elif key == "border_color":
+                gl.glTexParameterfv(T, gl.GL_TEXTURE_BORDER_COLOR, np.asarray(value, np.float32))
+            else:
+                raise KeyError(f"probe_2d: unknown sampler_state entry {key!r}")
+        err = gl.glGetError()
+        if err:
+            raise RuntimeError(f"probe_2d: GL error 0x{err:04X} while setting up the texture")
+        tex.use(0)
+        ctex.use(1)
+        fbo.use()
+        ctx.viewport = (0, 0, _WIDTH, rows)
+        vaos[mode].render(mode=5)  # TRIANGLE_STRIP
+        result = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(-1, 4)
+    finally:
+        fbo.release()
+        out.release()
+        ctex.release()
+        tex.release()
+        _restore_state(gl, saved)
+    return result[:n].copy()
