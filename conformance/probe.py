@@ -60,7 +60,16 @@ def _context():
     """The moderngl context attached to open_mesa()'s llvmpipe context, and programs."""
     from pygl_soft.reference import open_mesa
 
+    from pygl_soft import reference
+
     gl = open_mesa()  # makes the llvmpipe context current again
+    # fresh_mesa() replaces the EGL context: objects made on the old one are
+    # gone with it, so the moderngl attachment is rebuilt for the new one.
+    egl = reference._state.get("egl")
+    key = (id(egl), getattr(egl, "context", None))
+    if _state.get("key") != key:
+        _state.clear()
+        _state["key"] = key
     if "ctx" not in _state:
         import moderngl
 
@@ -144,11 +153,20 @@ def probe_2d(texture_rgba8, sampler_state: dict, coords: np.ndarray, lod=None, m
     levels = [texture_rgba8] if isinstance(texture_rgba8, np.ndarray) else list(texture_rgba8)
     coords = np.asarray(coords, np.float32).reshape(-1, 2)
     n = len(coords)
-    rows = max(1, -(-n // _WIDTH))
+    # An even number of rows, and padding lanes copied from the first lane of
+    # their SIMD vector: llvmpipe decides some paths per 8-lane vector (4x2
+    # pixels, see pygl_soft.soft.sampler.fragment_groups) and counts every lane,
+    # even those outside the framebuffer or the sample list, so a padding
+    # lane must not differ from a real member of its vector.
+    rows = max(2, -(-n // _WIDTH))
+    rows += rows % 2
     packed = np.zeros((rows * _WIDTH, 4), np.float32)
     packed[:n, :2] = coords
     if lod is not None:
         packed[:n, 2] = np.asarray(lod, np.float32).reshape(-1)
+    pad = np.arange(n, rows * _WIDTH)
+    first = (pad // _WIDTH // 2 * 2) * _WIDTH + (pad % _WIDTH) // 4 * 4
+    packed[pad] = packed[np.where(first < n, first, 0)]
 
     saved = _save_state(gl)
     tex = ctx.texture(levels[0].shape[1::-1], 4, np.ascontiguousarray(levels[0], np.uint8).tobytes())

@@ -57,7 +57,7 @@ def main(argv=None) -> int:
     """``pygl-soft conformance``: run the suite, print the table, write the report."""
     parser = argparse.ArgumentParser(prog="pygl-soft conformance", description=__doc__)
     parser.add_argument("--report", default="report", help="folder for the report (default: report/)")
-    parser.add_argument("--fuzz-sequences", type=int, default=2000, help="state fuzzer sequences (default 2000)")
+    parser.add_argument("--fuzz-sequences", type=int, default=2100, help="state fuzzer sequences (default 2100)")
     parser.add_argument("--fuzz-length", type=int, default=50, help="calls per fuzzer sequence (default 50)")
     parser.add_argument("--seed", type=int, default=1, help="fuzzer seed (default 1)")
     parser.add_argument("--quick", action="store_true", help="default slices only (no long sweeps)")

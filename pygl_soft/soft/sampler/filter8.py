@@ -4,7 +4,7 @@ Used only when both wraps are REPEAT or CLAMP_TO_EDGE (see
 :func:`pygl_soft.soft.sampler.sample2d.uses_aos`). Per axis of size ``S``:
 
 - NEAREST (``lp_build_sample_image_nearest``): ``i = floor(fl(u * S))``;
-  REPEAT with a power-of-two size masks ``i & (S-1)``, otherwise
+  REPEAT with a power-of-two level-0 size masks ``i & (S-1)``, otherwise
   ``i = trunc(fl(fract_safe(u) * S))`` with ``fract_safe(u) =
   min(u - floor(u), 1 - 2^-24)``; CLAMP_TO_EDGE clamps to ``[0, S-1]``.
 - LINEAR (``lp_build_sample_image_linear`` + ``_wrap_linear_int``):
@@ -30,14 +30,10 @@ _ONE_MINUS = F32(1.0) - F32(2.0 ** -24)
 __all__ = ["nearest_taps", "linear_taps", "lerp8", "sample_level"]
 
 
-def _is_pot(n: int) -> bool:
-    return n & (n - 1) == 0
-
-
-def nearest_taps(u: np.ndarray, size: int, wrap: int) -> np.ndarray:
+def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool) -> np.ndarray:
     """Texel index of a NEAREST axis (int64)."""
     u = u.astype(F32)
-    if wrap == REPEAT and not _is_pot(size):
+    if wrap == REPEAT and not pot:
         fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
         return np.trunc((fr * F32(size)).astype(F32)).astype(np.int64)
     i = np.floor((u * F32(size)).astype(F32)).astype(np.int64)
@@ -46,10 +42,10 @@ def nearest_taps(u: np.ndarray, size: int, wrap: int) -> np.ndarray:
     return np.clip(i, 0, size - 1)
 
 
-def linear_taps(u: np.ndarray, size: int, wrap: int):
+def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     """(i0, i1, w) of a LINEAR axis: int64 indices and 8-bit weight of ``i1``."""
     u = u.astype(F32)
-    if wrap == REPEAT and not _is_pot(size):
+    if wrap == REPEAT and not pot:
         fr = (u - np.floor(u)).astype(F32)
         c = np.rint(((fr * F32(size)).astype(F32) * F32(256)).astype(F32)).astype(np.int64) - 128
         w = c & 255
@@ -70,15 +66,20 @@ def lerp8(a, b, w):
     return a + ((w * (b - a) + 128) >> 8)
 
 
-def sample_level(tex: np.ndarray, s, t, img_filter: int, wrap_s: int, wrap_t: int) -> np.ndarray:
-    """Filter one level: (H, W, 4) texels at (N,) coordinates -> (N, 4) int64."""
+def sample_level(tex: np.ndarray, s, t, img_filter: int, wrap_s: int, wrap_t: int, pot=(True, True)) -> np.ndarray:
+    """Filter one level: (H, W, 4) texels at (N,) coordinates -> (N, 4) int64.
+
+    ``pot`` says whether the texture's level-0 width and height are powers of
+    two: llvmpipe picks the REPEAT formula from that static texture state,
+    for every level (a 5x3 base makes its 2x1 level use the NPOT formula).
+    """
     H, W = tex.shape[:2]
     tex = tex.astype(np.int64)
     if img_filter == LINEAR:
-        x0, x1, wx = linear_taps(s, W, wrap_s)
-        y0, y1, wy = linear_taps(t, H, wrap_t)
+        x0, x1, wx = linear_taps(s, W, wrap_s, pot[0])
+        y0, y1, wy = linear_taps(t, H, wrap_t, pot[1])
         wx, wy = wx[:, None], wy[:, None]
         top = lerp8(tex[y0, x0], tex[y0, x1], wx)
         bot = lerp8(tex[y1, x0], tex[y1, x1], wx)
         return lerp8(top, bot, wy)
-    return tex[nearest_taps(t, H, wrap_t), nearest_taps(s, W, wrap_s)]
+    return tex[nearest_taps(t, H, wrap_t, pot[1]), nearest_taps(s, W, wrap_s, pot[0])]

@@ -6,7 +6,7 @@ Texels become ``v * fl(1/255)`` first; the border colour is clamped to
 float32, each operation rounded:
 
 ==================  =================================================  ==========================
-wrap                LINEAR: ``x`` (``i0 = floor(x)``, ``w = x - i0``)   NEAREST: index
+wrap (POT: level 0) LINEAR: ``x`` (``i0 = floor(x)``, ``w = x - i0``)   NEAREST: index
 ==================  =================================================  ==========================
 REPEAT (POT)        ``fl(u*S) - 0.5``; taps masked ``& (S-1)``          ``floor(u*S) & (S-1)``
 REPEAT (NPOT)       ``fl(fract(u)*S) - 0.5``; ``i0<0 -> S-1``, ``i1=S->0``  ``trunc(fract_safe(u)*S)``
@@ -34,10 +34,6 @@ INV255 = F32(1.0 / 255.0)
 __all__ = ["nearest_taps", "linear_taps", "lerpf", "sample_level", "to_float", "INV255"]
 
 
-def _is_pot(n: int) -> bool:
-    return n & (n - 1) == 0
-
-
 def _mirror(u):
     # lp_build_coord_mirror: distance to the nearest even integer, exact
     h = (u * _HALF).astype(F32)
@@ -49,13 +45,13 @@ def to_float(v) -> np.ndarray:
     return (np.asarray(v).astype(F32) * INV255).astype(F32)
 
 
-def nearest_taps(u: np.ndarray, size: int, wrap: int):
+def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     """(index, inside) of a NEAREST axis; ``inside`` is False where the border is used."""
     u = u.astype(F32)
     S = F32(size)
     inside = np.ones(u.shape, bool)
     if wrap == REPEAT:
-        if _is_pot(size):
+        if pot:
             i = np.floor((u * S).astype(F32)).astype(np.int64) & (size - 1)
         else:
             fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
@@ -73,11 +69,11 @@ def nearest_taps(u: np.ndarray, size: int, wrap: int):
     return i, inside
 
 
-def linear_taps(u: np.ndarray, size: int, wrap: int):
+def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     """(i0, i1, w, in0, in1) of a LINEAR axis; ``in*`` False where the border is used."""
     u = u.astype(F32)
     S = F32(size)
-    if wrap == REPEAT and not _is_pot(size):
+    if wrap == REPEAT and not pot:
         x = ((((u - np.floor(u)).astype(F32)) * S).astype(F32) - _HALF).astype(F32)
     elif wrap == CLAMP_TO_EDGE:
         x = np.maximum((np.minimum((u * S).astype(F32), S) - _HALF).astype(F32), F32(0))
@@ -96,7 +92,7 @@ def linear_taps(u: np.ndarray, size: int, wrap: int):
     in0 = np.ones(u.shape, bool)
     in1 = np.ones(u.shape, bool)
     if wrap == REPEAT:
-        if _is_pot(size):
+        if pot:
             i0, i1 = i0 & (size - 1), i1 & (size - 1)
         else:
             i0 = np.where(i0 < 0, size - 1, i0)
@@ -121,18 +117,20 @@ def _fetch(texf, border, yi, xi, inside):
 
 
 def sample_level(tex: np.ndarray, s, t, img_filter: int, wrap_s: int, wrap_t: int,
-                 border: np.ndarray, nearest_mask=None) -> np.ndarray:
+                 border: np.ndarray, nearest_mask=None, pot=(True, True)) -> np.ndarray:
     """Filter one level in float: (H, W, 4) uint8 at (N,) coords -> (N, 4) float32.
 
     ``nearest_mask`` (LINEAR only): samples that wanted NEAREST in a vector
     that takes the linear path; their weights become ``w > 0.5`` (0 or 1),
     as ``lp_build_sample_image_linear`` does with its ``linear_mask``.
+    ``pot``: whether the level-0 width / height are powers of two (the
+    REPEAT formula follows that, for every level).
     """
     H, W = tex.shape[:2]
     texf = to_float(tex)
     if img_filter == LINEAR:
-        x0, x1, wx, ix0, ix1 = linear_taps(s, W, wrap_s)
-        y0, y1, wy, iy0, iy1 = linear_taps(t, H, wrap_t)
+        x0, x1, wx, ix0, ix1 = linear_taps(s, W, wrap_s, pot[0])
+        y0, y1, wy, iy0, iy1 = linear_taps(t, H, wrap_t, pot[1])
         if nearest_mask is not None:
             wx = np.where(nearest_mask, (wx > _HALF).astype(F32), wx).astype(F32)
             wy = np.where(nearest_mask, (wy > _HALF).astype(F32), wy).astype(F32)
@@ -140,6 +138,6 @@ def sample_level(tex: np.ndarray, s, t, img_filter: int, wrap_s: int, wrap_t: in
         top = lerpf(wx, _fetch(texf, border, y0, x0, iy0 & ix0), _fetch(texf, border, y0, x1, iy0 & ix1))
         bot = lerpf(wx, _fetch(texf, border, y1, x0, iy1 & ix0), _fetch(texf, border, y1, x1, iy1 & ix1))
         return lerpf(wy, top, bot)
-    xi, inx = nearest_taps(s, W, wrap_s)
-    yi, iny = nearest_taps(t, H, wrap_t)
+    xi, inx = nearest_taps(s, W, wrap_s, pot[0])
+    yi, iny = nearest_taps(t, H, wrap_t, pot[1])
     return _fetch(texf, border, yi, xi, inx & iny)

@@ -6,8 +6,9 @@ gallium sampler state from ``st_convert_sampler``):
 
 1. ``lambda = lod + sampler bias``; the bias is quantised to 1/256
    (``util_quantize_lod_bias``) and clamped to +-16 (MAX_TEXTURE_LOD_BIAS).
-2. st: ``min_lod = max(MinLod, 0)``; if ``max_lod < min_lod`` the two swap.
-   If ``min_lod == max_lod`` lambda is that value; otherwise
+2. ``min_lod = max(MinLod, 0)``. If ``max_lod < min_lod`` lambda is
+   ``min_lod`` (measured: MIN_LOD 2.5 / MAX_LOD -1 samples at 2.5 for every
+   lod). If ``min_lod == max_lod`` lambda is that value; otherwise
    ``min(lambda, max_lod)`` only when ``max_lod < 15`` (gallium's
    ``apply_max_lod``) and ``max(lambda, min_lod)`` only when ``min_lod > 0``.
 3. Minification iff ``lambda > 0`` (switch-over point 0 for every filter pair).
@@ -66,8 +67,9 @@ def select_levels(lod: np.ndarray, params: SamplerParams, n_levels: int):
     min_lod = max(float(params.min_lod), 0.0)
     max_lod = float(params.max_lod)
     if max_lod < min_lod:
-        min_lod, max_lod = max_lod, min_lod
-    if min_lod == max_lod:
+        # measured: min_lod wins (the max clamp comes last), no swap
+        lam = np.full_like(lam, F32(min_lod))
+    elif min_lod == max_lod:
         lam = np.full_like(lam, F32(min_lod))
     else:
         if max_lod < 15.0:

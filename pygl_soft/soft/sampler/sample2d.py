@@ -1,0 +1,135 @@
+"""2D RGBA8 sampling with an explicit LOD (``textureLod``), bit-exact with llvmpipe.
+
+Path choice (``lp_build_sample_soa_code``): the AoS 8-bit path
+(:mod:`.filter8`) when both wraps are REPEAT or CLAMP_TO_EDGE and, since an
+explicit LOD is per pixel, the min and mag *image* filters are the same;
+otherwise the float path (:mod:`.filterf`).
+
+On the float path with different min and mag image filters llvmpipe decides
+per SIMD vector (8 fragments, see :func:`fragment_groups`): if any sample of
+the vector needs the LINEAR image filter the whole vector is filtered
+linearly, the samples that wanted NEAREST getting weights ``w > 0.5``
+(``lp_build_sample_mipmap_both``); only all-NEAREST vectors take the true
+nearest filter. So a sample's bits can depend on its neighbours: pass
+``groups`` to say which samples share a vector.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..linearf import flush_denormals
+from . import filter8, filterf
+from .lod import select_levels
+from .state import CLAMP_TO_EDGE, LINEAR, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
+
+F32 = np.float32
+
+__all__ = ["sample_2d", "uses_aos", "fragment_groups"]
+
+
+def uses_aos(params: SamplerParams) -> bool:
+    """True when llvmpipe samples an RGBA8 2D texture with ``textureLod`` on its 8-bit path."""
+    simple = (REPEAT, CLAMP_TO_EDGE)
+    return (params.wrap_s in simple and params.wrap_t in simple
+            and image_filter(params.min_filter) == image_filter(params.mag_filter))
+
+
+def fragment_groups(index: np.ndarray, width: int = 256) -> np.ndarray:
+    """SIMD-vector id of each fragment of a ``width``-wide framebuffer, in row-major order.
+
+    llvmpipe shades 4x4 blocks as two 8-wide vectors, each two rows of four
+    pixels (two 2x2 quads side by side): the vector of pixel (x, y) is
+    (x // 4, y // 2).
+    """
+    index = np.asarray(index, np.int64)
+    x, y = index % width, index // width
+    return (y // 2) * ((width + 3) // 4) + x // 4
+
+
+def _per_level(levels, lv, fn, n, dtype):
+    out = np.zeros((n, 4), dtype)
+    for L in np.unique(lv):
+        sel = np.nonzero(lv == L)[0]
+        out[sel] = fn(levels[int(L)], sel)
+    return out
+
+
+def sample_2d(levels, params, coords: np.ndarray, lod: np.ndarray, groups=None) -> np.ndarray:
+    """Sample a 2D RGBA8 texture at explicit LODs, as llvmpipe's ``textureLod``.
+
+    Parameters
+    ----------
+    levels : list of numpy.ndarray
+        (H, W, 4) uint8 mip levels, level 0 first (a complete chain from 0 to
+        at least the last level sampled).
+    params : SamplerParams or dict
+        Sampler state (a dict is passed to :meth:`SamplerParams.from_dict`).
+    coords : numpy.ndarray
+        (N, 2) float32 (s, t).
+    lod : numpy.ndarray
+        (N,) float32 explicit LODs.
+    groups : numpy.ndarray, optional
+        (N,) int SIMD-vector ids (:func:`fragment_groups`); by default each
+        sample is its own vector.
+
+    Returns
+    -------
+    numpy.ndarray
+        (N, 4) float32.
+    """
+    if isinstance(params, dict):
+        params = SamplerParams.from_dict(params)
+    if isinstance(levels, np.ndarray):
+        levels = [levels]
+    # the JIT runs with DAZ: denormal coordinates and LODs read as zero
+    coords = flush_denormals(np.asarray(coords, F32).reshape(-1, 2))
+    n = coords.shape[0]
+    s, t = coords[:, 0], coords[:, 1]
+    lod = flush_denormals(np.broadcast_to(np.asarray(lod, F32), (n,)))
+    is_min, l0, l1, frac = select_levels(lod, params, len(levels))
+    minf, magf = image_filter(params.min_filter), image_filter(params.mag_filter)
+    blend = mip_filter(params.min_filter) == LINEAR
+    ws, wt = params.wrap_s, params.wrap_t
+    h0, w0 = levels[0].shape[:2]
+    pot = (w0 & (w0 - 1) == 0, h0 & (h0 - 1) == 0)
+
+    if uses_aos(params):
+        def f8(lv):
+            return _per_level(levels, lv, lambda tex, sel: filter8.sample_level(tex, s[sel], t[sel], minf, ws, wt, pot),
+                              n, np.int64)
+        c = f8(l0)
+        if blend:
+            # lp_build_sample_mipmap (AoS): weight trunc(frac * 256), clamped at 0
+            w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)[:, None]
+            c = filter8.lerp8(c, f8(l1), w8)
+        return filterf.to_float(c)
+
+    border = np.clip(np.asarray(params.border_color, F32), F32(0), F32(1)).astype(F32)
+    if minf == magf:
+        linear = np.full(n, minf == LINEAR)
+        nearest_mask = np.zeros(n, bool)
+    else:
+        needs_linear = is_min if minf == LINEAR else ~is_min
+        gid = np.arange(n) if groups is None else np.asarray(groups, np.int64)
+        _, inv = np.unique(gid, return_inverse=True)
+        any_lin = np.zeros(inv.max() + 1 if n else 0, bool)
+        np.logical_or.at(any_lin, inv, needs_linear)
+        linear = any_lin[inv]
+        nearest_mask = ~needs_linear
+
+    def ff(lv):
+        def one(tex, sel):
+            out = np.empty((sel.size, 4), F32)
+            lin = linear[sel]
+            a, b = sel[lin], sel[~lin]
+            if a.size:
+                out[lin] = filterf.sample_level(tex, s[a], t[a], LINEAR, ws, wt, border, nearest_mask[a], pot)
+            if b.size:
+                out[~lin] = filterf.sample_level(tex, s[b], t[b], NEAREST, ws, wt, border, pot=pot)
+            return out
+        return _per_level(levels, lv, one, n, F32)
+
+    c = ff(l0)
+    if blend:
+        c = filterf.lerpf(frac[:, None], c, ff(l1))
+    return c.astype(F32)
