@@ -66,13 +66,17 @@ def _context():
     # fresh_mesa() replaces the EGL context: objects made on the old one are
     # gone with it, so the moderngl attachment is rebuilt for the new one.
     egl = reference._state.get("egl")
-    key = (id(egl), getattr(egl, "context", None))
-    if _state.get("key") != key:
+    if _state.get("egl") is not egl:
         _state.clear()
-        _state["key"] = key
+        _state["egl"] = egl  # held, so its id cannot be reused
     if "ctx" not in _state:
         import moderngl
 
+        # create_context() without standalone attaches to the current context
+        # through moderngl's default-context slot (only while that slot is
+        # empty: later calls go through glcontext's GLX detection, which
+        # fails on a surfaceless EGL context), so the slot is emptied first.
+        moderngl._store.default_context = None
         ctx = moderngl.create_context()
         quad = np.array([-1, -1, 1, -1, -1, 1, 1, 1], "f4")
         progs = {
@@ -141,8 +145,11 @@ def probe_2d(texture_rgba8, sampler_state: dict, coords: np.ndarray, lod=None, m
     lod : numpy.ndarray, optional
         (N,) float32 explicit LODs for ``mode='lod'`` (zero when omitted).
     mode : {'lod', 'implicit'}
-        ``textureLod(tex, st, lod)`` or ``texture(tex, st)`` (the implicit
-        LOD then comes from the probe's own pixel layout: 256-wide rows).
+        ``textureLod(tex, st, lod)`` or ``texture(tex, st)``. For
+        ``'implicit'`` the LOD comes from the probe's own pixel layout:
+        sample ``i`` is pixel ``(i % 256, i // 256)`` and each 2x2 quad's
+        coordinate differences give its LOD; pass whole rows of quads (N a
+        multiple of 512), as padding lanes copy other samples.
 
     Returns
     -------

@@ -27,7 +27,23 @@ from .state import LINEAR, REPEAT
 F32 = np.float32
 _ONE_MINUS = F32(1.0) - F32(2.0 ** -24)
 
-__all__ = ["nearest_taps", "linear_taps", "lerp8", "sample_level"]
+__all__ = ["nearest_taps", "linear_taps", "lerp8", "sample_level", "cvt_i32"]
+
+_I32_MIN = -(2 ** 31)
+
+
+def cvt_i32(x: np.ndarray) -> np.ndarray:
+    """x86 float-to-int32 (``cvtps2dq`` / ``cvttps2dq`` after rounding): values
+    outside the int32 range (and NaN) give the "integer indefinite" INT32_MIN.
+    ``x`` must already be integral; returns int64."""
+    with np.errstate(invalid="ignore"):
+        ok = np.abs(x) < F32(2.0 ** 31)
+        return np.where(ok, np.where(ok, x, 0).astype(np.int64), _I32_MIN)
+
+
+def _wrap_i32(v: np.ndarray) -> np.ndarray:
+    """int64 -> the same value wrapped to int32 (two's complement), as int64."""
+    return ((v + 2 ** 31) & 0xFFFFFFFF) - 2 ** 31
 
 
 def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool) -> np.ndarray:
@@ -35,8 +51,8 @@ def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool) -> np.ndarray:
     u = u.astype(F32)
     if wrap == REPEAT and not pot:
         fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
-        return np.trunc((fr * F32(size)).astype(F32)).astype(np.int64)
-    i = np.floor((u * F32(size)).astype(F32)).astype(np.int64)
+        return cvt_i32(np.trunc((fr * F32(size)).astype(F32)))
+    i = cvt_i32(np.floor((u * F32(size)).astype(F32)))
     if wrap == REPEAT:
         return i & (size - 1)
     return np.clip(i, 0, size - 1)
@@ -47,13 +63,15 @@ def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     u = u.astype(F32)
     if wrap == REPEAT and not pot:
         fr = (u - np.floor(u)).astype(F32)
-        c = np.rint(((fr * F32(size)).astype(F32) * F32(256)).astype(F32)).astype(np.int64) - 128
+        c = cvt_i32(np.rint(((fr * F32(size)).astype(F32) * F32(256)).astype(F32))) - 128
         w = c & 255
         i0 = c >> 8
         i0 = np.minimum(np.where(i0 < 0, size - 1, i0), size - 1)
         i1 = np.where(i0 == size - 1, 0, i0 + 1)
         return i0, i1, w
-    c = np.rint((u * F32(size * 256)).astype(F32)).astype(np.int64) - 128
+    # |u * S * 256| >= 2^31 converts to INT32_MIN, and "- 128" then wraps
+    # around to 2^31 - 128 (measured: huge coordinates on CLAMP_TO_EDGE)
+    c = _wrap_i32(cvt_i32(np.rint((u * F32(size * 256)).astype(F32))) - 128)
     w = c & 255
     i0 = c >> 8
     if wrap == REPEAT:

@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..linearf import fma_f32
+from .filter8 import cvt_i32
 from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, MIRRORED_REPEAT, REPEAT
 
 F32 = np.float32
@@ -52,18 +53,18 @@ def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     inside = np.ones(u.shape, bool)
     if wrap == REPEAT:
         if pot:
-            i = np.floor((u * S).astype(F32)).astype(np.int64) & (size - 1)
+            i = cvt_i32(np.floor((u * S).astype(F32))) & (size - 1)
         else:
             fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
-            i = np.trunc((fr * S).astype(F32)).astype(np.int64)
+            i = cvt_i32(np.trunc((fr * S).astype(F32)))
     elif wrap in (CLAMP_TO_EDGE, CLAMP):
-        i = np.clip(np.floor((u * S).astype(F32)).astype(np.int64), 0, size - 1)
+        i = np.clip(cvt_i32(np.floor((u * S).astype(F32))), 0, size - 1)
     elif wrap == CLAMP_TO_BORDER:
-        i = np.floor((u * S).astype(F32)).astype(np.int64)
+        i = cvt_i32(np.floor((u * S).astype(F32)))
         inside = (i >= 0) & (i < size)
         i = np.clip(i, 0, size - 1)
     elif wrap == MIRRORED_REPEAT:
-        i = np.minimum(np.trunc((_mirror(u) * S).astype(F32)).astype(np.int64), size - 1)
+        i = np.minimum(cvt_i32(np.trunc((_mirror(u) * S).astype(F32))), size - 1)
     else:
         raise ValueError(f"unsupported wrap mode 0x{wrap:04X}")
     return i, inside
@@ -87,7 +88,7 @@ def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
         raise ValueError(f"unsupported wrap mode 0x{wrap:04X}")
     fl = np.floor(x)
     w = (x - fl).astype(F32)
-    i0 = fl.astype(np.int64)
+    i0 = cvt_i32(fl)
     i1 = i0 + 1
     in0 = np.ones(u.shape, bool)
     in1 = np.ones(u.shape, bool)

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .filter8 import cvt_i32
 from .state import LINEAR, NEAREST, SamplerParams, mip_filter
 
 F32 = np.float32
@@ -86,12 +87,12 @@ def select_levels(lod: np.ndarray, params: SamplerParams, n_levels: int):
         return is_min, lv, lv, zero
     with np.errstate(invalid="ignore"):
         if mf == NEAREST:
-            lv = np.clip(first + np.rint(lam).astype(np.int64), first, last)
+            lv = np.clip(first + cvt_i32(np.rint(lam)), first, last)
             return is_min, lv, lv, zero
         assert mf == LINEAR
         ip = np.floor(lam)
         frac = (lam - ip).astype(F32)
-        l0 = first + ip.astype(np.int64)
+        l0 = first + cvt_i32(ip)
     low = l0 < first
     high = l0 >= last
     l0 = np.where(low, first, np.where(high, last, l0))

@@ -12,6 +12,10 @@ linearly, the samples that wanted NEAREST getting weights ``w > 0.5``
 (``lp_build_sample_mipmap_both``); only all-NEAREST vectors take the true
 nearest filter. So a sample's bits can depend on its neighbours: pass
 ``groups`` to say which samples share a vector.
+
+:func:`sample_2d_implicit` is the ``texture()`` variant (LOD per 2x2 quad,
+:mod:`.implicit`); a per-quad LOD lets the 8-bit path serve different min
+and mag filters too, deciding per quad.
 """
 from __future__ import annotations
 
@@ -19,12 +23,12 @@ import numpy as np
 
 from ..linearf import flush_denormals
 from . import filter8, filterf
-from .lod import select_levels
+from .lod import level_range, select_levels
 from .state import CLAMP_TO_EDGE, LINEAR, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
 
 F32 = np.float32
 
-__all__ = ["sample_2d", "uses_aos", "fragment_groups"]
+__all__ = ["sample_2d", "sample_2d_implicit", "uses_aos", "fragment_groups"]
 
 
 def uses_aos(params: SamplerParams) -> bool:
@@ -77,30 +81,91 @@ def sample_2d(levels, params, coords: np.ndarray, lod: np.ndarray, groups=None) 
     numpy.ndarray
         (N, 4) float32.
     """
+    # Huge or infinite inputs are defined by x86 conversion rules (see
+    # filter8.cvt_i32), so numpy's overflow / invalid warnings are noise here.
+    with np.errstate(invalid="ignore", over="ignore"):
+        return _sample_2d(levels, params, coords, lod, groups)
+
+
+def _prepare(levels, params, coords):
     if isinstance(params, dict):
         params = SamplerParams.from_dict(params)
     if isinstance(levels, np.ndarray):
         levels = [levels]
     # the JIT runs with DAZ: denormal coordinates and LODs read as zero
     coords = flush_denormals(np.asarray(coords, F32).reshape(-1, 2))
+    return levels, params, coords
+
+
+def _sample_2d(levels, params, coords, lod, groups):
+    levels, params, coords = _prepare(levels, params, coords)
+    n = coords.shape[0]
+    lod = flush_denormals(np.broadcast_to(np.asarray(lod, F32), (n,)))
+    sel = select_levels(lod, params, len(levels))
+    return _filter(levels, params, coords, sel, groups, uses_aos(params), None)
+
+
+def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> np.ndarray:
+    """llvmpipe's ``texture(tex, st)`` for samples laid out as fragments, row-major.
+
+    The LOD comes from each 2x2 quad's coordinate differences
+    (:mod:`.implicit`); ``coords`` must hold whole rows of quads (N a
+    multiple of ``2 * width``), sample ``i`` at framebuffer pixel
+    ``(i % width, i // width)``. Per-quad LOD lets the 8-bit path take
+    different min and mag filters, chosen per quad (it samples one quad at
+    a time).
+    """
+    from .implicit import implicit_levels, quad_rho2
+
+    with np.errstate(invalid="ignore", over="ignore"):
+        levels, params, coords = _prepare(levels, params, coords)
+        n = coords.shape[0]
+        if n % (2 * width):
+            raise ValueError("sample_2d_implicit: coords must fill whole rows of quads")
+        # rho scales by the *base* level's size (measured: base_level > 0);
+        # the power-of-two test of REPEAT stays on level 0
+        hb, wb = levels[level_range(params, len(levels))[0]].shape[:2]
+        sel = implicit_levels(quad_rho2(coords, width, (wb, hb)), params, len(levels))
+        groups = fragment_groups(np.arange(n), width)
+        simple = (REPEAT, CLAMP_TO_EDGE)
+        aos = params.wrap_s in simple and params.wrap_t in simple
+        i = np.arange(n)
+        quad_tl = (i // width // 2 * 2) * width + (i % width) // 2 * 2
+        return _filter(levels, params, coords, sel, groups, aos, quad_tl)
+
+
+def _filter(levels, params, coords, sel, groups, aos, quad_tl):
     n = coords.shape[0]
     s, t = coords[:, 0], coords[:, 1]
-    lod = flush_denormals(np.broadcast_to(np.asarray(lod, F32), (n,)))
-    is_min, l0, l1, frac = select_levels(lod, params, len(levels))
+    is_min, l0, l1, frac = sel
     minf, magf = image_filter(params.min_filter), image_filter(params.mag_filter)
     blend = mip_filter(params.min_filter) == LINEAR
     ws, wt = params.wrap_s, params.wrap_t
     h0, w0 = levels[0].shape[:2]
     pot = (w0 & (w0 - 1) == 0, h0 & (h0 - 1) == 0)
 
-    if uses_aos(params):
+    if aos:
+        # lp_build_sample_aos: with different min / mag filters the sampled
+        # unit follows lod_positive of its first element; llvmpipe runs the
+        # AoS sampler one quad (4 lanes) at a time, and the LOD is per quad
+        use_min = np.ones(n, bool) if minf == magf else is_min[quad_tl]
+        imgf = np.where(use_min, minf, magf)
+
         def f8(lv):
-            return _per_level(levels, lv, lambda tex, sel: filter8.sample_level(tex, s[sel], t[sel], minf, ws, wt, pot),
-                              n, np.int64)
+            def one(tex, sel_):
+                out = np.empty((sel_.size, 4), np.int64)
+                for f in (NEAREST, LINEAR):
+                    m = imgf[sel_] == f
+                    if m.any():
+                        idx = sel_[m]
+                        out[m] = filter8.sample_level(tex, s[idx], t[idx], f, ws, wt, pot)
+                return out
+            return _per_level(levels, lv, one, n, np.int64)
         c = f8(l0)
         if blend:
             # lp_build_sample_mipmap (AoS): weight trunc(frac * 256), clamped at 0
-            w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)[:, None]
+            w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)
+            w8 = np.where(use_min, w8, 0)[:, None]
             c = filter8.lerp8(c, f8(l1), w8)
         return filterf.to_float(c)
 

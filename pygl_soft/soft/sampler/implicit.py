@@ -1,0 +1,104 @@
+"""Implicit LOD (GLSL ``texture``) for 2D, as llvmpipe computes it per 2x2 quad.
+
+Derivatives per quad anchored at its top-left pixel (even x, even y of the
+framebuffer, y = memory row): ``ddx = TR - TL``, ``ddy = BL - TL``
+(``lp_build_rho``). ``rho2 = max(fl(W*dsdx)^2 + fl(H*dtdx)^2, ...)``, each
+operation rounded, W, H of the base level (GL_TEXTURE_BASE_LEVEL's image).
+
+Level of detail (``lp_build_lod_selector``): with no LINEAR mip filter, no
+bias and no MIN/MAX_LOD clamp, the integer level is
+``(floor(log2(rho2)) + 1) >> 1`` from the exponent bits
+(``lp_build_ilog2_sqrt``) and minification is ``rho2 > 1``; otherwise
+``lambda = 0.5 * fast_log2(rho2)`` (piecewise linear between powers of two)
+followed by the same bias / clamp / level rules as an explicit LOD
+(:mod:`.lod`). Measured with the probe's fragment layout (quads of
+arbitrary derivatives, random and power-of-two); derivatives giving an
+infinite or NaN rho are not covered yet.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .filter8 import cvt_i32
+from .lod import level_range, _quantised_bias
+from .state import LINEAR, NEAREST, SamplerParams, mip_filter
+
+F32 = np.float32
+
+__all__ = ["quad_rho2", "implicit_levels", "fast_log2"]
+
+
+def quad_rho2(coords: np.ndarray, width: int, size) -> np.ndarray:
+    """(N,) float32 rho^2 of each sample's quad; N a multiple of 2 * width."""
+    W, H = size
+    c = np.asarray(coords, F32).reshape(-1, width, 2)
+    tl = c[0::2, 0::2]
+    ddx = (c[0::2, 1::2] - tl).astype(F32)
+    ddy = (c[1::2, 0::2] - tl).astype(F32)
+    dim = np.array([W, H], F32)
+
+    def sq(d):
+        v = (d * dim).astype(F32)
+        v = (v * v).astype(F32)
+        return (v[..., 0] + v[..., 1]).astype(F32)
+
+    rho = np.maximum(sq(ddx), sq(ddy))
+    full = np.repeat(np.repeat(rho, 2, axis=0), 2, axis=1)
+    return full.reshape(-1)
+
+
+def fast_log2(x: np.ndarray) -> np.ndarray:
+    """``lp_build_fast_log2``: exponent + (mantissa - 1), exact at powers of two."""
+    x = np.asarray(x, F32)
+    bits = x.view(np.uint32).astype(np.int64)
+    e = ((bits >> 23) & 0xFF) - 127
+    m = ((bits & 0x7FFFFF) | 0x3F800000).astype(np.uint32).view(F32)
+    return ((m - F32(1)).astype(F32) + e.astype(F32)).astype(F32)
+
+
+def implicit_levels(rho2: np.ndarray, params: SamplerParams, n_levels: int):
+    """(is_min, level0, level1, frac) from rho^2, as :func:`.lod.select_levels`."""
+    first, last = level_range(params, n_levels)
+    mf = mip_filter(params.min_filter)
+    n = rho2.shape[0]
+    zero = np.zeros(n, F32)
+    bias = _quantised_bias(float(params.lod_bias))
+    min_lod = max(float(params.min_lod), 0.0)
+    max_lod = float(params.max_lod)
+    simple = bias == 0 and min_lod <= 0 and max_lod >= 15 and mf != LINEAR
+    if simple:
+        # lp_build_ilog2_sqrt: (floor(log2(rho2)) + 1) >> 1 from the exponent bits
+        is_min = rho2 > 1
+        e = ((rho2.view(np.uint32).astype(np.int64) >> 23) & 0xFF) - 127
+        ip = np.maximum((e + 1) >> 1, 0)
+        if mf is None:
+            lv = np.full(n, first, np.int64)
+        else:
+            lv = np.clip(first + np.where(is_min, ip, 0), first, last)
+        return is_min, lv, lv, zero
+    lam = (F32(0.5) * fast_log2(rho2)).astype(F32)
+    if bias != 0:
+        lam = (lam + bias).astype(F32)
+    if max_lod < min_lod:
+        lam = np.full_like(lam, F32(min_lod))
+    elif min_lod == max_lod:
+        lam = np.full_like(lam, F32(min_lod))
+    else:
+        if max_lod < 15.0:
+            lam = np.minimum(lam, F32(max_lod))
+        if min_lod > 0.0:
+            lam = np.maximum(lam, F32(min_lod))
+    is_min = lam > 0
+    if mf is None:
+        lv = np.full(n, first, np.int64)
+        return is_min, lv, lv, zero
+    if mf == NEAREST:
+        lv = np.clip(first + cvt_i32(np.rint(lam)), first, last)
+        return is_min, lv, lv, zero
+    ip = np.floor(lam)
+    frac = (lam - ip).astype(F32)
+    l0 = first + cvt_i32(ip)
+    low, high = l0 < first, l0 >= last
+    l0 = np.where(low, first, np.where(high, last, l0))
+    l1 = np.where(low | high, l0, l0 + 1)
+    return is_min, l0, l1, np.where(low | high, F32(0), frac).astype(F32)
