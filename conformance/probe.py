@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["probe_2d", "GL_ENUMS"]
+__all__ = ["probe_2d", "probe_tex", "GL_ENUMS"]
 
 #: Names accepted in ``sampler_state`` values, mapped to GL enums.
 GL_ENUMS = {
@@ -221,5 +221,153 @@ def probe_2d(texture_rgba8, sampler_state: dict, coords: np.ndarray, lod=None, m
         out.release()
         ctex.release()
         tex.release()
+        _restore_state(gl, saved)
+    return result[:n].copy()
+
+
+# ---------------------------------------------------------------- any target / format
+#: sampler type, coordinate swizzle of the (s, t, r, lod) texel, texture binding enum
+_TARGETS = {
+    "1D": ("sampler1D", "c.x", 0x0DE0, 0x8068),
+    "2D": ("sampler2D", "c.xy", 0x0DE1, 0x8069),
+    "3D": ("sampler3D", "c.xyz", 0x806F, 0x806A),
+    "2D_ARRAY": ("sampler2DArray", "c.xyz", 0x8C1A, 0x8C1D),
+    "RECT": ("sampler2DRect", "c.xy", 0x84F5, 0x84F6),
+    "CUBE": ("samplerCube", "c.xyz", 0x8513, 0x8514),
+}
+
+_FS_ANY = """
+#version 330
+uniform %s tex;
+uniform sampler2D coords;   // RGBA32F: (s, t, r, lod)
+out vec4 color;
+void main() {
+    vec4 c = texelFetch(coords, ivec2(gl_FragCoord.xy), 0);
+    color = %s;
+}
+"""
+
+
+def _program(ctx, target, mode):
+    key = ("any", target, mode)
+    if key not in _state:
+        stype, cs, _, _ = _TARGETS[target]
+        if target == "RECT" or mode == "implicit":
+            call = f"texture(tex, {cs})"
+        else:
+            call = f"textureLod(tex, {cs}, c.w)"
+        prog = ctx.program(vertex_shader=_VS, fragment_shader=_FS_ANY % (stype, call))
+        prog["tex"].value = 0
+        prog["coords"].value = 1
+        _state[key] = ctx.vertex_array(prog, [(_state["vbo"], "2f", "pos")])
+    return _state[key]
+
+
+def probe_tex(levels, sampler_state: dict, coords: np.ndarray, lod=None, *, target: str = "2D",
+              internalformat: int = 0x8058, format: int = 0x1908, type: int = 0x1401,
+              mode: str = "lod") -> np.ndarray:
+    """Sample any-format texture of ``target`` on llvmpipe (generalises :func:`probe_2d`).
+
+    Parameters
+    ----------
+    levels : list of numpy.ndarray
+        Client data per mip level, uploaded with ``glTexImage{1,2,3}D(level,
+        internalformat, ..., format, type, data)``; shape ``(W, C)`` for 1D,
+        ``(H, W, C)`` for 2D / RECT, ``(D, H, W, C)`` for 3D / 2D_ARRAY, and
+        ``(6, S, S, C)`` for CUBE (faces +X, -X, +Y, -Y, +Z, -Z); ``C`` is
+        dropped for packed types (one word per texel). The dtype must match
+        ``type``. An empty list gives a texture with no image (incomplete).
+    sampler_state : dict
+        As :func:`probe_2d`, plus ``wrap_r`` and ``swizzle`` (4 GL enums
+        for TEXTURE_SWIZZLE_RGBA).
+    coords : numpy.ndarray
+        (N, k) float32, k = 1, 2 or 3 coordinates.
+    lod : numpy.ndarray, optional
+        (N,) explicit LODs (``textureLod``; RECT always uses ``texture``).
+    target : {'1D', '2D', '3D', '2D_ARRAY', 'RECT', 'CUBE'}
+
+    Returns
+    -------
+    numpy.ndarray
+        (N, 4) float32 as llvmpipe returns them.
+    """
+    gl, ctx, _ = _context()
+    vao = _program(ctx, target, mode)
+    _, _, T, binding = _TARGETS[target]
+    coords = np.asarray(coords, np.float32)
+    coords = coords.reshape(len(coords), -1)
+    n = len(coords)
+    rows = max(2, -(-n // _WIDTH))
+    rows += rows % 2
+    packed = np.zeros((rows * _WIDTH, 4), np.float32)
+    packed[:n, :coords.shape[1]] = coords
+    if lod is not None:
+        packed[:n, 3] = np.asarray(lod, np.float32).reshape(-1)
+    pad = np.arange(n, rows * _WIDTH)
+    first = (pad // _WIDTH // 2 * 2) * _WIDTH + (pad % _WIDTH) // 4 * 4
+    packed[pad] = packed[np.where(first < n, first, 0)]
+
+    saved = _save_state(gl)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    saved_target = int(gl.glGetIntegerv(binding))
+    name = int(gl.glGenTextures(1))
+    ctex = ctx.texture((_WIDTH, rows), 4, packed.tobytes(), dtype="f4")
+    out = ctx.texture((_WIDTH, rows), 4, dtype="f4")
+    fbo = ctx.framebuffer(color_attachments=[out])
+    try:
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, ctex.glo)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glBindTexture(T, name)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        for i, lv in enumerate(levels):
+            lv = np.ascontiguousarray(lv)
+            if target == "1D":
+                gl.glTexImage1D(T, i, internalformat, lv.shape[0], 0, format, type, lv)
+            elif target in ("2D", "RECT"):
+                gl.glTexImage2D(T, i, internalformat, lv.shape[1], lv.shape[0], 0, format, type, lv)
+            elif target == "CUBE":
+                for f in range(6):
+                    gl.glTexImage2D(0x8515 + f, i, internalformat, lv.shape[2], lv.shape[1], 0,
+                                    format, type, np.ascontiguousarray(lv[f]))
+            else:
+                gl.glTexImage3D(T, i, internalformat, lv.shape[2], lv.shape[1], lv.shape[0], 0,
+                                format, type, lv)
+        st = dict(sampler_state)
+        if levels and target != "RECT":
+            st.setdefault("max_level", len(levels) - 1)
+        iparams = {"min_filter": gl.GL_TEXTURE_MIN_FILTER, "mag_filter": gl.GL_TEXTURE_MAG_FILTER,
+                   "wrap_s": gl.GL_TEXTURE_WRAP_S, "wrap_t": gl.GL_TEXTURE_WRAP_T,
+                   "wrap_r": gl.GL_TEXTURE_WRAP_R,
+                   "base_level": gl.GL_TEXTURE_BASE_LEVEL, "max_level": gl.GL_TEXTURE_MAX_LEVEL}
+        fparams = {"min_lod": gl.GL_TEXTURE_MIN_LOD, "max_lod": gl.GL_TEXTURE_MAX_LOD,
+                   "lod_bias": gl.GL_TEXTURE_LOD_BIAS}
+        for key, value in st.items():
+            if key in iparams:
+                gl.glTexParameteri(T, iparams[key], _gl_value(value))
+            elif key in fparams:
+                gl.glTexParameterf(T, fparams[key], float(value))
+            elif key == "border_color":
+                gl.glTexParameterfv(T, gl.GL_TEXTURE_BORDER_COLOR, np.asarray(value, np.float32))
+            elif key == "swizzle":
+                gl.glTexParameteriv(T, gl.GL_TEXTURE_SWIZZLE_RGBA, np.asarray(value, np.int32))
+            else:
+                raise KeyError(f"probe_tex: unknown sampler_state entry {key!r}")
+        err = gl.glGetError()
+        if err:
+            raise RuntimeError(f"probe_tex: GL error 0x{err:04X} while setting up the texture")
+        fbo.use()
+        ctx.viewport = (0, 0, _WIDTH, rows)
+        vao.render(mode=5)  # TRIANGLE_STRIP
+        result = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(-1, 4)
+    finally:
+        fbo.release()
+        out.release()
+        ctex.release()
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glBindTexture(T, saved_target)
+        gl.glDeleteTextures([name])
         _restore_state(gl, saved)
     return result[:n].copy()

@@ -53,6 +53,27 @@ def run_mipmaps(long: bool) -> FamilyResult:
     return result
 
 
+def run_format_sweeps() -> list:
+    """glGetTexImage / glTexImage2D over every (internal format, format, type)."""
+    from . import getteximage_sweep as G
+
+    out = []
+    for name, fn in (("getteximage-combinations", G.run), ("teximage-upload-combinations", G.run_uploads)):
+        start = time.perf_counter()
+        tried, accepted, exact, mismatches = fn()
+        result = FamilyResult(name, cases=tried, compared=accepted, agreed=exact)
+        known = getattr(G, "KNOWN_UPLOAD_GAPS", {})
+        for m in mismatches:
+            key = (int(m[1], 16), int(m[2], 16)) if len(m) > 2 else None
+            result.mismatches.append(m + (("expected failure: " + known[key]) if key in known else "NEW",))
+        result.soft_seconds = time.perf_counter() - start
+        result.mesa_seconds = float("nan")
+        result.notes = (f"{tried} combinations tried, {accepted} accepted by Mesa, {exact} byte-exact; "
+                        "time is both devices")
+        out.append(result)
+    return out
+
+
 def main(argv=None) -> int:
     """``pygl-soft conformance``: run the suite, print the table, write the report."""
     parser = argparse.ArgumentParser(prog="pygl-soft conformance", description=__doc__)
@@ -62,7 +83,8 @@ def main(argv=None) -> int:
     parser.add_argument("--seed", type=int, default=1, help="fuzzer seed (default 1)")
     parser.add_argument("--quick", action="store_true", help="default slices only (no long sweeps)")
     args = parser.parse_args(argv)
-    results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), run_mipmaps(not args.quick)]
+    results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
+               run_mipmaps(not args.quick)]
     print(table(results))
     from pygl_soft.reference import open_mesa
 

@@ -91,6 +91,15 @@ def _store(dst: np.ndarray, fmt, raw, format, type) -> None:
     texstore keeps stencil when only depth is given (``_mesa_texstore_z24_s8``).
     """
     prev = dst.reshape(-1, fmt.channels)
+    # (raw may be a PackedFloatArray carrying the client words: keep it as is)
+    if fmt.base_format == E.GL_STENCIL_INDEX and format != E.GL_STENCIL_INDEX and raw.ndim == 2 \
+            and raw.shape[1] > 1 and not client.layout(format, type).packed:
+        # A stencil texture given colour pixels: Mesa reads each row's first
+        # `width` elements as stencil indices, rows apart by the colour
+        # pixel's size (measured for RGBA, RGB, RG, LUMINANCE_ALPHA).
+        rows, width = dst.shape[0] * dst.shape[1], dst.shape[2]
+        raw = raw.reshape(rows, -1)[:, :width].reshape(-1, 1)
+        format = E.GL_STENCIL_INDEX
     stored = convert.to_storage(fmt, raw, format, type, prev=prev)
     dst[...] = np.asarray(stored).reshape(dst.shape)
 
@@ -500,6 +509,22 @@ def glGetTexImage(ctx, target, level, format, type, array=None):
     # Mesa reads a 1-D array back as `layers` images of one row each: the
     # pack IMAGE_HEIGHT is then the layer stride (texgetimage.c).
     w, h, d = (img.width, 1, img.height) if base == E.GL_TEXTURE_1D_ARRAY else (img.width, img.height, img.depth)
+    store = ctx.pack
+    if format == E.GL_STENCIL_INDEX and lay.bytes_per_pixel > 1:
+        # Mesa writes stencil read-backs as one byte per texel whatever the
+        # type, at the addresses the type's size gives (measured: each row's
+        # w bytes at the start of a w*sizeof(type) row, the rest untouched).
+        # Modelled as byte pixels in rows `sizeof(type)` times as long.
+        size = lay.bytes_per_pixel
+        tight = tight[:w * h * d]  # the stencil bytes, in texel order
+        store = dataclasses.replace(store, row_length=(store.row_length or w) * size,
+                                    skip_pixels=store.skip_pixels * size)
+        if owned:
+            full = np.zeros(w * h * d * size, np.uint8)
+            pixelstore.pack_image(dataclasses.replace(store, alignment=1), tight, w, h, d, 1, 1, image_dims, type,
+                                  out=full)
+            tight = full
+        lay = client.Layout(1, 1, 1, False) if not owned else lay
     if owned:
         size = pixelstore.required_size(ctx.pack, w, h, d, lay.bytes_per_pixel, lay.element_size, image_dims)
         if size > tight.size:
@@ -508,7 +533,7 @@ def glGetTexImage(ctx, target, level, format, type, array=None):
                 f"{ctx.pack.skip_pixels}, skip rows {ctx.pack.skip_rows}) needs {size} bytes but "
                 f"PyOpenGL's result array holds {tight.size}; pass an output array")
         return _as_pyopengl_result(tight.tobytes(), format, type, dims)
-    pixelstore.pack_image(ctx.pack, tight, w, h, d, lay.bytes_per_pixel, lay.element_size, image_dims, type,
+    pixelstore.pack_image(store, tight, w, h, d, lay.bytes_per_pixel, lay.element_size, image_dims, type,
                           out=array)
     return None
 

@@ -203,9 +203,9 @@ def channels(format: int) -> tuple:
 
 def layout(format: int, type: int) -> Layout:
     """The :class:`Layout` of a legal (format, type) pair."""
+    # GL_YCBCR_MESA counts 2 components in Mesa but is always one packed
+    # 16-bit value; it is decoded as that one value.
     comps = len(FORMATS[format])
-    if format == GL_YCBCR_MESA:
-        comps = 2  # as _mesa_components_in_format counts it
     if type == E.GL_BITMAP:
         return Layout(comps, 0, 1, True)
     if type in _ARRAY_TYPES:

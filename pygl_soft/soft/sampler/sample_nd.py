@@ -1,0 +1,251 @@
+"""llvmpipe's ``textureLod`` for any modelled colour format on 1D, 2D, 3D and 2D-array textures.
+
+Generalises :func:`.sample2d.sample_2d` (which stays the RGBA8 2D entry):
+
+* texels come from :mod:`.texels` -- 8-bit codes on the AoS path, float32
+  on the float path;
+* path choice (``lp_build_sample_soa_code``): AoS iff the format fits
+  8-bit unorm (:func:`.texels.fits_8unorm`: RGBA8, RGB8, R8, RG8, L8, A8,
+  LA8, I8, RGBA4, RGB565, RGB5_A1 -- not sRGB, 16-bit, snorm or float), every
+  wrap in use is REPEAT or CLAMP_TO_EDGE, and the min and mag image filters
+  agree (explicit LOD is per pixel);
+* axes are filtered x, then y, then z, with the per-axis formulas of
+  :mod:`.filter8` / :mod:`.filterf` (the 8-bit path re-quantises after each
+  lerp; the float path uses ``fma`` lerps);
+* 2D arrays: ``layer = clamp(round_half_even(r), 0, layers - 1)``
+  (``lp_build_layer_coord``), no filtering across layers; the level sizes
+  keep the layer count;
+* the border colour is clamped and rebased per format
+  (:func:`.texels.border_value`); TEXTURE_SWIZZLE is applied last
+  (border included); an incomplete texture samples as (0, 0, 0, 1)
+  (:func:`incomplete_result`).
+"""
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from ..linearf import flush_denormals
+from . import filter8, filterf
+from .lod import select_levels
+from .state import CLAMP_TO_EDGE, LINEAR, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
+from .texels import apply_swizzle, border_value, fits_8unorm, texels_8bit, texels_float
+
+F32 = np.float32
+
+__all__ = ["sample_nd", "incomplete_result", "uses_aos_nd", "TARGET_DIMS"]
+
+#: filtered dimensions and whether the last coordinate is an array layer
+TARGET_DIMS = {"1D": (1, False), "2D": (2, False), "3D": (3, False), "2D_ARRAY": (2, True),
+               "1D_ARRAY": (1, True)}
+
+
+def _split_params(params):
+    """(SamplerParams, wrap_r, swizzle) from a SamplerParams or a dict with extra keys."""
+    if isinstance(params, SamplerParams):
+        return params, REPEAT, None
+    d = dict(params)
+    wrap_r = d.pop("wrap_r", REPEAT)
+    swizzle = d.pop("swizzle", None)
+    p = SamplerParams.from_dict(d)
+    if isinstance(wrap_r, str):
+        from .state import ENUMS
+        wrap_r = ENUMS[wrap_r]
+    return p, wrap_r, swizzle
+
+
+def uses_aos_nd(fmt, params: SamplerParams, wraps) -> bool:
+    """True when llvmpipe takes its 8-bit AoS path for this format / state (explicit LOD)."""
+    simple = (REPEAT, CLAMP_TO_EDGE)
+    return (fits_8unorm(fmt) and all(w in simple for w in wraps)
+            and image_filter(params.min_filter) == image_filter(params.mag_filter))
+
+
+def incomplete_result(n: int) -> np.ndarray:
+    """(n, 4) float32 (0, 0, 0, 1): what an incomplete texture samples as (measured)."""
+    out = np.zeros((n, 4), F32)
+    out[:, 3] = 1
+    return out
+
+
+def _lerp_daz(w, a, b):
+    """``fma(w, b - a, a)`` under DAZ/FTZ: denormal operands and results are signed zeros.
+
+    Measured with denormal float32 texels: NEAREST returns them unchanged
+    (no arithmetic), LINEAR gives +0 where the exact lerp is denormal.
+    """
+    return flush_denormals(filterf.lerpf(w, flush_denormals(a), flush_denormals(b)))
+
+
+def _gather(tex, idx):
+    """tex (..., 4) indexed by per-axis index arrays given x first."""
+    return tex[tuple(reversed(idx))]
+
+
+def _level8(tex, cs, wraps, pots, img_filter):
+    """AoS: one level, (N,) coordinate per axis (x first) -> (N, 4) int64."""
+    tex = tex.astype(np.int64)
+    if img_filter == NEAREST:
+        return _gather(tex, [filter8.nearest_taps(c, tex.shape[-2 - k], w, p)
+                             for k, (c, w, p) in enumerate(zip(cs, wraps, pots))])
+    d = len(cs)
+    taps = [filter8.linear_taps(c, tex.shape[d - 1 - k], w, p)
+            for k, (c, w, p) in enumerate(zip(cs, wraps, pots))]
+    # corners, x fastest; reduce x, then y, then z
+    vals = {}
+    for bits in itertools.product((0, 1), repeat=d):
+        vals[bits] = _gather(tex, [taps[k][bits[k]] for k in range(d)])
+    for k in range(d):
+        w = taps[k][2][:, None]
+        nv = {}
+        for bits in itertools.product((0, 1), repeat=d - k - 1):
+            nv[bits] = filter8.lerp8(vals[(0,) + bits], vals[(1,) + bits], w)
+        vals = nv
+    return vals[()]
+
+
+def _levelf(texf, cs, wraps, pots, img_filter, border, nearest_mask=None):
+    """Float path: one level of float32 texels -> (N, 4) float32."""
+    d = len(cs)
+    sizes = [texf.shape[d - 1 - k] for k in range(d)]
+    if img_filter == NEAREST:
+        idx, inside = [], np.ones(cs[0].shape, bool)
+        for c, S, w, p in zip(cs, sizes, wraps, pots):
+            i, ins = filterf.nearest_taps(c, S, w, p)
+            idx.append(i)
+            inside &= ins
+        v = _gather(texf, idx)
+        return np.where(inside[:, None], v, border[None, :]).astype(F32)
+    taps = [filterf.linear_taps(c, S, w, p) for c, S, w, p in zip(cs, sizes, wraps, pots)]
+    weights = []
+    for t in taps:
+        w = t[2]
+        if nearest_mask is not None:
+            w = np.where(nearest_mask, (w > F32(0.5)).astype(F32), w).astype(F32)
+        weights.append(w[:, None])
+    vals = {}
+    for bits in itertools.product((0, 1), repeat=d):
+        idx = [taps[k][bits[k]] for k in range(d)]
+        ins = np.ones(cs[0].shape, bool)
+        for k in range(d):
+            ins &= taps[k][3 + bits[k]]
+        vals[bits] = np.where(ins[:, None], _gather(texf, idx), border[None, :]).astype(F32)
+    for k in range(d):
+        nv = {}
+        for bits in itertools.product((0, 1), repeat=d - k - 1):
+            nv[bits] = _lerp_daz(weights[k], vals[(0,) + bits], vals[(1,) + bits])
+        vals = nv
+    return vals[()]
+
+
+def sample_nd(levels, fmt, params, coords: np.ndarray, lod, *, target: str = "2D",
+              groups=None) -> np.ndarray:
+    """Sample stored texels of ``fmt`` as llvmpipe's ``textureLod`` does.
+
+    Parameters
+    ----------
+    levels : list of numpy.ndarray
+        Stored texels per level (level 0 first), as ``TextureImage.data`` /
+        :func:`pygl_soft.formats.convert.to_storage` give them, shaped
+        ``(W, C)`` (1D), ``(H, W, C)`` (2D, 1D_ARRAY: H = layers),
+        ``(D, H, W, C)`` (3D, 2D_ARRAY: D = layers). An empty list means an
+        incomplete texture.
+    fmt : pygl_soft.formats.internal.InternalFormat
+    params : SamplerParams or dict
+        A dict may add ``wrap_r`` and ``swizzle`` (4 GL enums).
+    coords : numpy.ndarray
+        (N, k) float32; k = filtered dimensions (+1 for the layer).
+    lod : numpy.ndarray
+        (N,) float32 explicit LODs.
+    target : {'1D', '2D', '3D', '2D_ARRAY', '1D_ARRAY'}
+    groups : numpy.ndarray, optional
+        SIMD-vector ids (:func:`.sample2d.fragment_groups`).
+
+    Returns
+    -------
+    numpy.ndarray
+        (N, 4) float32.
+    """
+    with np.errstate(invalid="ignore", over="ignore"):
+        return _sample_nd(levels, fmt, params, coords, lod, target, groups)
+
+
+def _sample_nd(levels, fmt, params, coords, lod, target, groups):
+    params, wrap_r, swizzle = _split_params(params)
+    d, layered = TARGET_DIMS[target]
+    coords = flush_denormals(np.asarray(coords, F32).reshape(len(coords), -1))
+    n = coords.shape[0]
+    if not levels:
+        return apply_swizzle(incomplete_result(n), swizzle)
+    lod = flush_denormals(np.broadcast_to(np.asarray(lod, F32), (n,)))
+    wraps = [params.wrap_s, params.wrap_t, wrap_r][:d]
+    aos = uses_aos_nd(fmt, params, wraps)
+    cs = [coords[:, k] for k in range(d)]
+    base_shape = levels[0].shape[:-1]
+    if layered:
+        nl = base_shape[0]
+        # lp_build_layer_coord: round half to even, clamped to the layers
+        layer = np.clip(filter8.cvt_i32(np.rint(coords[:, d])), 0, nl - 1)
+        base_shape = base_shape[1:]
+    sizes0 = list(reversed(base_shape))  # x first
+    pots = [s & (s - 1) == 0 for s in sizes0]
+
+    sel = select_levels(lod, params, len(levels))
+    is_min, l0, l1, frac = sel
+    minf, magf = image_filter(params.min_filter), image_filter(params.mag_filter)
+    blend = mip_filter(params.min_filter) == LINEAR
+
+    def level_tex(L, conv):
+        t = conv(fmt, levels[int(L)])
+        return t
+
+    def per_level(lv, fn, dtype):
+        out = np.zeros((n, 4), dtype)
+        for L in np.unique(lv):
+            idx = np.nonzero(lv == L)[0]
+            tex = level_tex(L, texels_8bit if aos else texels_float)
+            if layered:
+                for ly in np.unique(layer[idx]):
+                    sub = idx[layer[idx] == ly]
+                    out[sub] = fn(tex[int(ly)], sub)
+            else:
+                out[idx] = fn(tex, idx)
+        return out
+
+    if aos:
+        def f8(lv):
+            return per_level(lv, lambda tex, i: _level8(tex, [c[i] for c in cs], wraps, pots, minf), np.int64)
+        c = f8(l0)
+        if blend:
+            w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)[:, None]
+            c = filter8.lerp8(c, f8(l1), w8)
+        out = filterf.to_float(c)
+    else:
+        border = border_value(fmt, params.border_color)
+        if minf == magf:
+            linear = np.full(n, minf == LINEAR)
+            nearest_mask = np.zeros(n, bool)
+        else:
+            needs_linear = is_min if minf == LINEAR else ~is_min
+            gid = np.arange(n) if groups is None else np.asarray(groups, np.int64)
+            _, inv = np.unique(gid, return_inverse=True)
+            any_lin = np.zeros(inv.max() + 1 if n else 0, bool)
+            np.logical_or.at(any_lin, inv, needs_linear)
+            linear = any_lin[inv]
+            nearest_mask = ~needs_linear
+
+        def one(tex, i):
+            res = np.empty((i.size, 4), F32)
+            lin = linear[i]
+            a, b = i[lin], i[~lin]
+            if a.size:
+                res[lin] = _levelf(tex, [c[a] for c in cs], wraps, pots, LINEAR, border, nearest_mask[a])
+            if b.size:
+                res[~lin] = _levelf(tex, [c[b] for c in cs], wraps, pots, NEAREST, border)
+            return res
+
+        out = per_level(l0, one, F32)
+        if blend:
+            out = _lerp_daz(frac[:, None], out, per_level(l1, one, F32))
+    return apply_swizzle(out.astype(F32), swizzle)
