@@ -55,12 +55,14 @@ class Progress:
 
 def table(results: list[FamilyResult]) -> str:
     """The summary as a fixed-width text table."""
-    head = f"{'family':<26} {'cases':>7} {'compared':>10} {'agree %':>9} {'soft s':>8} {'mesa s':>8} {'ratio':>6}"
+    head = f"{'family':<28} {'cases':>7} {'compared':>10} {'agree %':>9} {'soft s':>8} {'mesa s':>8} {'ratio':>6}"
     lines = [head, "-" * len(head)]
     for r in results:
-        ratio = r.soft_seconds / r.mesa_seconds if r.mesa_seconds else float("nan")
-        lines.append(f"{r.family:<26} {r.cases:>7} {r.compared:>10} {100 * r.share:>9.4f} "
-                     f"{r.soft_seconds:>8.2f} {r.mesa_seconds:>8.2f} {ratio:>6.2f}")
+        timed = r.mesa_seconds == r.mesa_seconds and r.mesa_seconds > 0  # not NaN: devices timed apart
+        mesa = f"{r.mesa_seconds:>8.2f}" if timed else f"{'n/a':>8}"
+        ratio = f"{r.soft_seconds / r.mesa_seconds:>6.2f}" if timed else f"{'n/a':>6}"
+        lines.append(f"{r.family:<28} {r.cases:>7} {r.compared:>10} {100 * r.share:>9.4f} "
+                     f"{r.soft_seconds:>8.2f} {mesa} {ratio}")
     return "\n".join(lines)
 
 

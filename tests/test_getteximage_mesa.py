@@ -232,9 +232,9 @@ def _run_internal(gl, internal):
                 continue
             counts["accepted"] += 1
             if rt == E.GL_BITMAP:
-                ours = V.download_bytes(fmt, stored, rf, rt)  # bits: not raw values
+                ours = V.download_bytes(fmt, stored, rf, rt, W)  # bits: not raw values
             else:
-                ours = C.encode(V.from_storage(fmt, stored, rf, rt), rf, rt)
+                ours = C.encode(V.from_storage(fmt, stored, rf, rt, W), rf, rt)
             a, b, skip = _mask_undefined_stencil(fmt, uf, rf, rt, ours, out.raw)
             if skip:
                 counts["undefined"] += 1

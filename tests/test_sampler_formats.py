@@ -233,7 +233,7 @@ def test_swizzle(mesa_clean, name):
 
 
 def test_incomplete(mesa_clean):
-    """No image, and a mipmapped filter on a one-level chain: (0, 0, 0, 1) (swizzled too)."""
+    """No image, and a mipmapped filter on a one-level chain: (0, 0, 0, 1), swizzle ignored."""
     rng = np.random.default_rng(_seed("incomplete"))
     coords = make_coords(rng, (4, 4))
     lod = rng.choice(LODS, len(coords)).astype(F32)

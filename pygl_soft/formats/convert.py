@@ -360,7 +360,21 @@ def _unpack_float_z(fmt: InternalFormat, stored) -> np.ndarray:
     return d.astype(np.float32)
 
 
-def _download_depthstencil(fmt, stored, format, type):
+def _byte_per_pixel_image(values, format, type, width):
+    """A buffer the size of the (format, type) image holding one byte a pixel
+    at the start of each row, as Mesa writes GL_STENCIL_INDEX and
+    GL_COLOR_INDEX readbacks whatever the type; the rest stays 0."""
+    n = values.shape[0]
+    width = n if not width else width
+    lay = C.layout(format, type)
+    stride = width * max(lay.bytes_per_pixel, 1)
+    buf = np.zeros(n * max(lay.bytes_per_pixel, 1), np.uint8)
+    rows = np.arange(n) // width
+    buf[rows * stride + np.arange(n) % width] = values
+    return buf.tobytes()
+
+
+def _download_depthstencil(fmt, stored, format, type, width=None):
     stored = np.asarray(stored)
     n = stored.shape[0]
     if format == E.GL_DEPTH_COMPONENT:
@@ -368,10 +382,7 @@ def _download_depthstencil(fmt, stored, format, type):
     if format == E.GL_STENCIL_INDEX:
         # get_tex_stencil writes one ubyte per pixel whatever the type.
         s = stored[:, fmt.channel_names.index("S")].astype(np.int64) & 0xFF
-        lay = C.layout(format, type)
-        buf = np.zeros(n * max(lay.bytes_per_pixel, 1), np.uint8)
-        buf[:n] = s
-        return buf.tobytes()
+        return _byte_per_pixel_image(s.astype(np.uint8), format, type, width)
     # GL_DEPTH_STENCIL
     d = stored[:, 0]
     s = stored[:, 1].astype(np.int64) & 0xFF
@@ -396,11 +407,14 @@ _NEEDS_CLAMP_FREE = {E.GL_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_HALF_FLOA
                      E.GL_UNSIGNED_INT_5_9_9_9_REV}
 
 
-def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: int) -> bytes:
+def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: int,
+                   width: int | None = None) -> bytes:
     """Stored texels -> the tight bytes glGetTexImage writes (``_mesa_GetTexSubImage_sw``).
 
-    For GL_STENCIL_INDEX Mesa writes one byte per pixel whatever ``type``;
-    the bytes it leaves alone come back as 0 here.
+    For GL_STENCIL_INDEX and GL_COLOR_INDEX Mesa writes one byte per pixel
+    whatever ``type``, at the start of each row of the (format, type) image:
+    ``width`` (pixels per row, default all in one row) places them; the
+    bytes Mesa leaves alone come back as 0 here.
     """
     stored = np.asarray(stored)
     n = stored.shape[0]
@@ -427,7 +441,7 @@ def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: i
     if format == E.GL_COLOR_INDEX and (fmt.is_depth or fmt.is_stencil):
         raise ValueError("glGetTexImage(GL_COLOR_INDEX) of a depth/stencil texture crashes Mesa")
     if format in (E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL, E.GL_STENCIL_INDEX):
-        return _download_depthstencil(fmt, stored, format, type)
+        return _download_depthstencil(fmt, stored, format, type, width)
     # get_tex_rgba
     dt = mf.datatype
     clamp = False
@@ -462,18 +476,17 @@ def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: i
     else:
         out = format_convert(dst, src_mf, data, rebase)
     if isinstance(dst, MFormat) and dst.name == "NONE":
-        lay = C.layout(format, type)
-        buf = np.zeros(n * max(lay.bytes_per_pixel, 1), np.uint8)
-        buf[:n] = np.asarray(out).reshape(n)
-        return buf.tobytes()
+        return _byte_per_pixel_image(np.asarray(out).reshape(n).astype(np.uint8), format, type, width)
     return _engine_to_bytes(dst, out)
 
 
-def from_storage(fmt: InternalFormat, stored: np.ndarray, format: int, type: int) -> np.ndarray:
+def from_storage(fmt: InternalFormat, stored: np.ndarray, format: int, type: int,
+                 width: int | None = None) -> np.ndarray:
     """Stored texels -> raw client values, as glGetTexImage computes them.
 
-    The result feeds :func:`client.encode`; see :func:`download_bytes`.
+    The result feeds :func:`client.encode`; see :func:`download_bytes` (and
+    its ``width``) for what Mesa writes.
     """
     stored = np.asarray(stored)
-    tight = download_bytes(fmt, stored, format, type)
+    tight = download_bytes(fmt, stored, format, type, width)
     return C.decode(tight, format, type, stored.shape[0])

@@ -17,7 +17,7 @@ Generalises :func:`.sample2d.sample_2d` (which stays the RGBA8 2D entry):
   keep the layer count;
 * the border colour is clamped and rebased per format
   (:func:`.texels.border_value`); TEXTURE_SWIZZLE is applied last
-  (border included); an incomplete texture samples as (0, 0, 0, 1)
+  (border included); an incomplete texture samples as (0, 0, 0, 1), unswizzled
   (:func:`incomplete_result`).
 """
 from __future__ import annotations
@@ -177,7 +177,7 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
     coords = flush_denormals(np.asarray(coords, F32).reshape(len(coords), -1))
     n = coords.shape[0]
     if not levels:
-        return apply_swizzle(incomplete_result(n), swizzle)
+        return incomplete_result(n)  # measured: TEXTURE_SWIZZLE does not apply
     lod = flush_denormals(np.broadcast_to(np.asarray(lod, F32), (n,)))
     wraps = [params.wrap_s, params.wrap_t, wrap_r][:d]
     aos = uses_aos_nd(fmt, params, wraps)
@@ -247,5 +247,15 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
 
         out = per_level(l0, one, F32)
         if blend:
-            out = _lerp_daz(frac[:, None], out, per_level(l1, one, F32))
+            # lp_build_sample_mipmap: the second level is fetched and blended
+            # only when some lane of the SIMD vector has frac > 0; otherwise
+            # the vector keeps level 0 as is (measured: an Inf / NaN texel on
+            # level 1 does not leak into samples at integer LODs)
+            gid = np.arange(n) if groups is None else np.asarray(groups, np.int64)
+            _, inv = np.unique(gid, return_inverse=True)
+            need = np.zeros(inv.max() + 1 if n else 0, bool)
+            np.logical_or.at(need, inv, frac > 0)
+            need = need[inv]
+            blended = _lerp_daz(frac[:, None], out, per_level(l1, one, F32))
+            out = np.where(need[:, None], blended, out)
     return apply_swizzle(out.astype(F32), swizzle)
