@@ -16,7 +16,9 @@ depth/stencil texture crashes it, and GL_STENCIL_INDEX with GL_BITMAP (upload
 into a stencil texture, or readback) hangs it (``unreachable()`` in
 ``_mesa_format_from_format_and_type``); those are skipped.  A depth/stencil
 texture uploaded with GL_DEPTH_COMPONENT has undefined stencil (Mesa leaves
-malloc'ed memory there), so its stencil bytes are not compared.
+malloc'ed memory there), so its stencil bytes are not compared; nor is a
+stencil texture given GL_UNSIGNED_INT_10F_11F_11F_REV data (undefined
+behaviour in Mesa's ``extract_uint_indexes``).
 """
 import ctypes
 import os
@@ -172,9 +174,13 @@ def _cases(internal):
     return chosen
 
 
-def _mask_undefined_stencil(fmt, upload_format, rf, rt, a: bytes, b: bytes):
+def _mask_undefined_stencil(fmt, upload_format, upload_type, rf, rt, a: bytes, b: bytes):
     """Blank the stencil bytes Mesa leaves undefined (depth-only upload into a
-    depth/stencil texture).  Returns (a, b, skip_compare)."""
+    depth/stencil texture; GL_UNSIGNED_INT_10F_11F_11F_REV data into a stencil
+    texture, where ``extract_uint_indexes`` reaches ``unreachable()`` and this
+    build returns memory garbage).  Returns (a, b, skip_compare)."""
+    if fmt.base_format == E.GL_STENCIL_INDEX and upload_type == E.GL_UNSIGNED_INT_10F_11F_11F_REV:
+        return a, b, True
     if not (fmt.base_format == E.GL_DEPTH_STENCIL and upload_format == E.GL_DEPTH_COMPONENT):
         return a, b, False
     if rf == E.GL_STENCIL_INDEX:
@@ -209,7 +215,7 @@ def _run_internal(gl, internal):
         assert gl.glGetError() == 0, ("upload refused", hex(internal), hex(uf), hex(ut))
         fmt = I.lookup(internal, uf, ut)
         raw = C.decode(data, uf, ut, COUNT)
-        stored = V.to_storage(fmt, raw, uf, ut)
+        stored = V.to_storage(fmt, raw, uf, ut, width=W)
         assert stored.shape == (COUNT, fmt.channels) and stored.dtype == fmt.dtype
         for rf, rt in readbacks:
             if rf == E.GL_COLOR_INDEX and (fmt.is_depth or fmt.is_stencil):
@@ -235,7 +241,7 @@ def _run_internal(gl, internal):
                 ours = V.download_bytes(fmt, stored, rf, rt, W)  # bits: not raw values
             else:
                 ours = C.encode(V.from_storage(fmt, stored, rf, rt, W), rf, rt)
-            a, b, skip = _mask_undefined_stencil(fmt, uf, rf, rt, ours, out.raw)
+            a, b, skip = _mask_undefined_stencil(fmt, uf, ut, rf, rt, ours, out.raw)
             if skip:
                 counts["undefined"] += 1
                 continue

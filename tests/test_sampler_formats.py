@@ -246,3 +246,34 @@ def test_incomplete(mesa_clean):
         got = sample_nd([], f, {k: v for k, v in state.items() if k != "max_level"}, coords, lod)
         r = check(f"incomplete-{len(levels)}-{sorted(state)}", *figures(ref, got))
         assert r is None, r
+
+
+def _rect_coords(rng, sizes, n=512):
+    """Unnormalised coordinates: random in [-S, 2S] and integer / half-integer boundaries +-1 ulp."""
+    cols = []
+    for S in sizes:
+        k = np.arange(-S, 2 * S + 1).astype(F32)
+        b = np.concatenate([k, np.nextafter(k, F32(np.inf)), np.nextafter(k, F32(-np.inf)), k + F32(0.5)])
+        col = np.concatenate([rng.uniform(-S, 2 * S, n // 2).astype(F32), rng.choice(b, n - n // 2)])
+        cols.append(col)
+    return np.stack(cols, 1).astype(F32)
+
+
+@pytest.mark.parametrize("name", ["RGBA8", "RGB565", "SRGB8_ALPHA8", "RGBA32F", "LUMINANCE8_ALPHA8"])
+def test_rectangle(mesa_clean, name):
+    """GL_TEXTURE_RECTANGLE (texture(), unnormalised coordinates), 7x5, each legal wrap and filter."""
+    ifmt, fmt, typ, _ = FORMATS[name]
+    failures = []
+    for flt in ["NEAREST", "LINEAR"]:
+        for wrap in ["CLAMP_TO_EDGE", "CLAMP", "CLAMP_TO_BORDER"]:
+            rng = np.random.default_rng(_seed("rect", name, flt, wrap))
+            cl = client_levels(rng, name, (7, 5))[:1]
+            f, st = stored_levels(name, cl)
+            coords = _rect_coords(rng, (7, 5))
+            state = dict(min_filter=flt, mag_filter=flt, wrap_s=wrap, wrap_t=wrap, border_color=BORDER)
+            ref = probe_tex(cl, state, coords, target="RECT", internalformat=ifmt, format=fmt, type=typ)
+            got = sample_nd(st, f, state, coords, np.zeros(len(coords), F32), target="RECT")
+            r = check(f"{name}-RECT-{flt}-{wrap}", *figures(ref, got))
+            if r:
+                failures.append(r)
+    assert not failures, "\n".join(failures)

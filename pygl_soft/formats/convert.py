@@ -188,28 +188,58 @@ def _unpack_depth(tight: bytes, type: int, count: int, dst: str, depth_max: int)
     return np.where(z >= float(0xFFFFFFFF), 0xFFFFFFFF, N.trunc_f(z) & 0xFFFFFFFF)
 
 
-def _unpack_stencil(tight: bytes, type: int, count: int):
-    """``_mesa_unpack_stencil_span`` to ubyte: the low 8 bits of each index."""
-    if type == E.GL_BITMAP:
-        raw = C.decode(tight, E.GL_STENCIL_INDEX, type, count)[:, 0].astype(np.int64)
-    elif type == E.GL_UNSIGNED_INT_24_8:
-        raw = np.frombuffer(tight, "<u4")[:count].astype(np.int64)
-    elif type == E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV:
-        raw = np.frombuffer(tight, "<u4")[:2 * count].reshape(count, 2)[:, 1].astype(np.int64)
-    elif type == E.GL_FLOAT:
-        raw = N.trunc_f(np.frombuffer(tight, "<f4")[:count])
-    elif type in (E.GL_HALF_FLOAT, C.GL_HALF_FLOAT_OES):
-        raw = N.trunc_f(N.half_to_float(np.frombuffer(tight, "<u2")[:count]))
-    else:
-        raw = C.decode(tight, E.GL_STENCIL_INDEX, type, count)[:, 0].astype(np.int64)
-    return raw & 0xFF
+_STENCIL_ARRAY = {E.GL_UNSIGNED_BYTE: "<u1", E.GL_BYTE: "<i1", E.GL_UNSIGNED_SHORT: "<u2",
+                  E.GL_SHORT: "<i2", E.GL_UNSIGNED_INT: "<u4", E.GL_INT: "<i4"}
 
 
-def _store_depth(fmt: InternalFormat, tight: bytes, format: int, type: int, count: int, prev):
+def _unpack_stencil(tight: bytes, format: int, type: int, count: int, width=None):
+    """``_mesa_unpack_stencil_span`` to ubyte: the low 8 bits of each index.
+
+    Mesa reads ``width`` single values of ``type`` from the start of each row
+    whatever ``format`` is (``_mesa_texstore_s8`` is also reached with colour
+    formats such as GL_RGBA), rows being ``width * bytes_per_pixel(format,
+    type)`` apart.  For packed colour types ``extract_uint_indexes`` hits
+    ``unreachable()``; this build then behaves as for GL_BITMAP (measured), or
+    gives 0 for the packed-float types.
+    """
+    width = count if not width else width
+    lay = C.layout(format, type)
+    stride = (width + 7) // 8 if type == E.GL_BITMAP else width * lay.bytes_per_pixel
+    buf = np.frombuffer(tight, np.uint8)
+    nrows = (count + width - 1) // width
+    out = np.zeros(count, np.int64)
+    for r in range(nrows):
+        row = buf[r * stride:]
+        n = min(width, count - r * width)
+        out[r * width:r * width + n] = _stencil_row(row, type, n)
+    return out & 0xFF
+
+
+def _stencil_row(row: np.ndarray, type: int, n: int):
+    """``extract_uint_indexes`` for one row of ``n`` pixels."""
+    if type in _STENCIL_ARRAY:
+        dt = np.dtype(_STENCIL_ARRAY[type])
+        return row[:n * dt.itemsize].view(dt).astype(np.int64)
+    if type == E.GL_UNSIGNED_INT_24_8:
+        return row[:4 * n].view("<u4").astype(np.int64)
+    if type == E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV:
+        return row[:8 * n].view("<u4").reshape(n, 2)[:, 1].astype(np.int64)
+    if type == E.GL_FLOAT:
+        return N.trunc_f(row[:4 * n].view("<f4"))
+    if type in (E.GL_HALF_FLOAT, C.GL_HALF_FLOAT_OES):
+        return N.trunc_f(N.half_to_float(row[:2 * n].view("<u2")))
+    if type in (E.GL_UNSIGNED_INT_10F_11F_11F_REV, E.GL_UNSIGNED_INT_5_9_9_9_REV):
+        return np.zeros(n, np.int64)
+    # GL_BITMAP, and what unreachable() does for the other packed types
+    return np.unpackbits(row[:(n + 7) // 8])[:n].astype(np.int64)
+
+
+def _store_depth(fmt: InternalFormat, tight: bytes, format: int, type: int, count: int, prev,
+                 width=None):
     pipe = fmt.pipe
     out = np.zeros((count, fmt.channels), fmt.dtype) if prev is None else np.array(prev, fmt.dtype)
     if pipe == "S8_UINT":
-        out[:, 0] = _unpack_stencil(tight, type, count)
+        out[:, 0] = _unpack_stencil(tight, format, type, count, width)
         return out
     if pipe in ("Z16_UNORM", "Z24X8_UNORM", "Z32_UNORM", "Z32_FLOAT"):
         dst, dmax = {"Z16_UNORM": ("ushort", 0xFFFF), "Z24X8_UNORM": ("uint", 0xFFFFFF),
@@ -220,13 +250,13 @@ def _store_depth(fmt: InternalFormat, tight: bytes, format: int, type: int, coun
         if format != E.GL_STENCIL_INDEX:
             out[:, 0] = _unpack_depth(tight, type, count, "uint", 0xFFFFFF) & 0xFFFFFF
         if format != E.GL_DEPTH_COMPONENT:
-            out[:, 1] = _unpack_stencil(tight, type, count)
+            out[:, 1] = _unpack_stencil(tight, format, type, count, width)
         return out
     if pipe == "Z32_FLOAT_S8X24_UINT":
         if format != E.GL_STENCIL_INDEX:
             out[:, 0] = _unpack_depth(tight, type, count, "float", 0)
         if format != E.GL_DEPTH_COMPONENT:
-            out[:, 1] = _unpack_stencil(tight, type, count)
+            out[:, 1] = _unpack_stencil(tight, format, type, count, width)
         return out
     raise ValueError(pipe)
 
@@ -238,12 +268,14 @@ def _color_index_rgba(count: int):
 
 
 def upload_bytes(fmt: InternalFormat, tight, format: int, type: int, count: int,
-                 prev=None) -> np.ndarray:
+                 prev=None, width=None) -> np.ndarray:
     """Tight client bytes -> stored texels (``_mesa_texstore``).
 
     ``prev`` (stored texels) supplies what an upload leaves unwritten: the
     depth of a combined depth/stencil texture given only stencil, or the
     stencil given only depth (Mesa leaves those uninitialised / unchanged).
+    ``width`` (pixels per row; default: one row) matters only where Mesa
+    reads fewer bytes than a row holds: stencil textures given colour data.
     """
     tight = bytes(tight)
     if fmt.base_format in (E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL, E.GL_STENCIL_INDEX):
@@ -252,7 +284,7 @@ def upload_bytes(fmt: InternalFormat, tight, format: int, type: int, count: int,
             data = _client_data(src if isinstance(src, ArrayFmt) else mformat(src.name), tight, count)
             if isinstance(src, ArrayFmt):
                 return data.reshape(count, 1).astype(fmt.dtype)
-        return _store_depth(fmt, tight, format, type, count, prev)
+        return _store_depth(fmt, tight, format, type, count, prev, width)
     dst = fmt.mformat.linear()
     if format == E.GL_COLOR_INDEX:
         src = ArrayFmt("u", 8, 4, (0, 1, 2, 3), True)
@@ -273,7 +305,8 @@ def upload_bytes(fmt: InternalFormat, tight, format: int, type: int, count: int,
     return engine_to_storage(fmt, format_convert(dst, src, data, rebase))
 
 
-def to_storage(fmt: InternalFormat, raw: np.ndarray, format: int, type: int, prev=None) -> np.ndarray:
+def to_storage(fmt: InternalFormat, raw: np.ndarray, format: int, type: int, prev=None,
+               width=None) -> np.ndarray:
     """Client raw values (from :func:`client.decode`) -> stored texels.
 
     Returns an array of shape ``(count, fmt.channels)`` and dtype
@@ -282,7 +315,7 @@ def to_storage(fmt: InternalFormat, raw: np.ndarray, format: int, type: int, pre
     """
     tight = C.encode(raw, format, type)
     count = np.asarray(raw).shape[0]
-    return upload_bytes(fmt, tight, format, type, count, prev)
+    return upload_bytes(fmt, tight, format, type, count, prev, width)
 
 
 # ---------------------------------------------------------------- readback
@@ -361,16 +394,24 @@ def _unpack_float_z(fmt: InternalFormat, stored) -> np.ndarray:
 
 
 def _byte_per_pixel_image(values, format, type, width):
-    """A buffer the size of the (format, type) image holding one byte a pixel
-    at the start of each row, as Mesa writes GL_STENCIL_INDEX and
-    GL_COLOR_INDEX readbacks whatever the type; the rest stays 0."""
+    """One byte a pixel at the start of each row of the (format, type) image,
+    as Mesa writes GL_STENCIL_INDEX and GL_COLOR_INDEX readbacks whatever the
+    type; the rest stays 0.  With GL_BITMAP the rows are ``ceil(width / 8)``
+    bytes apart, so a row's bytes run over the next rows' (the last row
+    written wins) and past the image's end."""
     n = values.shape[0]
     width = n if not width else width
     lay = C.layout(format, type)
-    stride = width * max(lay.bytes_per_pixel, 1)
-    buf = np.zeros(n * max(lay.bytes_per_pixel, 1), np.uint8)
-    rows = np.arange(n) // width
-    buf[rows * stride + np.arange(n) % width] = values
+    if type == E.GL_BITMAP:
+        stride = (width + 7) // 8
+    else:
+        stride = width * lay.bytes_per_pixel
+    nrows = (n + width - 1) // width
+    size = max(n * max(lay.bytes_per_pixel, 1), (nrows - 1) * stride + width)
+    buf = np.zeros(size, np.uint8)
+    for r in range(nrows):  # row order matters when rows overlap
+        row = values[r * width:(r + 1) * width]
+        buf[r * stride:r * stride + row.size] = row
     return buf.tobytes()
 
 
@@ -402,9 +443,11 @@ def _download_depthstencil(fmt, stored, format, type, width=None):
     return w.astype("<u4").tobytes()
 
 
+# texgetimage.c type_needs_clamping: types that can hold negative values.
+# GL_HALF_FLOAT_OES is not among them (so it clamps to [0, 1]), unlike
+# GL_HALF_FLOAT.
 _NEEDS_CLAMP_FREE = {E.GL_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_HALF_FLOAT,
-                     C.GL_HALF_FLOAT_OES, E.GL_UNSIGNED_INT_10F_11F_11F_REV,
-                     E.GL_UNSIGNED_INT_5_9_9_9_REV}
+                     E.GL_UNSIGNED_INT_10F_11F_11F_REV, E.GL_UNSIGNED_INT_5_9_9_9_REV}
 
 
 def download_bytes(fmt: InternalFormat, stored: np.ndarray, format: int, type: int,

@@ -94,7 +94,7 @@ def float_to_unorm(x, bits: int) -> np.ndarray:
     which wraps to 0; NaN passes both comparisons and gives 0.
     """
     x = f32(x)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", over="ignore"):
         prod = x * F32(float(umax(bits)))
     r = lrint_f(prod) & 0xFFFFFFFF
     r = np.where(x > F32(1.0), umax(bits), r)
@@ -108,7 +108,7 @@ def float_to_snorm(x, bits: int) -> np.ndarray:
     32 bits), returned here as int64.
     """
     x = f32(x)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", over="ignore"):
         prod = x * F32(float(smax(bits)))
     r = lrint_f(prod).astype(np.int32).astype(np.int64)
     r = np.where(x > F32(1.0), smax(bits), r)

@@ -27,7 +27,7 @@ import itertools
 import numpy as np
 
 from ..linearf import flush_denormals
-from . import filter8, filterf
+from . import filter8, filterf, unnorm
 from .lod import select_levels
 from .state import CLAMP_TO_EDGE, LINEAR, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
 from .texels import apply_swizzle, border_value, fits_8unorm, texels_8bit, texels_float
@@ -37,7 +37,7 @@ F32 = np.float32
 __all__ = ["sample_nd", "incomplete_result", "uses_aos_nd", "TARGET_DIMS"]
 
 #: filtered dimensions and whether the last coordinate is an array layer
-TARGET_DIMS = {"1D": (1, False), "2D": (2, False), "3D": (3, False), "2D_ARRAY": (2, True),
+TARGET_DIMS = {"1D": (1, False), "2D": (2, False), "3D": (3, False), "2D_ARRAY": (2, True), "RECT": (2, False),
                "1D_ARRAY": (1, True)}
 
 
@@ -83,15 +83,20 @@ def _gather(tex, idx):
     return tex[tuple(reversed(idx))]
 
 
-def _level8(tex, cs, wraps, pots, img_filter):
+def _level8(tex, cs, wraps, pots, img_filter, rect=False):
     """AoS: one level, (N,) coordinate per axis (x first) -> (N, 4) int64."""
     tex = tex.astype(np.int64)
-    if img_filter == NEAREST:
-        return _gather(tex, [filter8.nearest_taps(c, tex.shape[-2 - k], w, p)
-                             for k, (c, w, p) in enumerate(zip(cs, wraps, pots))])
     d = len(cs)
-    taps = [filter8.linear_taps(c, tex.shape[d - 1 - k], w, p)
-            for k, (c, w, p) in enumerate(zip(cs, wraps, pots))]
+    if img_filter == NEAREST:
+        if rect:
+            return _gather(tex, [unnorm.nearest8(c, tex.shape[d - 1 - k], w) for k, (c, w) in enumerate(zip(cs, wraps))])
+        return _gather(tex, [filter8.nearest_taps(c, tex.shape[d - 1 - k], w, p)
+                             for k, (c, w, p) in enumerate(zip(cs, wraps, pots))])
+    if rect:
+        taps = [unnorm.linear8(c, tex.shape[d - 1 - k], w) for k, (c, w) in enumerate(zip(cs, wraps))]
+    else:
+        taps = [filter8.linear_taps(c, tex.shape[d - 1 - k], w, p)
+                for k, (c, w, p) in enumerate(zip(cs, wraps, pots))]
     # corners, x fastest; reduce x, then y, then z
     vals = {}
     for bits in itertools.product((0, 1), repeat=d):
@@ -105,19 +110,20 @@ def _level8(tex, cs, wraps, pots, img_filter):
     return vals[()]
 
 
-def _levelf(texf, cs, wraps, pots, img_filter, border, nearest_mask=None):
+def _levelf(texf, cs, wraps, pots, img_filter, border, nearest_mask=None, rect=False):
     """Float path: one level of float32 texels -> (N, 4) float32."""
     d = len(cs)
     sizes = [texf.shape[d - 1 - k] for k in range(d)]
     if img_filter == NEAREST:
         idx, inside = [], np.ones(cs[0].shape, bool)
         for c, S, w, p in zip(cs, sizes, wraps, pots):
-            i, ins = filterf.nearest_taps(c, S, w, p)
+            i, ins = unnorm.nearestf(c, S, w) if rect else filterf.nearest_taps(c, S, w, p)
             idx.append(i)
             inside &= ins
         v = _gather(texf, idx)
         return np.where(inside[:, None], v, border[None, :]).astype(F32)
-    taps = [filterf.linear_taps(c, S, w, p) for c, S, w, p in zip(cs, sizes, wraps, pots)]
+    taps = [unnorm.linearf(c, S, w) if rect else filterf.linear_taps(c, S, w, p)
+            for c, S, w, p in zip(cs, sizes, wraps, pots)]
     weights = []
     for t in taps:
         w = t[2]
@@ -174,6 +180,9 @@ def sample_nd(levels, fmt, params, coords: np.ndarray, lod, *, target: str = "2D
 def _sample_nd(levels, fmt, params, coords, lod, target, groups):
     params, wrap_r, swizzle = _split_params(params)
     d, layered = TARGET_DIMS[target]
+    rect = target == "RECT"
+    if rect:  # one level, no LOD (texture() on a sampler2DRect)
+        levels = levels[:1]
     coords = flush_denormals(np.asarray(coords, F32).reshape(len(coords), -1))
     n = coords.shape[0]
     if not levels:
@@ -215,7 +224,7 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
 
     if aos:
         def f8(lv):
-            return per_level(lv, lambda tex, i: _level8(tex, [c[i] for c in cs], wraps, pots, minf), np.int64)
+            return per_level(lv, lambda tex, i: _level8(tex, [c[i] for c in cs], wraps, pots, minf, rect), np.int64)
         c = f8(l0)
         if blend:
             w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)[:, None]
@@ -240,9 +249,9 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
             lin = linear[i]
             a, b = i[lin], i[~lin]
             if a.size:
-                res[lin] = _levelf(tex, [c[a] for c in cs], wraps, pots, LINEAR, border, nearest_mask[a])
+                res[lin] = _levelf(tex, [c[a] for c in cs], wraps, pots, LINEAR, border, nearest_mask[a], rect)
             if b.size:
-                res[~lin] = _levelf(tex, [c[b] for c in cs], wraps, pots, NEAREST, border)
+                res[~lin] = _levelf(tex, [c[b] for c in cs], wraps, pots, NEAREST, border, rect=rect)
             return res
 
         out = per_level(l0, one, F32)
@@ -256,6 +265,11 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
             need = np.zeros(inv.max() + 1 if n else 0, bool)
             np.logical_or.at(need, inv, frac > 0)
             need = need[inv]
+            if minf != magf:
+                # lp_build_sample_mipmap_both (vectors with mixed filters
+                # that run linear) blends without that test (measured: Inf
+                # texels on level 1 give NaN at LOD 0 in such vectors)
+                need |= linear
             blended = _lerp_daz(frac[:, None], out, per_level(l1, one, F32))
             out = np.where(need[:, None], blended, out)
     return apply_swizzle(out.astype(F32), swizzle)

@@ -1,0 +1,65 @@
+"""Per-axis taps for unnormalised coordinates (GL_TEXTURE_RECTANGLE).
+
+llvmpipe's wrap code multiplies a normalised coordinate by the level size
+first (``lp_build_sample_wrap_*``: ``if (normalized_coords) coord *= length``);
+rectangle textures skip that multiply and otherwise run the same formulas as
+:mod:`.filter8` / :mod:`.filterf` with ``u * S`` replaced by ``u``. Only the
+clamping wraps are legal on rectangles (CLAMP_TO_EDGE, CLAMP, CLAMP_TO_BORDER).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .filter8 import _wrap_i32, cvt_i32
+from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE
+
+F32 = np.float32
+_HALF = F32(0.5)
+
+__all__ = ["nearest8", "linear8", "nearestf", "linearf"]
+
+
+def nearest8(u, size, wrap):
+    """AoS NEAREST index: ``clamp(floor(u), 0, S-1)``."""
+    return np.clip(cvt_i32(np.floor(u.astype(F32))), 0, size - 1)
+
+
+def linear8(u, size, wrap):
+    """AoS LINEAR (i0, i1, w): ``c = rne(u * 256) - 128``, CLAMP_TO_EDGE clamps both taps."""
+    c = _wrap_i32(cvt_i32(np.rint((u.astype(F32) * F32(256)).astype(F32))) - 128)
+    i0 = c >> 8
+    return np.clip(i0, 0, size - 1), np.clip(i0 + 1, 0, size - 1), c & 255
+
+
+def nearestf(u, size, wrap):
+    """Float-path NEAREST (index, inside)."""
+    i = cvt_i32(np.floor(u.astype(F32)))
+    inside = np.ones(u.shape, bool)
+    if wrap == CLAMP_TO_BORDER:
+        inside = (i >= 0) & (i < size)
+    elif wrap not in (CLAMP_TO_EDGE, CLAMP):
+        raise ValueError(f"rectangle textures take no wrap mode 0x{wrap:04X}")
+    return np.clip(i, 0, size - 1), inside
+
+
+def linearf(u, size, wrap):
+    """Float-path LINEAR (i0, i1, w, in0, in1)."""
+    u = u.astype(F32)
+    S = F32(size)
+    if wrap == CLAMP_TO_EDGE:
+        x = np.maximum((np.minimum(u, S) - _HALF).astype(F32), F32(0))
+    elif wrap == CLAMP:
+        x = (np.clip(u, F32(0), S) - _HALF).astype(F32)
+    elif wrap == CLAMP_TO_BORDER:
+        x = (u - _HALF).astype(F32)
+    else:
+        raise ValueError(f"rectangle textures take no wrap mode 0x{wrap:04X}")
+    fl = np.floor(x)
+    w = (x - fl).astype(F32)
+    i0 = cvt_i32(fl)
+    i1 = i0 + 1
+    if wrap == CLAMP_TO_EDGE:
+        ones = np.ones(u.shape, bool)
+        return np.clip(i0, 0, size - 1), np.clip(i1, 0, size - 1), w, ones, ones
+    in0, in1 = (i0 >= 0) & (i0 < size), (i1 >= 0) & (i1 < size)
+    return np.clip(i0, 0, size - 1), np.clip(i1, 0, size - 1), w, in0, in1
