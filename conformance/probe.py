@@ -265,7 +265,7 @@ def _program(ctx, target, mode):
 
 def probe_tex(levels, sampler_state: dict, coords: np.ndarray, lod=None, *, target: str = "2D",
               internalformat: int = 0x8058, format: int = 0x1908, type: int = 0x1401,
-              mode: str = "lod") -> np.ndarray:
+              mode: str = "lod", seamless: bool = False) -> np.ndarray:
     """Sample any-format texture of ``target`` on llvmpipe (generalises :func:`probe_2d`).
 
     Parameters
@@ -285,6 +285,8 @@ def probe_tex(levels, sampler_state: dict, coords: np.ndarray, lod=None, *, targ
     lod : numpy.ndarray, optional
         (N,) explicit LODs (``textureLod``; RECT always uses ``texture``).
     target : {'1D', '2D', '3D', '2D_ARRAY', 'RECT', 'CUBE'}
+    seamless : bool
+        GL_TEXTURE_CUBE_MAP_SEAMLESS while drawing (restored afterwards).
 
     Returns
     -------
@@ -310,6 +312,7 @@ def probe_tex(levels, sampler_state: dict, coords: np.ndarray, lod=None, *, targ
     saved = _save_state(gl)
     gl.glActiveTexture(gl.GL_TEXTURE0)
     saved_target = int(gl.glGetIntegerv(binding))
+    was_seamless = bool(gl.glIsEnabled(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS))
     name = int(gl.glGenTextures(1))
     ctex = ctx.texture((_WIDTH, rows), 4, packed.tobytes(), dtype="f4")
     out = ctx.texture((_WIDTH, rows), 4, dtype="f4")
@@ -360,9 +363,16 @@ def probe_tex(levels, sampler_state: dict, coords: np.ndarray, lod=None, *, targ
             raise RuntimeError(f"probe_tex: GL error 0x{err:04X} while setting up the texture")
         fbo.use()
         ctx.viewport = (0, 0, _WIDTH, rows)
+        # moderngl enables GL_TEXTURE_CUBE_MAP_SEAMLESS on the shared
+        # context; the GL default (and pygl_soft's model) is off
+        gl.glDisable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS) if not seamless else gl.glEnable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
         vao.render(mode=5)  # TRIANGLE_STRIP
         result = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(-1, 4)
     finally:
+        if was_seamless:
+            gl.glEnable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
+        else:
+            gl.glDisable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
         fbo.release()
         out.release()
         ctex.release()

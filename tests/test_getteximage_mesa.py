@@ -8,7 +8,7 @@ compares with Mesa's glGetTexImage of the same texture.  Ours runs
 ``client.decode -> convert.to_storage -> convert.from_storage ->
 client.encode``; the readback error codes come from ``convert.check_readback``.
 
-By default a few upload pairs per internal format run (about 20 s); with
+By default a few upload pairs per internal format run (about 15 s); with
 ``PYGL_LONG=1`` every legal upload pair does (some minutes).
 
 Mesa 22.3 cannot be asked some things: a GL_COLOR_INDEX readback of a
@@ -17,8 +17,9 @@ into a stencil texture, or readback) hangs it (``unreachable()`` in
 ``_mesa_format_from_format_and_type``); those are skipped.  A depth/stencil
 texture uploaded with GL_DEPTH_COMPONENT has undefined stencil (Mesa leaves
 malloc'ed memory there), so its stencil bytes are not compared; nor is a
-stencil texture given GL_UNSIGNED_INT_10F_11F_11F_REV data (undefined
-behaviour in Mesa's ``extract_uint_indexes``).
+stencil texture given GL_UNSIGNED_INT_10F_11F_11F_REV or 5_9_9_9_REV data
+(undefined behaviour in Mesa's ``extract_uint_indexes``: the stencil is
+uninitialised memory).
 """
 import ctypes
 import os
@@ -171,15 +172,22 @@ def _cases(internal):
         if fl in pairs and fl not in chosen:
             chosen.append(fl)
     chosen += [p for p in _EXTRA.get(internal, []) if p in pairs and p not in chosen]
+    # and two more from across the legal list, so every kind of source
+    # (array, packed, float, depth...) meets every storage
+    for k in (1, 2):
+        p = pairs[k * len(pairs) // 3]
+        if p not in chosen:
+            chosen.append(p)
     return chosen
 
 
 def _mask_undefined_stencil(fmt, upload_format, upload_type, rf, rt, a: bytes, b: bytes):
     """Blank the stencil bytes Mesa leaves undefined (depth-only upload into a
-    depth/stencil texture; GL_UNSIGNED_INT_10F_11F_11F_REV data into a stencil
-    texture, where ``extract_uint_indexes`` reaches ``unreachable()`` and this
+    depth/stencil texture; GL_UNSIGNED_INT_10F_11F_11F_REV or 5_9_9_9_REV data
+    into a stencil texture, where ``extract_uint_indexes`` reaches ``unreachable()`` and this
     build returns memory garbage).  Returns (a, b, skip_compare)."""
-    if fmt.base_format == E.GL_STENCIL_INDEX and upload_type == E.GL_UNSIGNED_INT_10F_11F_11F_REV:
+    if fmt.base_format == E.GL_STENCIL_INDEX and upload_type in (E.GL_UNSIGNED_INT_10F_11F_11F_REV,
+                                                                 E.GL_UNSIGNED_INT_5_9_9_9_REV):
         return a, b, True
     if not (fmt.base_format == E.GL_DEPTH_STENCIL and upload_format == E.GL_DEPTH_COMPONENT):
         return a, b, False

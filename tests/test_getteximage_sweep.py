@@ -19,8 +19,8 @@ def test_every_readback_combination_is_byte_exact(mesa):
 
 def test_every_upload_combination_is_byte_exact_but_the_known_gaps(mesa):
     tried, accepted, exact, mismatches = G.run_uploads()
-    assert tried == 41040 and accepted > 7500
+    assert tried == 41040 and accepted == 7584
     unexplained = [m for m in mismatches if (int(m[1], 16), int(m[2], 16)) not in G.KNOWN_UPLOAD_GAPS]
     assert not unexplained, f"{len(unexplained)} unexplained, first: {unexplained[:5]}"
     # The known gaps, with their current figures: a fix must update them.
-    assert accepted - exact == len(mismatches) == 38, (accepted, exact, len(mismatches))
+    assert accepted - exact == len(mismatches) == 21, (accepted, exact, len(mismatches))

@@ -277,3 +277,44 @@ def test_rectangle(mesa_clean, name):
             if r:
                 failures.append(r)
     assert not failures, "\n".join(failures)
+
+
+def cube_dirs(rng, n=768):
+    """Directions: random, exact |x| = |y| = |z| ties (each sign), and face-edge coordinates."""
+    rand = rng.uniform(-1, 1, (n // 3, 3)).astype(F32)
+    t = rng.uniform(-1, 1, n // 3).astype(F32)
+    o = rng.uniform(-1, 1, n // 3).astype(F32)
+    sg = rng.choice(np.array([-1, 1], F32), (n // 3, 3))
+    kind = rng.integers(0, 4, n // 3)
+    ties = np.where((kind == 0)[:, None], np.stack([t, t, o], 1),
+                    np.where((kind == 1)[:, None], np.stack([t, o, t], 1),
+                             np.where((kind == 2)[:, None], np.stack([o, t, t], 1), np.stack([t, t, t], 1))))
+    ties = (ties * sg).astype(F32)
+    # on a face: major = +-1, minor coordinates on texel boundaries of an 8-texel face
+    maj = rng.integers(0, 3, n - 2 * (n // 3))
+    b = ((np.arange(-4, 5) / 4.0).astype(F32))
+    pts = np.stack([rng.choice(b, maj.size), rng.choice(b, maj.size), rng.choice(b, maj.size)], 1).astype(F32)
+    pts[np.arange(maj.size), maj] = rng.choice(np.array([-1, 1], F32), maj.size)
+    return np.concatenate([rand, ties, pts]).astype(F32)
+
+
+@pytest.mark.parametrize("name", ["RGBA8", "RGB565", "SRGB8_ALPHA8", "RGBA32F"])
+def test_cube(mesa_clean, name):
+    """GL_TEXTURE_CUBE_MAP (not seamless) with textureLod: face choice, face coordinates, wrap ignored."""
+    ifmt, fmt, typ, comps = FORMATS[name]
+    failures = []
+    for (mn, mg) in FILTERS:
+        for wrap in ["REPEAT", "MIRRORED_REPEAT", "CLAMP_TO_BORDER"]:
+            rng = np.random.default_rng(_seed("cube", name, mn, mg, wrap))
+            cl = [np.stack([client_levels(rng, name, (S, S))[0] for _ in range(6)]) for S in (8, 4, 2, 1)]
+            f, st = stored_levels(name, cl)
+            coords = cube_dirs(rng)
+            lod = rng.choice(LODS, len(coords)).astype(F32)
+            state = dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, border_color=BORDER)
+            ref = probe_tex(cl, state, coords, lod, target="CUBE", internalformat=ifmt, format=fmt, type=typ)
+            got = sample_nd(st, f, state, coords, lod, target="CUBE",
+                            groups=fragment_groups(np.arange(len(coords))))
+            r = check(f"{name}-CUBE-{mn}-{mg}-{wrap}", *figures(ref, got))
+            if r:
+                failures.append(r)
+    assert not failures, "\n".join(failures)

@@ -205,33 +205,33 @@ def _unpack_stencil(tight: bytes, format: int, type: int, count: int, width=None
     width = count if not width else width
     lay = C.layout(format, type)
     stride = (width + 7) // 8 if type == E.GL_BITMAP else width * lay.bytes_per_pixel
-    buf = np.frombuffer(tight, np.uint8)
     nrows = (count + width - 1) // width
-    out = np.zeros(count, np.int64)
-    for r in range(nrows):
-        row = buf[r * stride:]
-        n = min(width, count - r * width)
-        out[r * width:r * width + n] = _stencil_row(row, type, n)
-    return out & 0xFF
+    buf = np.frombuffer(tight, np.uint8)
+    buf = np.concatenate([buf, np.zeros(max(0, nrows * stride - buf.size), np.uint8)])
+    rows = buf[:nrows * stride].reshape(nrows, stride)
+    vals = _stencil_row(rows, type, width)
+    return vals.reshape(-1)[:count] & 0xFF
 
 
-def _stencil_row(row: np.ndarray, type: int, n: int):
-    """``extract_uint_indexes`` for one row of ``n`` pixels."""
+def _stencil_row(rows: np.ndarray, type: int, n: int):
+    """``extract_uint_indexes`` for the first ``n`` pixels of each row (uint8 rows)."""
+    rows = np.atleast_2d(rows)
+    def view(dt, k=1):
+        return np.ascontiguousarray(rows[:, :n * k * np.dtype(dt).itemsize]).view(dt)
     if type in _STENCIL_ARRAY:
-        dt = np.dtype(_STENCIL_ARRAY[type])
-        return row[:n * dt.itemsize].view(dt).astype(np.int64)
+        return view(_STENCIL_ARRAY[type]).astype(np.int64)
     if type == E.GL_UNSIGNED_INT_24_8:
-        return row[:4 * n].view("<u4").astype(np.int64)
+        return view("<u4").astype(np.int64)
     if type == E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV:
-        return row[:8 * n].view("<u4").reshape(n, 2)[:, 1].astype(np.int64)
+        return view("<u4", 2)[:, 1::2].astype(np.int64)
     if type == E.GL_FLOAT:
-        return N.trunc_f(row[:4 * n].view("<f4"))
+        return N.trunc_f(view("<f4"))
     if type in (E.GL_HALF_FLOAT, C.GL_HALF_FLOAT_OES):
-        return N.trunc_f(N.half_to_float(row[:2 * n].view("<u2")))
+        return N.trunc_f(N.half_to_float(view("<u2")))
     if type in (E.GL_UNSIGNED_INT_10F_11F_11F_REV, E.GL_UNSIGNED_INT_5_9_9_9_REV):
-        return np.zeros(n, np.int64)
+        return np.zeros((rows.shape[0], n), np.int64)
     # GL_BITMAP, and what unreachable() does for the other packed types
-    return np.unpackbits(row[:(n + 7) // 8])[:n].astype(np.int64)
+    return np.unpackbits(rows[:, :(n + 7) // 8], axis=1)[:, :n].astype(np.int64)
 
 
 def _store_depth(fmt: InternalFormat, tight: bytes, format: int, type: int, count: int, prev,
@@ -409,9 +409,9 @@ def _byte_per_pixel_image(values, format, type, width):
     nrows = (n + width - 1) // width
     size = max(n * max(lay.bytes_per_pixel, 1), (nrows - 1) * stride + width)
     buf = np.zeros(size, np.uint8)
-    for r in range(nrows):  # row order matters when rows overlap
-        row = values[r * width:(r + 1) * width]
-        buf[r * stride:r * stride + row.size] = row
+    i = np.arange(n)
+    # numpy keeps the last of repeated indices: later rows win, as in Mesa
+    buf[(i // width) * stride + i % width] = values
     return buf.tobytes()
 
 

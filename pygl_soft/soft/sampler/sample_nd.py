@@ -1,4 +1,4 @@
-"""llvmpipe's ``textureLod`` for any modelled colour format on 1D, 2D, 3D and 2D-array textures.
+"""llvmpipe's ``textureLod`` for any modelled colour format: 1D, 2D, 3D, 2D array, rectangle, cube.
 
 Generalises :func:`.sample2d.sample_2d` (which stays the RGBA8 2D entry):
 
@@ -12,6 +12,9 @@ Generalises :func:`.sample2d.sample_2d` (which stays the RGBA8 2D entry):
 * axes are filtered x, then y, then z, with the per-axis formulas of
   :mod:`.filter8` / :mod:`.filterf` (the 8-bit path re-quantises after each
   lerp; the float path uses ``fma`` lerps);
+* cube maps (not seamless): face and face coordinates from
+  :func:`cube_faces`, wrap forced to CLAMP_TO_EDGE, AoS when the format fits;
+  rectangles: unnormalised coordinates (:mod:`.unnorm`), one level;
 * 2D arrays: ``layer = clamp(round_half_even(r), 0, layers - 1)``
   (``lp_build_layer_coord``), no filtering across layers; the level sizes
   keep the layer count;
@@ -34,10 +37,11 @@ from .texels import apply_swizzle, border_value, fits_8unorm, texels_8bit, texel
 
 F32 = np.float32
 
-__all__ = ["sample_nd", "incomplete_result", "uses_aos_nd", "TARGET_DIMS"]
+__all__ = ["sample_nd", "incomplete_result", "uses_aos_nd", "cube_faces", "TARGET_DIMS"]
 
 #: filtered dimensions and whether the last coordinate is an array layer
 TARGET_DIMS = {"1D": (1, False), "2D": (2, False), "3D": (3, False), "2D_ARRAY": (2, True), "RECT": (2, False),
+               "CUBE": (2, True),
                "1D_ARRAY": (1, True)}
 
 
@@ -67,6 +71,33 @@ def incomplete_result(n: int) -> np.ndarray:
     out = np.zeros((n, 4), F32)
     out[:, 3] = 1
     return out
+
+
+def cube_faces(v: np.ndarray):
+    """(face, s, t) of (N, 3) direction vectors, as ``lp_build_cube_lookup``.
+
+    Major axis: x if ``|x| > |y|`` else y, then z if ``|z| >= max(|x|, |y|)``
+    (ties go z over y over x); the face's sign from the sign bit. Face
+    coordinates per GL 4.6 Table 8.19, ``s = fl(sc * fl(0.5 / |ma|)) + 0.5``,
+    not fused (measured 100% on 2048 random directions, LINEAR RGBA32F; the
+    fused form 61%). Seamless filtering (GL_TEXTURE_CUBE_MAP_SEAMLESS) is not
+    modelled.
+    Faces are numbered +X, -X, +Y, -Y, +Z, -Z.
+    """
+    v = np.asarray(v, F32)
+    x, y, z = v[:, 0], v[:, 1], v[:, 2]
+    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
+    xmaj = ax > ay
+    zmaj = az >= np.maximum(ax, ay)
+    face = np.where(zmaj, 4 + np.signbit(z), np.where(xmaj, np.signbit(x), 2 + np.signbit(y))).astype(np.int64)
+    ma = np.where(zmaj, az, np.where(xmaj, ax, ay))
+    conds = [face == k for k in range(6)]
+    sc = np.select(conds, [-z, z, x, x, x, -x]).astype(F32)
+    tc = np.select(conds, [-y, -y, z, -z, -y, -y]).astype(F32)
+    with np.errstate(divide="ignore"):
+        im = (F32(0.5) / ma).astype(F32)
+    half = np.full_like(im, F32(0.5))
+    return face, ((sc * im).astype(F32) + half).astype(F32), ((tc * im).astype(F32) + half).astype(F32)
 
 
 def _lerp_daz(w, a, b):
@@ -192,6 +223,13 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
     aos = uses_aos_nd(fmt, params, wraps)
     cs = [coords[:, k] for k in range(d)]
     base_shape = levels[0].shape[:-1]
+    if target == "CUBE":
+        # seamless filtering off: every wrap is CLAMP_TO_EDGE on the face
+        face, fs, ft = cube_faces(coords[:, :3])
+        coords = np.stack([fs, ft, face.astype(F32)], 1)
+        cs = [fs, ft]
+        wraps = [CLAMP_TO_EDGE, CLAMP_TO_EDGE]
+        aos = uses_aos_nd(fmt, params, wraps)
     if layered:
         nl = base_shape[0]
         # lp_build_layer_coord: round half to even, clamped to the layers
