@@ -7,8 +7,9 @@ agree, and at the end every queryable state is compared: bindings, texture
 and sampler parameters, level parameters, pixel store and the texels of every
 defined level (glGetTexImage, compared byte for byte).
 
-Run it long with ``pygl-soft conformance --fuzz-sequences N``; the test
-suite runs a fixed-seed slice.
+Run it long with ``pygl-soft conformance --fuzz-sequences N`` (fixed seeds,
+crash-proof worker processes); the test suite runs a fixed-seed slice and a
+hypothesis-driven one (``st.randoms`` feeding the same generator).
 """
 from __future__ import annotations
 
