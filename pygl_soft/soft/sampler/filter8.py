@@ -17,6 +17,11 @@ Used only when both wraps are REPEAT or CLAMP_TO_EDGE (see
   lerp with weight ``trunc(frac * 256)`` (``lp_build_sample_mipmap``).
 
 Results are integer texels 0..255 (converted to float by the caller).
+
+:func:`sample_packed` is the fast form of :func:`sample_level` (samples on
+any mix of levels in one pass, channels packed four to a uint64), used by
+:mod:`.sample2d`; :func:`sample_level` and the tap functions stay the
+reference (and serve :mod:`.sample_nd`).
 """
 from __future__ import annotations
 
@@ -27,7 +32,8 @@ from .state import LINEAR, REPEAT
 F32 = np.float32
 _ONE_MINUS = F32(1.0) - F32(2.0 ** -24)
 
-__all__ = ["nearest_taps", "linear_taps", "lerp8", "sample_level", "cvt_i32"]
+__all__ = ["nearest_taps", "linear_taps", "lerp8", "sample_level", "cvt_i32",
+           "PackedLevels", "lerp8_packed", "lerp_into", "sample_packed", "unpack"]
 
 _I32_MIN = -(2 ** 31)
 
@@ -101,3 +107,197 @@ def sample_level(tex: np.ndarray, s, t, img_filter: int, wrap_s: int, wrap_t: in
         bot = lerp8(tex[y1, x0], tex[y1, x1], wx)
         return lerp8(top, bot, wy)
     return tex[nearest_taps(t, H, wrap_t, pot[1]), nearest_taps(s, W, wrap_s, pot[0])]
+
+
+# ---------------------------------------------------------------------------
+# Fast path: all levels at once, texels packed as four 16-bit lanes
+# ---------------------------------------------------------------------------
+#
+# The functions above filter one level at a time in int64 (N, 4) blocks;
+# :func:`sample_packed` computes the very same integers for samples that may
+# each read a different level, with no loop over levels:
+#
+# * the levels are concatenated into one flat array, one element per texel,
+#   and a sample's tap ``(x, y)`` on level ``L`` is element
+#   ``offset[L] + y * W[L] + x`` (one fancy-indexing gather per tap);
+# * a texel is a uint64 holding its channels in 16-bit lanes (channel k in
+#   bits 16k..16k+15), so a lerp works on all four channels with one
+#   operation per step (SIMD within a register), see :func:`lerp8_packed`;
+# * the tap arithmetic runs in int32, as llvmpipe's does: int32 wrap-around
+#   then reproduces ``_wrap_i32`` of the int64 formulas for free.
+
+_LANE_ROUND = np.uint64(0x0080_0080_0080_0080)  # +128 in each 16-bit lane
+_LANE_LOW8 = np.uint64(0x00FF_00FF_00FF_00FF)   # low byte of each lane
+_I32_MIN_F = F32(-(2.0 ** 31))                  # converts exactly to INT32_MIN
+
+
+class PackedLevels:
+    """Mip levels ``lo..hi`` flattened for :func:`sample_packed`.
+
+    Attributes
+    ----------
+    texels : numpy.ndarray
+        (T,) uint64: every texel of levels ``lo..hi``, row-major, level after
+        level, channels in 16-bit lanes.
+    offset : numpy.ndarray
+        (n_levels,) int64, indexed by *absolute* level number: where the
+        level starts in ``texels`` (int64 because numpy gathers with intp
+        indices about twice as fast as with int32 ones).
+    width, height : numpy.ndarray
+        (n_levels,) int32 level sizes (0 outside ``lo..hi``); ``widthf``,
+        ``heightf`` the same as float32 and ``width256f``, ``height256f``
+        ``fl(S * 256)``, looked up per sample rather than recomputed.
+    """
+
+    def __init__(self, levels, lo: int, hi: int):
+        n = len(levels)
+        self.offset = np.zeros(n, np.int64)
+        self.width = np.zeros(n, np.int32)
+        self.height = np.zeros(n, np.int32)
+        parts, pos = [], 0
+        for L in range(lo, hi + 1):
+            tex = np.asarray(levels[L])
+            h, w = tex.shape[:2]
+            self.offset[L], self.width[L], self.height[L] = pos, w, h
+            # 0..255 codes widened to uint16; the four uint16 of a texel read
+            # as one uint64 (on little-endian hosts channel k lands in bits
+            # 16k..16k+15; lanes are independent, so the order is immaterial
+            # as long as :func:`unpack` views the result back the same way)
+            parts.append(np.ascontiguousarray(tex.reshape(h * w, 4), np.uint16))
+            pos += h * w
+        self.texels = np.concatenate(parts).view(np.uint64).reshape(-1)
+        self.widthf, self.heightf = self.width.astype(F32), self.height.astype(F32)
+        self.width256f, self.height256f = (self.width * 256).astype(F32), (self.height * 256).astype(F32)
+
+
+def lerp_into(a, b, w, iw):
+    """In-place :func:`lerp8_packed`: ``a <- (a*iw + b*w + 128) >> 8`` lane-wise.
+
+    Parameters
+    ----------
+    a, b : numpy.ndarray
+        (N,) uint64 packed texels; both are overwritten (``a`` holds the result).
+    w, iw : numpy.ndarray
+        (N,) uint64 weights 0..256 of ``b`` and ``iw = 256 - w``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``a``.
+    """
+    a *= iw
+    b *= w
+    a += b
+    a += _LANE_ROUND
+    a >>= np.uint64(8)
+    a &= _LANE_LOW8
+    return a
+
+
+def lerp8_packed(a, b, w):
+    """:func:`lerp8` on packed texels: (N,) uint64 ``a``, ``b``, (N,) weights 0..256.
+
+    ``a + ((w*(b-a) + 128) >> 8) == (a*(256-w) + b*w + 128) >> 8`` exactly
+    (``256a`` is a multiple of 256, so it passes through the floor), and the
+    right-hand side is non-negative and at most ``255*256 + 128 < 2^16`` per
+    lane: the four lanes never carry into one another, and the shift's
+    spill from the lane above is masked off.
+    """
+    w = np.asarray(w).astype(np.uint64)
+    return lerp_into(np.array(a, np.uint64), np.array(b, np.uint64), w, np.uint64(256) - w)
+
+
+def _cvt_i32_fast(x: np.ndarray) -> np.ndarray:
+    """:func:`cvt_i32` returning int32: out of range / NaN -> INT32_MIN."""
+    ok = np.abs(x) < F32(2.0 ** 31)
+    return np.where(ok, x, _I32_MIN_F).astype(np.int32)
+
+
+def _nearest_axis(u, size, sizef, wrap, pot):
+    """:func:`nearest_taps` with per-sample (N,) int32 ``size`` (``sizef`` as float32); int32."""
+    if wrap == REPEAT and not pot:
+        fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
+        i = _cvt_i32_fast(np.trunc((fr * sizef).astype(F32)))
+        # only a NaN u gets here out of [0, S-1] (INT32_MIN); the per-level
+        # path fails on it with an IndexError, so must the flat gather
+        # (which could otherwise wrap into another level)
+        if i.size and i.min() < 0:
+            raise IndexError("sampler: NaN coordinate on an NPOT REPEAT NEAREST axis is not modelled")
+        return i
+    i = _cvt_i32_fast(np.floor((u * sizef).astype(F32)))
+    if wrap == REPEAT:
+        return i & (size - 1)
+    return np.clip(i, 0, size - 1)
+
+
+def _linear_axis(u, size, sizef, size256f, wrap, pot):
+    """:func:`linear_taps` with per-sample (N,) int32 ``size``; int32 (i0, i1), uint64 w.
+
+    ``sizef``, ``size256f``: ``fl(S)`` and ``fl(S * 256)`` per sample.
+    """
+    last = size - 1
+    if wrap == REPEAT and not pot:
+        fr = (u - np.floor(u)).astype(F32)
+        # c - 128 cannot wrap here except for NaN u (INT32_MIN): int64 gave
+        # i0 = -2^23 - 1 -> S-1, int32 gives 2^23 - 1 -> min(., S-1) = S-1
+        c = _cvt_i32_fast(np.rint(((fr * sizef).astype(F32) * F32(256)).astype(F32))) - 128
+        i0 = c >> 8
+        i0 = np.minimum(np.where(i0 < 0, last, i0), last)
+        return i0, np.where(i0 == last, 0, i0 + 1), (c & 255).astype(np.uint64)
+    # int32 arithmetic: INT32_MIN - 128 wraps to 2^31 - 128, as measured
+    c = _cvt_i32_fast(np.rint((u * size256f).astype(F32)))
+    c -= 128
+    w = (c & 255).astype(np.uint64)
+    c >>= 8                      # i0
+    i1 = c + 1
+    if wrap == REPEAT:
+        c &= last
+        i1 &= last
+        return c, i1, w
+    return np.clip(c, 0, last, out=c), np.clip(i1, 0, last, out=i1), w
+
+
+def sample_packed(packed: PackedLevels, s, t, level, img_filter: int, wrap_s: int, wrap_t: int,
+                  pot=(True, True)) -> np.ndarray:
+    """:func:`sample_level` for samples on any levels at once, on packed texels.
+
+    Parameters
+    ----------
+    packed : PackedLevels
+        Holds every level in ``level``.
+    s, t : numpy.ndarray
+        (N,) float32 coordinates.
+    level : numpy.ndarray
+        (N,) int absolute level of each sample.
+    img_filter, wrap_s, wrap_t, pot
+        As :func:`sample_level` (wraps REPEAT or CLAMP_TO_EDGE).
+
+    Returns
+    -------
+    numpy.ndarray
+        (N,) uint64 filtered texels, channels in 16-bit lanes (values 0..255),
+        equal to :func:`sample_level`'s on each sample's level.
+    """
+    level = np.asarray(level, np.intp)
+    W, H = packed.width[level], packed.height[level]
+    base = packed.offset[level]
+    tx = packed.texels
+    if img_filter == LINEAR:
+        x0, x1, wx = _linear_axis(s, W, packed.widthf[level], packed.width256f[level], wrap_s, pot[0])
+        y0, y1, wy = _linear_axis(t, H, packed.heightf[level], packed.height256f[level], wrap_t, pot[1])
+        y0 *= W                  # row starts, then int64 flat indices
+        y1 *= W
+        r0, r1 = base + y0, base + y1
+        iwx = np.uint64(256) - wx
+        top = lerp_into(tx[r0 + x0], tx[r0 + x1], wx, iwx)
+        bot = lerp_into(tx[r1 + x0], tx[r1 + x1], wx, iwx)
+        return lerp_into(top, bot, wy, np.uint64(256) - wy)
+    xi = _nearest_axis(s, W, packed.widthf[level], wrap_s, pot[0])
+    yi = _nearest_axis(t, H, packed.heightf[level], wrap_t, pot[1])
+    yi *= W
+    return tx[base + yi + xi]
+
+
+def unpack(v: np.ndarray) -> np.ndarray:
+    """(N,) packed texels -> (N, 4) uint16 channel values."""
+    return np.ascontiguousarray(v).view(np.uint16).reshape(-1, 4)

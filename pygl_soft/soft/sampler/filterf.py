@@ -41,9 +41,13 @@ def _mirror(u):
     return np.abs((F32(2) * (h - np.rint(h)).astype(F32)).astype(F32))
 
 
-def to_float(v) -> np.ndarray:
-    """unorm8 texel to float32: ``fl(v * fl(1/255))``."""
-    return (np.asarray(v).astype(F32) * INV255).astype(F32)
+def to_float(v, out=None) -> np.ndarray:
+    """unorm8 texel to float32: ``fl(v * fl(1/255))`` (into ``out`` if given).
+
+    The float32 multiply converts the integer code exactly first, so the
+    one-step ufunc gives the bits of ``v.astype(float32) * fl(1/255)``.
+    """
+    return np.multiply(np.asarray(v), INV255, out=out, dtype=F32)
 
 
 def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool):

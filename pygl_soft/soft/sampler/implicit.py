@@ -25,11 +25,11 @@ from .state import LINEAR, NEAREST, SamplerParams, mip_filter
 
 F32 = np.float32
 
-__all__ = ["quad_rho2", "implicit_levels", "fast_log2"]
+__all__ = ["quad_rho2", "quad_rho2_grid", "expand_quads", "implicit_levels", "fast_log2"]
 
 
-def quad_rho2(coords: np.ndarray, width: int, size) -> np.ndarray:
-    """(N,) float32 rho^2 of each sample's quad; N a multiple of 2 * width."""
+def quad_rho2_grid(coords: np.ndarray, width: int, size) -> np.ndarray:
+    """(rows / 2, width / 2) float32 rho^2, one per 2x2 quad; N a multiple of 2 * width."""
     W, H = size
     c = np.asarray(coords, F32).reshape(-1, width, 2)
     tl = c[0::2, 0::2]
@@ -42,17 +42,26 @@ def quad_rho2(coords: np.ndarray, width: int, size) -> np.ndarray:
         v = (v * v).astype(F32)
         return (v[..., 0] + v[..., 1]).astype(F32)
 
-    rho = np.maximum(sq(ddx), sq(ddy))
-    full = np.repeat(np.repeat(rho, 2, axis=0), 2, axis=1)
-    return full.reshape(-1)
+    return np.maximum(sq(ddx), sq(ddy))
+
+
+def expand_quads(q: np.ndarray) -> np.ndarray:
+    """(rows / 2, width / 2) per-quad values -> (N,) per sample, row-major."""
+    h2, w2 = q.shape
+    return np.broadcast_to(q[:, None, :, None], (h2, 2, w2, 2)).reshape(-1)
+
+
+def quad_rho2(coords: np.ndarray, width: int, size) -> np.ndarray:
+    """(N,) float32 rho^2 of each sample's quad; N a multiple of 2 * width."""
+    return expand_quads(quad_rho2_grid(coords, width, size))
 
 
 def fast_log2(x: np.ndarray) -> np.ndarray:
     """``lp_build_fast_log2``: exponent + (mantissa - 1), exact at powers of two."""
     x = np.asarray(x, F32)
-    bits = x.view(np.uint32).astype(np.int64)
-    e = ((bits >> 23) & 0xFF) - 127
-    m = ((bits & 0x7FFFFF) | 0x3F800000).astype(np.uint32).view(F32)
+    bits = x.view(np.uint32)
+    e = ((bits >> 23) & 0xFF).astype(np.int32) - 127
+    m = ((bits & 0x7FFFFF) | 0x3F800000).view(F32)
     return ((m - F32(1)).astype(F32) + e.astype(F32)).astype(F32)
 
 

@@ -115,7 +115,7 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> 
     different min and mag filters, chosen per quad (it samples one quad at
     a time).
     """
-    from .implicit import implicit_levels, quad_rho2
+    from .implicit import expand_quads, implicit_levels, quad_rho2_grid
 
     with np.errstate(invalid="ignore", over="ignore"):
         levels, params, coords = _prepare(levels, params, coords)
@@ -125,13 +125,89 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> 
         # rho scales by the *base* level's size (measured: base_level > 0);
         # the power-of-two test of REPEAT stays on level 0
         hb, wb = levels[level_range(params, len(levels))[0]].shape[:2]
-        sel = implicit_levels(quad_rho2(coords, width, (wb, hb)), params, len(levels))
-        groups = fragment_groups(np.arange(n), width)
+        # the level selection is elementwise: run it once per quad, then
+        # give each quad's four samples its result
+        # (an array returned twice, such as level0 == level1, is expanded once)
+        rho2 = quad_rho2_grid(coords, width, (wb, hb))
+        expanded = {}
+        sel = []
+        for v in implicit_levels(rho2.reshape(-1), params, len(levels)):
+            if id(v) not in expanded:
+                expanded[id(v)] = expand_quads(np.asarray(v).reshape(rho2.shape))
+            sel.append(expanded[id(v)])
         simple = (REPEAT, CLAMP_TO_EDGE)
         aos = params.wrap_s in simple and params.wrap_t in simple
         i = np.arange(n)
-        quad_tl = (i // width // 2 * 2) * width + (i % width) // 2 * 2
-        return _filter(levels, params, coords, sel, groups, aos, quad_tl)
+        if aos:
+            # the 8-bit path needs each sample's quad top-left (and only
+            # when min and mag filters differ); the float path its vector
+            quad_tl = None
+            if image_filter(params.min_filter) != image_filter(params.mag_filter):
+                quad_tl = (i // width // 2 * 2) * width + (i % width) // 2 * 2
+            return _filter(levels, params, coords, sel, None, True, quad_tl)
+        return _filter(levels, params, coords, sel, fragment_groups(i, width), False, None)
+
+
+#: samples per block on the 8-bit path: its temporaries (a few dozen
+#: arrays of 2 * block uint64) then stay in cache and are recycled by the
+#: allocator instead of being freshly mapped (page faults cost more than
+#: the arithmetic on arrays of the full image)
+AOS_BLOCK = 8192
+
+
+def _filter_aos(levels, params, s, t, sel, quad_tl, pot):
+    """The AoS 8-bit path (``lp_build_sample_aos``), every level in one pass.
+
+    Each sample's taps on its level(s) are gathered from one flat packed
+    array (:class:`.filter8.PackedLevels`) and filtered four channels at a
+    time (:func:`.filter8.lerp8_packed`); with a mip blend, the ``l0`` and
+    ``l1`` lookups of a block run as one batch. The integers are those of
+    :func:`.filter8.sample_level` per level and :func:`.filter8.lerp8`.
+    """
+    n = s.shape[0]
+    is_min, l0, l1, frac = sel
+    minf, magf = image_filter(params.min_filter), image_filter(params.mag_filter)
+    blend = mip_filter(params.min_filter) == LINEAR
+    out = np.empty((n, 4), F32)
+    if n == 0:
+        return out
+    # with different min / mag filters the sampled unit follows
+    # lod_positive of the quad's first element: llvmpipe runs the AoS
+    # sampler one quad (4 lanes) at a time, and the LOD is per quad
+    use_min = None if minf == magf else is_min[quad_tl]
+    lo, hi = int(l0.min()), int((l1 if blend else l0).max())
+    packed = filter8.PackedLevels(levels, lo, hi)
+    if blend:
+        # lp_build_sample_mipmap (AoS): weight trunc(frac * 256), clamped at 0
+        w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)
+        if use_min is not None:
+            w8 = np.where(use_min, w8, 0)
+        w8 = w8.astype(np.uint64)           # the packed lerp's weight and 256 - weight
+        iw8 = np.uint64(256) - w8
+    for a in range(0, n, AOS_BLOCK):
+        b = min(a + AOS_BLOCK, n)
+        if blend:
+            lv = np.concatenate([l0[a:b], l1[a:b]])
+            ss, tt = np.concatenate([s[a:b], s[a:b]]), np.concatenate([t[a:b], t[a:b]])
+        else:
+            lv, ss, tt = l0[a:b], s[a:b], t[a:b]
+        if use_min is None:
+            c = filter8.sample_packed(packed, ss, tt, lv, minf, params.wrap_s, params.wrap_t, pot)
+        else:
+            lin = np.where(use_min[a:b], minf == LINEAR, magf == LINEAR)
+            if blend:
+                lin = np.concatenate([lin, lin])
+            c = np.empty(lv.shape[0], np.uint64)
+            for f, m in ((LINEAR, lin), (NEAREST, ~lin)):
+                idx = np.nonzero(m)[0]
+                if idx.size:
+                    c[idx] = filter8.sample_packed(packed, ss[idx], tt[idx], lv[idx], f,
+                                                   params.wrap_s, params.wrap_t, pot)
+        if blend:
+            # c is this block's scratch: lerp its l0 half in place with its l1 half
+            c = filter8.lerp_into(c[:b - a], c[b - a:], w8[a:b], iw8[a:b])
+        filterf.to_float(filter8.unpack(c), out=out[a:b])
+    return out
 
 
 def _filter(levels, params, coords, sel, groups, aos, quad_tl):
@@ -145,29 +221,7 @@ def _filter(levels, params, coords, sel, groups, aos, quad_tl):
     pot = (w0 & (w0 - 1) == 0, h0 & (h0 - 1) == 0)
 
     if aos:
-        # lp_build_sample_aos: with different min / mag filters the sampled
-        # unit follows lod_positive of its first element; llvmpipe runs the
-        # AoS sampler one quad (4 lanes) at a time, and the LOD is per quad
-        use_min = np.ones(n, bool) if minf == magf else is_min[quad_tl]
-        imgf = np.where(use_min, minf, magf)
-
-        def f8(lv):
-            def one(tex, sel_):
-                out = np.empty((sel_.size, 4), np.int64)
-                for f in (NEAREST, LINEAR):
-                    m = imgf[sel_] == f
-                    if m.any():
-                        idx = sel_[m]
-                        out[m] = filter8.sample_level(tex, s[idx], t[idx], f, ws, wt, pot)
-                return out
-            return _per_level(levels, lv, one, n, np.int64)
-        c = f8(l0)
-        if blend:
-            # lp_build_sample_mipmap (AoS): weight trunc(frac * 256), clamped at 0
-            w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)
-            w8 = np.where(use_min, w8, 0)[:, None]
-            c = filter8.lerp8(c, f8(l1), w8)
-        return filterf.to_float(c)
+        return _filter_aos(levels, params, s, t, sel, quad_tl, pot)
 
     border = np.clip(np.asarray(params.border_color, F32), F32(0), F32(1)).astype(F32)
     if minf == magf:
