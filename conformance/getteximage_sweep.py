@@ -131,15 +131,9 @@ def _natural_readbacks(fmt):
     return [(E.GL_RGBA, E.GL_FLOAT), (E.GL_RGBA, E.GL_UNSIGNED_BYTE)]
 
 
-#: Known gaps of the upload sweep: (internal format, client format) -> reason.
-#: Each stays in the sweep; the figures say how many combinations it covers.
-KNOWN_UPLOAD_GAPS = {
-    (E.GL_STENCIL_INDEX8, E.GL_RGB): "stencil texture from packed colour pixels (3_3_2, 5_6_5 ...): Mesa's "
-                                     "values not yet modelled",
-    (E.GL_STENCIL_INDEX8, E.GL_RGBA): "stencil texture from packed colour pixels (4_4_4_4, 5_5_5_1, 8_8_8_8, "
-                                      "10_10_10_2 ...): not yet modelled",
-    (E.GL_STENCIL_INDEX8, E.GL_BGRA): "as above",
-}
+#: Known gaps of the upload sweep: (internal format, client format) -> reason
+#: (none at present; kept for the report and the test).
+KNOWN_UPLOAD_GAPS = {}
 
 
 #: Uploads whose result GL leaves undefined, so not compared: depth alone into
@@ -147,6 +141,10 @@ KNOWN_UPLOAD_GAPS = {
 #: llvmpipe's stencil bytes there differ from run to run (measured).
 UNDEFINED_UPLOADS = {(E.GL_DEPTH_STENCIL, E.GL_DEPTH_COMPONENT), (E.GL_DEPTH24_STENCIL8, E.GL_DEPTH_COMPONENT),
                      (E.GL_DEPTH32F_STENCIL8, E.GL_DEPTH_COMPONENT)}
+#: Likewise per type: a stencil texture given packed-float colour pixels gets
+#: uninitialised bytes from Mesa (its stencil unpacking has no case for them).
+UNDEFINED_TYPED_UPLOADS = {(E.GL_STENCIL_INDEX8, E.GL_RGB, E.GL_UNSIGNED_INT_10F_11F_11F_REV),
+                           (E.GL_STENCIL_INDEX8, E.GL_RGB, E.GL_UNSIGNED_INT_5_9_9_9_REV)}
 
 
 def run_uploads(internals=INTERNAL, seed: int = 2, progress=None):
@@ -184,7 +182,8 @@ def run_uploads(internals=INTERNAL, seed: int = 2, progress=None):
                 if errors[0] != errors[1]:
                     mismatches.append(("upload error", hex(internal), hex(format), hex(typ), errors))
                     continue
-                if errors[1] or (internal, format) in UNDEFINED_UPLOADS:
+                if errors[1] or (internal, format) in UNDEFINED_UPLOADS \
+                        or (internal, format, typ) in UNDEFINED_TYPED_UPLOADS:
                     continue
                 accepted += 1
                 same = True

@@ -221,6 +221,7 @@ def _run_internal(gl, internal):
         src = ctypes.create_string_buffer(data, len(data))
         glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, W, H, 0, uf, ut, src)
         assert gl.glGetError() == 0, ("upload refused", hex(internal), hex(uf), hex(ut))
+        counts["uploads"] += 1
         fmt = I.lookup(internal, uf, ut)
         raw = C.decode(data, uf, ut, COUNT)
         stored = V.to_storage(fmt, raw, uf, ut, width=W)
@@ -281,6 +282,7 @@ def test_summary():
     if TOTALS["internal_formats"] < len(I.INTERNAL_FORMATS):
         return  # a partial run (-k ...): no totals to check
     print(f"\nglGetTexImage vs Mesa: {TOTALS['internal_formats']} internal formats, "
+          f"{TOTALS['uploads']} uploads, "
           f"{TOTALS['tried']} readback combinations tried, {TOTALS['error_match']} errors matched, "
           f"{TOTALS['accepted']} accepted by Mesa, {TOTALS['exact']} byte-exact, "
           f"{TOTALS['undefined']} with undefined stencil skipped, "

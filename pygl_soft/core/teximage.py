@@ -91,16 +91,9 @@ def _store(dst: np.ndarray, fmt, raw, format, type) -> None:
     texstore keeps stencil when only depth is given (``_mesa_texstore_z24_s8``).
     """
     prev = dst.reshape(-1, fmt.channels)
-    # (raw may be a PackedFloatArray carrying the client words: keep it as is)
-    if fmt.base_format == E.GL_STENCIL_INDEX and format != E.GL_STENCIL_INDEX and raw.ndim == 2 \
-            and raw.shape[1] > 1 and not client.layout(format, type).packed:
-        # A stencil texture given colour pixels: Mesa reads each row's first
-        # `width` elements as stencil indices, rows apart by the colour
-        # pixel's size (measured for RGBA, RGB, RG, LUMINANCE_ALPHA).
-        rows, width = dst.shape[0] * dst.shape[1], dst.shape[2]
-        raw = raw.reshape(rows, -1)[:, :width].reshape(-1, 1)
-        format = E.GL_STENCIL_INDEX
-    stored = convert.to_storage(fmt, raw, format, type, prev=prev)
+    # (raw may be a PackedFloatArray carrying the client words: passed as is;
+    # the width lets a stencil texture given colour pixels read row starts.)
+    stored = convert.to_storage(fmt, raw, format, type, prev=prev, width=dst.shape[2])
     dst[...] = np.asarray(stored).reshape(dst.shape)
 
 

@@ -199,7 +199,6 @@ def format_convert(dst, src, data, rebase=None):
     saf = src if src_raw else src.array_format
     daf = dst if dst_raw else dst.array_format
     data = np.asarray(data)
-    n = data.shape[0]
 
     if rebase is None:
         if (dst_raw and src_raw and saf == daf) or (not src_raw and not dst_raw and src.name == dst.name):

@@ -351,8 +351,6 @@ def pipe_for(internalformat: int, format: int = 0, type: int = 0):
 
 
 # ------------------------------------------------------------ InternalFormat
-_KIND = {"unorm": "unorm", "snorm": "snorm", "uint": "uint", "int": "int", "float": "float"}
-
 
 @dataclass(frozen=True)
 class InternalFormat:
@@ -488,8 +486,6 @@ def _make(internalformat: int, pipe: str) -> InternalFormat:
 
 
 # ------------------------------------------------------ glformats predicates
-_COLOR_EXTRA = set()
-
 
 def is_color_format(f: int) -> bool:
     """``_mesa_is_color_format`` for the enums modelled here."""
