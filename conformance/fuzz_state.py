@@ -82,7 +82,11 @@ PARAM_VALUES = {
     E.GL_TEXTURE_MIN_LOD: [-1000.0, 0.0, 2.5, -3.25, 1e30],
     E.GL_TEXTURE_MAX_LOD: [1000.0, 3.0, 0.5, -1.0],
     E.GL_TEXTURE_LOD_BIAS: [0.0, 1.5, -20.0, 17.0],
-    E.GL_TEXTURE_BASE_LEVEL: [0, 1, 2, 5, -1, 1000],
+    # Not >= 15: Mesa 22.3 then reads Image[face][BASE_LEVEL] past its array
+    # when a later upload guesses the texture's size, and crashes or not
+    # depending on memory (measured: BASE_LEVEL 1000 on a cube map, then a
+    # level-2 face upload).
+    E.GL_TEXTURE_BASE_LEVEL: [0, 1, 2, 5, -1, 14],
     E.GL_TEXTURE_MAX_LEVEL: [1000, 0, 1, 3, -1],
     E.GL_TEXTURE_COMPARE_MODE: [E.GL_NONE, E.GL_COMPARE_REF_TO_TEXTURE, E.GL_LESS],
     E.GL_TEXTURE_COMPARE_FUNC: [E.GL_LEQUAL, E.GL_GEQUAL, E.GL_NEVER, E.GL_ALWAYS, E.GL_NONE],
