@@ -57,10 +57,10 @@ def fresh_mesa(width: int = 64, height: int = 64):
     """
     gl = open_mesa()
     gl.glFinish()
-    # Old contexts are kept, not destroyed: destroying llvmpipe contexts one
-    # after another crashed Mesa now and then (a race with its rasterizer
-    # threads, seen about once in a thousand fuzzer sequences); each costs
-    # about 2.4 MB (measured).
+    # Old contexts are kept, not destroyed, so that nothing a retired context
+    # still references is freed under llvmpipe (about 2.4 MB each, measured).
+    # This was a first suspect for rare fuzzer crashes, whose cause turned out
+    # to be a Mesa bug (GL_TEXTURE_BASE_LEVEL >= 15, docs/mesa-behaviour.md).
     _state.setdefault("retired", []).append(_state["egl"])
     _state["egl"] = EGLContext()
     attach_window(gl, width, height)
