@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .filter8 import cvt_i32
-from .lod import level_range, _quantised_bias
+from .lod import _quantised_bias, adjust_lambda, level_range
 from .state import LINEAR, NEAREST, SamplerParams, mip_filter
 
 F32 = np.float32
@@ -85,18 +85,7 @@ def implicit_levels(rho2: np.ndarray, params: SamplerParams, n_levels: int):
         else:
             lv = np.clip(first + np.where(is_min, ip, 0), first, last)
         return is_min, lv, lv, zero
-    lam = (F32(0.5) * fast_log2(rho2)).astype(F32)
-    if bias != 0:
-        lam = (lam + bias).astype(F32)
-    if max_lod < min_lod:
-        lam = np.full_like(lam, F32(min_lod))
-    elif min_lod == max_lod:
-        lam = np.full_like(lam, F32(min_lod))
-    else:
-        if max_lod < 15.0:
-            lam = np.minimum(lam, F32(max_lod))
-        if min_lod > 0.0:
-            lam = np.maximum(lam, F32(min_lod))
+    lam = adjust_lambda((F32(0.5) * fast_log2(rho2)).astype(F32), params)
     is_min = lam > 0
     if mf is None:
         lv = np.full(n, first, np.int64)

@@ -42,6 +42,28 @@ def _quantised_bias(b: float) -> F32:
     return F32(min(max(np.copysign(q, b), -16.0), 16.0))
 
 
+def adjust_lambda(lam: np.ndarray, params: SamplerParams) -> np.ndarray:
+    """Sampler bias then MIN_LOD/MAX_LOD, as llvmpipe applies them to lambda.
+
+    The bias is quantised to 1/256; the max clamp applies only below 15 and
+    the min clamp only above 0; MIN_LOD > MAX_LOD gives MIN_LOD (measured:
+    no swap), as does MIN_LOD == MAX_LOD.
+    """
+    lam = np.asarray(lam, F32)
+    bias = _quantised_bias(float(params.lod_bias))
+    if bias != 0:
+        lam = (lam + bias).astype(F32)
+    min_lod = max(float(params.min_lod), 0.0)
+    max_lod = float(params.max_lod)
+    if max_lod <= min_lod:
+        return np.full_like(lam, F32(min_lod))
+    if max_lod < 15.0:
+        lam = np.minimum(lam, F32(max_lod))
+    if min_lod > 0.0:
+        lam = np.maximum(lam, F32(min_lod))
+    return lam
+
+
 def select_levels(lod: np.ndarray, params: SamplerParams, n_levels: int):
     """Per-sample minification flag, mip levels and blend weight.
 
@@ -61,22 +83,7 @@ def select_levels(lod: np.ndarray, params: SamplerParams, n_levels: int):
     frac : numpy.ndarray of float32
         Weight of ``level1`` (0 where there is no blend).
     """
-    lam = np.asarray(lod, F32).copy()
-    bias = _quantised_bias(float(params.lod_bias))
-    if bias != 0:
-        lam = (lam + bias).astype(F32)
-    min_lod = max(float(params.min_lod), 0.0)
-    max_lod = float(params.max_lod)
-    if max_lod < min_lod:
-        # measured: min_lod wins (the max clamp comes last), no swap
-        lam = np.full_like(lam, F32(min_lod))
-    elif min_lod == max_lod:
-        lam = np.full_like(lam, F32(min_lod))
-    else:
-        if max_lod < 15.0:
-            lam = np.minimum(lam, F32(max_lod))
-        if min_lod > 0.0:
-            lam = np.maximum(lam, F32(min_lod))
+    lam = adjust_lambda(np.asarray(lod, F32), params)
     is_min = lam > 0
     first, last = level_range(params, n_levels)
     mf = mip_filter(params.min_filter)

@@ -38,6 +38,25 @@ def uses_aos(params: SamplerParams) -> bool:
             and image_filter(params.min_filter) == image_filter(params.mag_filter))
 
 
+def linear_groups(minf: int, magf: int, is_min: np.ndarray, groups=None):
+    """Which samples the float path filters linearly, and which of those wanted NEAREST.
+
+    With different min and mag filters llvmpipe decides per vector of 8
+    fragments (``groups``, see :func:`fragment_groups`): one sample needing
+    LINEAR makes the whole group linear, and its NEAREST samples then get
+    weights forced to 0 or 1 (``nearest_mask``).
+    """
+    n = is_min.shape[0]
+    if minf == magf:
+        return np.full(n, minf == LINEAR), np.zeros(n, bool)
+    needs_linear = is_min if minf == LINEAR else ~is_min
+    gid = np.arange(n) if groups is None else np.asarray(groups, np.int64)
+    _, inv = np.unique(gid, return_inverse=True)
+    any_lin = np.zeros(inv.max() + 1 if n else 0, bool)
+    np.logical_or.at(any_lin, inv, needs_linear)
+    return any_lin[inv], ~needs_linear
+
+
 def fragment_groups(index: np.ndarray, width: int = 256) -> np.ndarray:
     """SIMD-vector id of each fragment of a ``width``-wide framebuffer, in row-major order.
 
@@ -224,17 +243,7 @@ def _filter(levels, params, coords, sel, groups, aos, quad_tl):
         return _filter_aos(levels, params, s, t, sel, quad_tl, pot)
 
     border = np.clip(np.asarray(params.border_color, F32), F32(0), F32(1)).astype(F32)
-    if minf == magf:
-        linear = np.full(n, minf == LINEAR)
-        nearest_mask = np.zeros(n, bool)
-    else:
-        needs_linear = is_min if minf == LINEAR else ~is_min
-        gid = np.arange(n) if groups is None else np.asarray(groups, np.int64)
-        _, inv = np.unique(gid, return_inverse=True)
-        any_lin = np.zeros(inv.max() + 1 if n else 0, bool)
-        np.logical_or.at(any_lin, inv, needs_linear)
-        linear = any_lin[inv]
-        nearest_mask = ~needs_linear
+    linear, nearest_mask = linear_groups(minf, magf, is_min, groups)
 
     def ff(lv):
         def one(tex, sel):

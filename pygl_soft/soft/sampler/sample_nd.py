@@ -32,6 +32,7 @@ import numpy as np
 from ..linearf import flush_denormals
 from . import filter8, filterf, unnorm
 from .lod import select_levels
+from .sample2d import linear_groups
 from .state import CLAMP_TO_EDGE, LINEAR, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
 from .texels import apply_swizzle, border_value, fits_8unorm, texels_8bit, texels_float
 
@@ -270,17 +271,7 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
         out = filterf.to_float(c)
     else:
         border = border_value(fmt, params.border_color)
-        if minf == magf:
-            linear = np.full(n, minf == LINEAR)
-            nearest_mask = np.zeros(n, bool)
-        else:
-            needs_linear = is_min if minf == LINEAR else ~is_min
-            gid = np.arange(n) if groups is None else np.asarray(groups, np.int64)
-            _, inv = np.unique(gid, return_inverse=True)
-            any_lin = np.zeros(inv.max() + 1 if n else 0, bool)
-            np.logical_or.at(any_lin, inv, needs_linear)
-            linear = any_lin[inv]
-            nearest_mask = ~needs_linear
+        linear, nearest_mask = linear_groups(minf, magf, is_min, groups)
 
         def one(tex, i):
             res = np.empty((i.size, 4), F32)
