@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["probe_2d", "probe_tex", "GL_ENUMS"]
+__all__ = ["probe_2d", "probe_tex", "probe_glsl", "GL_ENUMS"]
 
 #: Names accepted in ``sampler_state`` values, mapped to GL enums.
 GL_ENUMS = {
@@ -225,159 +225,234 @@ def probe_2d(texture_rgba8, sampler_state: dict, coords: np.ndarray, lod=None, m
     return result[:n].copy()
 
 
-# ---------------------------------------------------------------- any target / format
+# ---------------------------------------------------------------- any target / format / call
 #: sampler type, coordinate swizzle of the (s, t, r, lod) texel, texture binding enum
 _TARGETS = {
     "1D": ("sampler1D", "c.x", 0x0DE0, 0x8068),
     "2D": ("sampler2D", "c.xy", 0x0DE1, 0x8069),
     "3D": ("sampler3D", "c.xyz", 0x806F, 0x806A),
+    "1D_ARRAY": ("sampler1DArray", "c.xy", 0x8C18, 0x8C1C),
     "2D_ARRAY": ("sampler2DArray", "c.xyz", 0x8C1A, 0x8C1D),
     "RECT": ("sampler2DRect", "c.xy", 0x84F5, 0x84F6),
     "CUBE": ("samplerCube", "c.xyz", 0x8513, 0x8514),
+    "CUBE_ARRAY": ("samplerCubeArray", "c", 0x9009, 0x900A),
 }
 
 _FS_ANY = """
-#version 330
-uniform %s tex;
-uniform sampler2D coords;   // RGBA32F: (s, t, r, lod)
-out vec4 color;
+#version 400
+uniform %(stype)s tex;
+uniform sampler2D in0;   // RGBA32F inputs, one texel per sample
+uniform sampler2D in1;
+uniform sampler2D in2;
+uniform sampler2D in3;
+out %(otype)s color;
 void main() {
-    vec4 c = texelFetch(coords, ivec2(gl_FragCoord.xy), 0);
-    color = %s;
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    vec4 c = texelFetch(in0, p, 0);
+    vec4 c0 = c;
+    vec4 c1 = texelFetch(in1, p, 0);
+    vec4 c2 = texelFetch(in2, p, 0);
+    vec4 c3 = texelFetch(in3, p, 0);
+    color = %(expr)s;
 }
 """
 
+#: sampler_state keys set with glTexParameteri / glTexParameterf
+_IPARAMS = {"min_filter": 0x2801, "mag_filter": 0x2800, "wrap_s": 0x2802, "wrap_t": 0x2803,
+            "wrap_r": 0x8072, "base_level": 0x813C, "max_level": 0x813D,
+            "compare_mode": 0x884C, "compare_func": 0x884D, "depth_mode": 0x884B,
+            "depth_stencil_mode": 0x90EA}
+_FPARAMS = {"min_lod": 0x813A, "max_lod": 0x813B, "lod_bias": 0x8501, "max_anisotropy": 0x84FE}
+_GL_ENUMS_MORE = {"COMPARE_REF_TO_TEXTURE": 0x884E, "NONE": 0, "LEQUAL": 0x0203, "GEQUAL": 0x0206,
+                  "LESS": 0x0201, "GREATER": 0x0204, "EQUAL": 0x0202, "NOTEQUAL": 0x0205,
+                  "ALWAYS": 0x0207, "NEVER": 0x0200, "LUMINANCE": 0x1909, "INTENSITY": 0x8049,
+                  "ALPHA": 0x1906, "RED": 0x1903, "MIRROR_CLAMP_TO_EDGE": 0x8743}
+GL_ENUMS.update(_GL_ENUMS_MORE)
 
-def _program(ctx, target, mode):
-    key = ("any", target, mode)
+
+def _program(ctx, stype, expr, otype):
+    key = ("glsl", stype, expr, otype)
     if key not in _state:
-        stype, cs, _, _ = _TARGETS[target]
-        if target == "RECT" or mode == "implicit":
-            call = f"texture(tex, {cs})"
-        else:
-            call = f"textureLod(tex, {cs}, c.w)"
-        prog = ctx.program(vertex_shader=_VS, fragment_shader=_FS_ANY % (stype, call))
-        prog["tex"].value = 0
-        prog["coords"].value = 1
+        prog = ctx.program(vertex_shader=_VS, fragment_shader=_FS_ANY % dict(stype=stype, expr=expr, otype=otype))
+        for name, unit in (("tex", 0), ("in0", 1), ("in1", 2), ("in2", 3), ("in3", 4)):
+            if name in prog:
+                prog[name].value = unit
         _state[key] = ctx.vertex_array(prog, [(_state["vbo"], "2f", "pos")])
     return _state[key]
 
 
-def probe_tex(levels, sampler_state: dict, coords: np.ndarray, lod=None, *, target: str = "2D",
-              internalformat: int = 0x8058, format: int = 0x1908, type: int = 0x1401,
-              mode: str = "lod", seamless: bool = False) -> np.ndarray:
-    """Sample any-format texture of ``target`` on llvmpipe (generalises :func:`probe_2d`).
+def _upload(gl, T, target, levels, internalformat, format, type):
+    for i, lv in enumerate(levels):
+        lv = np.ascontiguousarray(lv)
+        if target == "1D":
+            gl.glTexImage1D(T, i, internalformat, lv.shape[0], 0, format, type, lv)
+        elif target in ("2D", "RECT", "1D_ARRAY"):
+            gl.glTexImage2D(T, i, internalformat, lv.shape[1], lv.shape[0], 0, format, type, lv)
+        elif target == "CUBE":
+            for f in range(6):
+                gl.glTexImage2D(0x8515 + f, i, internalformat, lv.shape[2], lv.shape[1], 0,
+                                format, type, np.ascontiguousarray(lv[f]))
+        else:  # 3D, 2D_ARRAY, CUBE_ARRAY (depth = 6 x layers)
+            gl.glTexImage3D(T, i, internalformat, lv.shape[2], lv.shape[1], lv.shape[0], 0,
+                            format, type, lv)
+
+
+def probe_glsl(levels, sampler_state: dict, inputs, expr: str, *, target: str = "2D",
+               sampler_type: str | None = None, internalformat: int = 0x8058, format: int = 0x1908,
+               type: int = 0x1401, out: str = "vec4", seamless: bool = False,
+               unit_lod_bias: float = 0.0) -> np.ndarray:
+    """Evaluate one GLSL expression per sample on llvmpipe, with a texture bound as ``tex``.
+
+    The general probe: :func:`probe_tex` and the feature tests (shadow
+    samplers, ``texelFetch``, ``textureGrad``, offsets, bias, sizes) are
+    calls of it with their own ``expr``.
 
     Parameters
     ----------
     levels : list of numpy.ndarray
-        Client data per mip level, uploaded with ``glTexImage{1,2,3}D(level,
-        internalformat, ..., format, type, data)``; shape ``(W, C)`` for 1D,
-        ``(H, W, C)`` for 2D / RECT, ``(D, H, W, C)`` for 3D / 2D_ARRAY, and
-        ``(6, S, S, C)`` for CUBE (faces +X, -X, +Y, -Y, +Z, -Z); ``C`` is
-        dropped for packed types (one word per texel). The dtype must match
-        ``type``. An empty list gives a texture with no image (incomplete).
+        Client data per mip level (see :func:`probe_tex` for the shapes).
     sampler_state : dict
-        As :func:`probe_2d`, plus ``wrap_r`` and ``swizzle`` (4 GL enums
-        for TEXTURE_SWIZZLE_RGBA).
-    coords : numpy.ndarray
-        (N, k) float32, k = 1, 2 or 3 coordinates.
-    lod : numpy.ndarray, optional
-        (N,) explicit LODs (``textureLod``; RECT always uses ``texture``).
-    target : {'1D', '2D', '3D', '2D_ARRAY', 'RECT', 'CUBE'}
+        Texture parameters: the keys of :func:`probe_tex` plus
+        ``compare_mode``, ``compare_func``, ``depth_mode``
+        (DEPTH_TEXTURE_MODE), ``depth_stencil_mode`` and ``max_anisotropy``.
+    inputs : list of numpy.ndarray
+        Up to four (N, 4) float32 arrays; sample ``i`` sees row ``i`` of
+        ``inputs[k]`` as the GLSL ``vec4 c<k>`` (``c`` is ``c0``).
+    expr : str
+        A GLSL expression of type ``out``, e.g. ``"texture(tex, c.xy, c.w)"``
+        or ``"vec4(textureSize(tex, 0), 0, 0)"``.
+    target : str
+        A key of the target table (1D, 2D, 3D, 1D_ARRAY, 2D_ARRAY, RECT, CUBE, CUBE_ARRAY).
+    sampler_type : str, optional
+        GLSL sampler type (default: the target's float sampler), e.g.
+        ``"sampler2DShadow"`` or ``"isampler2D"``.
+    out : {'vec4', 'ivec4', 'uvec4'}
+        The render target: RGBA32F, RGBA32I or RGBA32UI.
     seamless : bool
         GL_TEXTURE_CUBE_MAP_SEAMLESS while drawing (restored afterwards).
+    unit_lod_bias : float
+        The texture unit's bias (``glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS)``).
 
     Returns
     -------
     numpy.ndarray
-        (N, 4) float32 as llvmpipe returns them.
+        (N, 4) float32 / int32 / uint32 as llvmpipe returns them.
     """
     gl, ctx, _ = _context()
-    vao = _program(ctx, target, mode)
+    stype = sampler_type or _TARGETS[target][0]
+    vao = _program(ctx, stype, expr, out)
     _, _, T, binding = _TARGETS[target]
-    coords = np.asarray(coords, np.float32)
-    coords = coords.reshape(len(coords), -1)
-    n = len(coords)
+    inputs = [np.asarray(a, np.float32).reshape(len(a), -1) for a in inputs]
+    n = len(inputs[0])
     rows = max(2, -(-n // _WIDTH))
     rows += rows % 2
-    packed = np.zeros((rows * _WIDTH, 4), np.float32)
-    packed[:n, :coords.shape[1]] = coords
-    if lod is not None:
-        packed[:n, 3] = np.asarray(lod, np.float32).reshape(-1)
     pad = np.arange(n, rows * _WIDTH)
+    # padding lanes copy the first lane of their 4x2 SIMD vector (see probe_2d)
     first = (pad // _WIDTH // 2 * 2) * _WIDTH + (pad % _WIDTH) // 4 * 4
-    packed[pad] = packed[np.where(first < n, first, 0)]
+    packs = []
+    for a in inputs:
+        packed = np.zeros((rows * _WIDTH, 4), np.float32)
+        packed[:n, :a.shape[1]] = a
+        packed[pad] = packed[np.where(first < n, first, 0)]
+        packs.append(packed)
 
     saved = _save_state(gl)
     gl.glActiveTexture(gl.GL_TEXTURE0)
     saved_target = int(gl.glGetIntegerv(binding))
     was_seamless = bool(gl.glIsEnabled(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS))
     name = int(gl.glGenTextures(1))
-    ctex = ctx.texture((_WIDTH, rows), 4, packed.tobytes(), dtype="f4")
-    out = ctx.texture((_WIDTH, rows), 4, dtype="f4")
-    fbo = ctx.framebuffer(color_attachments=[out])
+    ctexs = [ctx.texture((_WIDTH, rows), 4, p.tobytes(), dtype="f4") for p in packs]
+    dtype = {"vec4": "f4", "ivec4": "i4", "uvec4": "u4"}[out]
+    target_tex = ctx.texture((_WIDTH, rows), 4, dtype=dtype)
+    fbo = ctx.framebuffer(color_attachments=[target_tex])
     try:
-        gl.glActiveTexture(gl.GL_TEXTURE1)
-        gl.glBindTexture(gl.GL_TEXTURE_2D, ctex.glo)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        for k, ctex in enumerate(ctexs):
+            gl.glActiveTexture(gl.GL_TEXTURE1 + k)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, ctex.glo)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
         gl.glActiveTexture(gl.GL_TEXTURE0)
         gl.glBindTexture(T, name)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
-        for i, lv in enumerate(levels):
-            lv = np.ascontiguousarray(lv)
-            if target == "1D":
-                gl.glTexImage1D(T, i, internalformat, lv.shape[0], 0, format, type, lv)
-            elif target in ("2D", "RECT"):
-                gl.glTexImage2D(T, i, internalformat, lv.shape[1], lv.shape[0], 0, format, type, lv)
-            elif target == "CUBE":
-                for f in range(6):
-                    gl.glTexImage2D(0x8515 + f, i, internalformat, lv.shape[2], lv.shape[1], 0,
-                                    format, type, np.ascontiguousarray(lv[f]))
-            else:
-                gl.glTexImage3D(T, i, internalformat, lv.shape[2], lv.shape[1], lv.shape[0], 0,
-                                format, type, lv)
+        _upload(gl, T, target, levels, internalformat, format, type)
         st = dict(sampler_state)
         if levels and target != "RECT":
             st.setdefault("max_level", len(levels) - 1)
-        iparams = {"min_filter": gl.GL_TEXTURE_MIN_FILTER, "mag_filter": gl.GL_TEXTURE_MAG_FILTER,
-                   "wrap_s": gl.GL_TEXTURE_WRAP_S, "wrap_t": gl.GL_TEXTURE_WRAP_T,
-                   "wrap_r": gl.GL_TEXTURE_WRAP_R,
-                   "base_level": gl.GL_TEXTURE_BASE_LEVEL, "max_level": gl.GL_TEXTURE_MAX_LEVEL}
-        fparams = {"min_lod": gl.GL_TEXTURE_MIN_LOD, "max_lod": gl.GL_TEXTURE_MAX_LOD,
-                   "lod_bias": gl.GL_TEXTURE_LOD_BIAS}
         for key, value in st.items():
-            if key in iparams:
-                gl.glTexParameteri(T, iparams[key], _gl_value(value))
-            elif key in fparams:
-                gl.glTexParameterf(T, fparams[key], float(value))
+            if key in _IPARAMS:
+                gl.glTexParameteri(T, _IPARAMS[key], _gl_value(value))
+            elif key in _FPARAMS:
+                gl.glTexParameterf(T, _FPARAMS[key], float(value))
             elif key == "border_color":
                 gl.glTexParameterfv(T, gl.GL_TEXTURE_BORDER_COLOR, np.asarray(value, np.float32))
+            elif key == "border_color_i":
+                gl.glTexParameterIiv(T, gl.GL_TEXTURE_BORDER_COLOR, np.asarray(value, np.int32))
             elif key == "swizzle":
                 gl.glTexParameteriv(T, gl.GL_TEXTURE_SWIZZLE_RGBA, np.asarray(value, np.int32))
             else:
-                raise KeyError(f"probe_tex: unknown sampler_state entry {key!r}")
+                raise KeyError(f"probe_glsl: unknown sampler_state entry {key!r}")
+        gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, float(unit_lod_bias))
         err = gl.glGetError()
         if err:
-            raise RuntimeError(f"probe_tex: GL error 0x{err:04X} while setting up the texture")
+            raise RuntimeError(f"probe_glsl: GL error 0x{err:04X} while setting up the texture")
         fbo.use()
         ctx.viewport = (0, 0, _WIDTH, rows)
         # moderngl enables GL_TEXTURE_CUBE_MAP_SEAMLESS on the shared
         # context; the GL default (and pygl_soft's model) is off
-        gl.glDisable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS) if not seamless else gl.glEnable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
+        (gl.glEnable if seamless else gl.glDisable)(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
         vao.render(mode=5)  # TRIANGLE_STRIP
-        result = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(-1, 4)
+        result = np.frombuffer(fbo.read(components=4, dtype=dtype), dtype).reshape(-1, 4)
     finally:
-        if was_seamless:
-            gl.glEnable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
-        else:
-            gl.glDisable(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
+        (gl.glEnable if was_seamless else gl.glDisable)(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
+        gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, 0.0)
         fbo.release()
-        out.release()
-        ctex.release()
+        target_tex.release()
+        for ctex in ctexs:
+            ctex.release()
         gl.glActiveTexture(gl.GL_TEXTURE0)
         gl.glBindTexture(T, saved_target)
         gl.glDeleteTextures([name])
         _restore_state(gl, saved)
     return result[:n].copy()
+
+
+def probe_tex(levels, sampler_state: dict, coords: np.ndarray, lod=None, *, target: str = "2D",
+              internalformat: int = 0x8058, format: int = 0x1908, type: int = 0x1401,
+              mode: str = "lod", seamless: bool = False) -> np.ndarray:
+    """Sample a texture of any format and target with ``textureLod`` / ``texture`` on llvmpipe.
+
+    Parameters
+    ----------
+    levels : list of numpy.ndarray
+        Client data per mip level, uploaded with ``glTexImage{1,2,3}D(level,
+        internalformat, ..., format, type, data)``; shape ``(W, C)`` for 1D,
+        ``(H, W, C)`` for 2D / RECT / 1D_ARRAY (H = layers), ``(D, H, W, C)``
+        for 3D / 2D_ARRAY, and ``(6, S, S, C)`` for CUBE (faces +X, -X, +Y,
+        -Y, +Z, -Z); ``C`` is dropped for packed types (one word per
+        texel). The dtype must match ``type``. An empty list gives a texture
+        with no image (incomplete).
+    sampler_state : dict
+        As :func:`probe_2d`, plus the keys of :func:`probe_glsl`.
+    coords : numpy.ndarray
+        (N, k) float32, k = 1, 2 or 3 coordinates.
+    lod : numpy.ndarray, optional
+        (N,) explicit LODs (``textureLod``; RECT always uses ``texture``).
+    target : str
+    mode : {'lod', 'implicit'}
+    seamless : bool
+
+    Returns
+    -------
+    numpy.ndarray
+        (N, 4) float32 as llvmpipe returns them.
+    """
+    coords = np.asarray(coords, np.float32)
+    coords = coords.reshape(len(coords), -1)
+    packed = np.zeros((len(coords), 4), np.float32)
+    packed[:, :coords.shape[1]] = coords
+    if lod is not None:
+        packed[:, 3] = np.asarray(lod, np.float32).reshape(-1)
+    cs = _TARGETS[target][1]
+    expr = f"texture(tex, {cs})" if target == "RECT" or mode == "implicit" else f"textureLod(tex, {cs}, c.w)"
+    return probe_glsl(levels, sampler_state, [packed], expr, target=target, internalformat=internalformat,
+                      format=format, type=type, seamless=seamless)
