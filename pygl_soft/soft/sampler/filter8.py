@@ -208,9 +208,13 @@ def lerp8_packed(a, b, w):
 
 
 def _cvt_i32_fast(x: np.ndarray) -> np.ndarray:
-    """:func:`cvt_i32` returning int32: out of range / NaN -> INT32_MIN."""
-    ok = np.abs(x) < F32(2.0 ** 31)
-    return np.where(ok, x, _I32_MIN_F).astype(np.int32)
+    """:func:`cvt_i32` returning int32: out of range / NaN -> INT32_MIN.
+
+    ``x`` (a float32 temporary of the caller's) is overwritten.
+    """
+    # (np.copyto with a mask is ~15x faster than np.where with a scalar)
+    np.copyto(x, _I32_MIN_F, where=~(np.abs(x) < F32(2.0 ** 31)))
+    return x.astype(np.int32)
 
 
 def _nearest_axis(u, size, sizef, wrap, pot):
