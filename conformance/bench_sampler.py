@@ -5,9 +5,10 @@ REPEAT), coordinates of a plane seen in perspective, so that the LOD varies
 over the image. llvmpipe draws a full-screen quad into a 512x512 RGBA8
 framebuffer with ``texture()`` (render + glFinish timed, best of 5, after a
 warm-up); pygl_soft evaluates the same per-pixel coordinates with
-:func:`pygl_soft.soft.sampler.sample2d.sample_2d_implicit`. Also times a
-nearest-filtered magnification against the trilinear minification, to show
-that a scene pays only for the filtering it uses.
+:func:`pygl_soft.soft.sampler.plan.plan_for`'s plan. Also times a
+nearest-filtered magnification (a plan with no LOD stage) against the
+trilinear minification, to show that a scene pays only for the filtering it
+uses.
 
 Run: ``.venv/bin/python -m conformance.bench_sampler``.
 """
@@ -101,10 +102,14 @@ def time_mesa(levels) -> float:
 
 
 def time_soft(levels, coords, params) -> float:
-    from pygl_soft.soft.sampler.sample2d import sample_2d_implicit
+    """pygl_soft: the plan for ``params`` (:mod:`pygl_soft.soft.sampler.plan`) over the fragment grid."""
+    from pygl_soft.core import enums as E
+    from pygl_soft.formats.internal import lookup
+    from pygl_soft.soft.sampler.plan import plan_for
 
-    sample_2d_implicit(levels, params, coords, width=SIZE)  # warm
-    return best_of(lambda: sample_2d_implicit(levels, params, coords, width=SIZE), repeats=3)
+    plan = plan_for("2D", lookup(E.GL_RGBA8), params)
+    plan.sample(levels, coords, width=SIZE)  # warm
+    return best_of(lambda: plan.sample(levels, coords, width=SIZE), repeats=3)
 
 
 def main() -> dict:
