@@ -24,7 +24,6 @@ from __future__ import annotations
 import numpy as np
 
 F32 = np.float32
-_TINY = F32(2.0 ** -126)
 
 __all__ = ["fma_f32", "flush_denormals", "axis_taps", "filter_level"]
 
@@ -50,10 +49,13 @@ def fma_f32(a, b, c) -> np.ndarray:
 
 def flush_denormals(x: np.ndarray) -> np.ndarray:
     """DAZ/FTZ: denormal float32 values become zero of the same sign."""
-    x = np.asarray(x, F32)
-    with np.errstate(invalid="ignore"):
-        tiny = (np.abs(x) < _TINY) & (x != 0)
-    return np.where(tiny, np.copysign(F32(0), x), x).astype(F32)
+    out = np.array(x, F32)
+    bits = out.view(np.uint32)
+    # a zero exponent field is a zero or a denormal: keep only the sign bit
+    tiny = (bits & np.uint32(0x7F800000)) == 0
+    if tiny.any():
+        bits[tiny] &= np.uint32(0x80000000)
+    return out
 
 
 def axis_taps(u: np.ndarray, size: int):
