@@ -261,7 +261,8 @@ void main() {
 _IPARAMS = {"min_filter": 0x2801, "mag_filter": 0x2800, "wrap_s": 0x2802, "wrap_t": 0x2803,
             "wrap_r": 0x8072, "base_level": 0x813C, "max_level": 0x813D,
             "compare_mode": 0x884C, "compare_func": 0x884D, "depth_mode": 0x884B,
-            "depth_stencil_mode": 0x90EA}
+            "depth_stencil_mode": 0x90EA,
+            "cube_map_seamless": 0x884F}  # per texture (AMD/ARB_seamless_cubemap_per_texture)
 _FPARAMS = {"min_lod": 0x813A, "max_lod": 0x813B, "lod_bias": 0x8501, "max_anisotropy": 0x84FE}
 _GL_ENUMS_MORE = {"COMPARE_REF_TO_TEXTURE": 0x884E, "NONE": 0, "LEQUAL": 0x0203, "GEQUAL": 0x0206,
                   "LESS": 0x0201, "GREATER": 0x0204, "EQUAL": 0x0202, "NOTEQUAL": 0x0205,
@@ -300,7 +301,7 @@ def _upload(gl, T, target, levels, internalformat, format, type):
 def probe_glsl(levels, sampler_state: dict, inputs, expr: str, *, target: str = "2D",
                sampler_type: str | None = None, internalformat: int = 0x8058, format: int = 0x1908,
                type: int = 0x1401, out: str = "vec4", seamless: bool = False,
-               unit_lod_bias: float = 0.0) -> np.ndarray:
+               unit_lod_bias: float = 0.0, timing: bool = False):
     """Evaluate one GLSL expression per sample on llvmpipe, with a texture bound as ``tex``.
 
     The general probe: :func:`probe_tex` and the feature tests (shadow
@@ -332,11 +333,17 @@ def probe_glsl(levels, sampler_state: dict, inputs, expr: str, *, target: str = 
         GL_TEXTURE_CUBE_MAP_SEAMLESS while drawing (restored afterwards).
     unit_lod_bias : float
         The texture unit's bias (``glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS)``).
+    timing : bool
+        Also return the seconds of one draw + read-back: the quad is drawn
+        once untimed first (llvmpipe compiles the shader variant for the
+        sampler state at its first draw, and finishes), then drawn and read
+        back timed.
 
     Returns
     -------
     numpy.ndarray
-        (N, 4) float32 / int32 / uint32 as llvmpipe returns them.
+        (N, 4) float32 / int32 / uint32 as llvmpipe returns them; with
+        ``timing``, the tuple ``(result, seconds)``.
     """
     gl, ctx, _ = _context()
     stype = sampler_type or _TARGETS[target][0]
@@ -400,8 +407,16 @@ def probe_glsl(levels, sampler_state: dict, inputs, expr: str, *, target: str = 
         # moderngl enables GL_TEXTURE_CUBE_MAP_SEAMLESS on the shared
         # context; the GL default (and pygl_soft's model) is off
         (gl.glEnable if seamless else gl.glDisable)(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
+        if timing:  # warm-up draw: shader variant compiled, pipeline idle
+            import time
+
+            vao.render(mode=5)
+            ctx.finish()
+            t0 = time.perf_counter()
         vao.render(mode=5)  # TRIANGLE_STRIP
         result = np.frombuffer(fbo.read(components=4, dtype=dtype), dtype).reshape(-1, 4)
+        if timing:
+            seconds = time.perf_counter() - t0
     finally:
         (gl.glEnable if was_seamless else gl.glDisable)(gl.GL_TEXTURE_CUBE_MAP_SEAMLESS)
         gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, 0.0)
@@ -413,6 +428,8 @@ def probe_glsl(levels, sampler_state: dict, inputs, expr: str, *, target: str = 
         gl.glBindTexture(T, saved_target)
         gl.glDeleteTextures([name])
         _restore_state(gl, saved)
+    if timing:
+        return result[:n].copy(), seconds
     return result[:n].copy()
 
 

@@ -6,7 +6,7 @@ import time
 from pathlib import Path
 
 from . import fuzz_state
-from .report import FamilyResult, Progress, table, write
+from .report import FamilyResult, Progress, sampler_table, table, write
 
 
 def run_state_fuzz(sequences: int, length: int, seed: int) -> FamilyResult:
@@ -74,6 +74,43 @@ def run_format_sweeps() -> list:
     return out
 
 
+#: sampler cases run by ``--quick`` when ``--sampler-cases`` is not given
+QUICK_SAMPLER_CASES = 300
+
+
+def run_sampler(n_cases: int | None, seed: int = 1):
+    """The sampler suite (conformance/sampler_suite.py) under both profiles.
+
+    Returns
+    -------
+    (FamilyResult, list of dict)
+        The main-table row (the llvmpipe profile: cases, samples compared,
+        samples exact, both devices' times; every inexact case a mismatch,
+        NEW unless listed in ``sampler_suite.EXPECTED_FAILURES``) and the
+        per-profile, per-family rows of the report.
+    """
+    from . import sampler_suite as S
+
+    entries = S.select(S.registry(), n_cases, seed)
+    progress = Progress("sampler", len(entries))
+    start = time.perf_counter()
+    figs, failures = S.run_suite(entries, progress=lambda done, nfail: progress.update(
+        done, f"cases, {nfail} llvmpipe-profile failures"))
+    wall = time.perf_counter() - start
+    ll = [f for f in figs if f.profile == "llvmpipe"]
+    result = FamilyResult("sampler-suite (llvmpipe profile)", cases=sum(f.cases for f in ll),
+                          compared=sum(f.samples for f in ll), agreed=sum(f.exact for f in ll),
+                          mismatches=failures)
+    result.soft_seconds = sum(f.soft_seconds for f in ll)
+    result.mesa_seconds = sum(f.mesa_seconds for f in ll)
+    spec = [f for f in figs if f.profile == "spec"]
+    result.notes = (f"{len(entries)} of {len(S.registry())} cases ({len({f.family for f in figs})} families), "
+                    f"samples compared bitwise; spec profile {sum(f.exact for f in spec)} of "
+                    f"{sum(f.samples for f in spec)} exact, {sum(f.soft_seconds for f in spec):.2f} s; "
+                    f"Mesa time is one timed draw + read-back per case; wall {wall:.1f} s")
+    return result, [f.row() for f in figs]
+
+
 def main(argv=None) -> int:
     """``pygl-soft conformance``: run the suite, print the table, write the report."""
     parser = argparse.ArgumentParser(prog="pygl-soft conformance", description=__doc__)
@@ -81,18 +118,29 @@ def main(argv=None) -> int:
     parser.add_argument("--fuzz-sequences", type=int, default=2100, help="state fuzzer sequences (default 2100)")
     parser.add_argument("--fuzz-length", type=int, default=50, help="calls per fuzzer sequence (default 50)")
     parser.add_argument("--seed", type=int, default=1, help="fuzzer seed (default 1)")
-    parser.add_argument("--quick", action="store_true", help="default slices only (no long sweeps)")
+    parser.add_argument("--quick", action="store_true",
+                        help=f"default slices only (no long sweeps; {QUICK_SAMPLER_CASES} sampler cases)")
+    parser.add_argument("--sampler-cases", type=int, default=None, metavar="N",
+                        help="run N sampler cases spread over every family (default: all)")
+    parser.add_argument("--sampler-only", action="store_true", help="run the sampler suite only")
     args = parser.parse_args(argv)
-    results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
-               run_mipmaps(not args.quick)]
+    n_sampler = args.sampler_cases if args.sampler_cases is not None else (
+        QUICK_SAMPLER_CASES if args.quick else None)
+    sampler_result, sampler_rows = run_sampler(n_sampler, args.seed)
+    results = [sampler_result]
+    if not args.sampler_only:
+        results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
+                   run_mipmaps(not args.quick), sampler_result]
     print(table(results))
+    print(sampler_table(sampler_rows))
     from pygl_soft.reference import open_mesa
 
     gl = open_mesa()
     meta = {"reference": (gl.glGetString(gl.GL_RENDERER) or b"").decode() + " / "
             + (gl.glGetString(gl.GL_VERSION) or b"").decode(),
             "fuzz_sequences": args.fuzz_sequences, "fuzz_length": args.fuzz_length, "seed": args.seed}
-    write(Path(args.report), results, meta)
+    meta["sampler_cases"] = sampler_result.cases
+    write(Path(args.report), results, meta, sampler_rows)
     print(f"report written to {Path(args.report).resolve()}/index.html")
     new = [m for r in results for m in r.mismatches if "expected failure" not in str(m)]
     return 0 if not new else 1

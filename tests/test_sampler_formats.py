@@ -12,13 +12,16 @@ that it still fails and has not got worse.
 """
 from __future__ import annotations
 
-import zlib
-
 import numpy as np
 import pytest
 
 from conformance.probe import probe_tex
-from pygl_soft.formats import client, convert, internal
+from conformance.sampler_suite import (BORDER, FILTERS, FORMATS, WRAPS, client_levels, make_coords,
+                                       stored_levels)
+from conformance.sampler_suite import LODS_ND as LODS
+from conformance.sampler_suite import cube_dirs, rect_coords as _rect_coords
+from conformance.sampler_suite import seed_of as _seed
+from pygl_soft.formats import internal
 from pygl_soft.soft.sampler import fragment_groups
 from pygl_soft.soft.sampler.sample_nd import sample_nd
 
@@ -30,97 +33,8 @@ GL_RGB, GL_RGBA = 0x1907, 0x1908
 US_565, US_4444, US_5551 = 0x8363, 0x8033, 0x8034
 GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE = 0x1903, 0x1904, 0x1905, 0x1906, 0, 1
 
-#: name -> (internalformat, client format, client type, components (0: packed))
-FORMATS = {
-    "RGBA8": (0x8058, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGB8": (0x8051, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "R8": (0x8229, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RG8": (0x822B, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "LUMINANCE8": (0x8040, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "ALPHA8": (0x803C, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "LUMINANCE8_ALPHA8": (0x8045, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "INTENSITY8": (0x804B, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGBA4": (0x8056, GL_RGBA, US_4444, 0),
-    "RGB565": (0x8D62, GL_RGB, US_565, 0),
-    "RGB5_A1": (0x8057, GL_RGBA, US_5551, 0),
-    "SRGB8_ALPHA8": (0x8C43, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGBA16": (0x805B, GL_RGBA, GL_UNSIGNED_SHORT, 4),
-    "RGBA16F": (0x881A, GL_RGBA, GL_FLOAT, 4),
-    "RGBA32F": (0x8814, GL_RGBA, GL_FLOAT, 4),
-    "RGBA8_SNORM": (0x8F97, GL_RGBA, GL_BYTE, 4),
-}
-_DTYPE = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_FLOAT: np.float32,
-          US_565: np.uint16, US_4444: np.uint16, US_5551: np.uint16}
-
-BORDER = (0.25, 1.5, -1.0, 0.7)
-LODS = np.array([-1, 0, 0.25, 0.5, 0.75, 1, 1.5, 2, 2.5, 3, 9], np.float32)
-FILTERS = [("NEAREST", "NEAREST"), ("LINEAR", "LINEAR"), ("LINEAR_MIPMAP_LINEAR", "LINEAR"),
-           ("NEAREST_MIPMAP_NEAREST", "NEAREST"), ("LINEAR_MIPMAP_NEAREST", "NEAREST"),
-           ("NEAREST_MIPMAP_LINEAR", "LINEAR")]
-WRAPS = ["REPEAT", "CLAMP_TO_EDGE", "MIRRORED_REPEAT", "CLAMP_TO_BORDER", "CLAMP"]
-
 #: case id -> (exact share, largest absolute difference, reason)
 EXPECTED_FAILURES: dict[str, tuple[float, float, str]] = {}
-
-
-def _seed(*parts) -> int:
-    return zlib.crc32(repr(parts).encode())
-
-
-def _special_floats(rng, shape):
-    """float32 texels with NaN, +-Inf, denormals, +-0 and huge values mixed in."""
-    v = rng.uniform(-4, 4, shape).astype(F32)
-    pick = rng.random(shape)
-    specials = np.array([np.nan, np.inf, -np.inf, 1e-40, -1e-40, 0.0, -0.0, 3e38, -3e38, 65504, 1e-7],
-                        F32)
-    m = pick < 0.15
-    v[m] = rng.choice(specials, int(m.sum()))
-    return v
-
-
-def client_levels(rng, name, dims, special=False):
-    """Random client data per level for ``dims`` (x first sizes; the layer count not halved)."""
-    ifmt, fmt, typ, comps = FORMATS[name]
-    dt = _DTYPE[typ]
-    out = []
-    sizes = list(dims)
-    while True:
-        shape = tuple(reversed(sizes)) + ((comps,) if comps else ())
-        if dt == np.float32:
-            out.append(_special_floats(rng, shape) if special else rng.uniform(-3, 3, shape).astype(F32))
-        else:
-            info = np.iinfo(dt)
-            out.append(rng.integers(info.min, info.max + 1, shape, dtype=dt))
-        if all(s == 1 for s in sizes):
-            return out
-        sizes = [max(1, s // 2) for s in sizes]
-
-
-def stored_levels(name, levels):
-    """pygl_soft's stored texels for the same client data (``convert.to_storage``)."""
-    ifmt, fmt, typ, comps = FORMATS[name]
-    f = internal.lookup(ifmt, fmt, typ)
-    out = []
-    for lv in levels:
-        shape = lv.shape[:-1] if comps else lv.shape
-        count = int(np.prod(shape))
-        raw = client.decode(np.ascontiguousarray(lv).tobytes(), fmt, typ, count)
-        out.append(convert.to_storage(f, raw, fmt, typ).reshape(shape + (f.channels,)))
-    return f, out
-
-
-def _boundaries(size):
-    k = np.arange(-size, 2 * size + 1)
-    b = (k / size).astype(F32)
-    return np.concatenate([b, np.nextafter(b, F32(np.inf)), np.nextafter(b, F32(-np.inf)),
-                           ((k + 0.5) / size).astype(F32)])
-
-
-def make_coords(rng, sizes, n_random=256, n_edge=256):
-    """(N, len(sizes)) float32: random in [-1.5, 2.5] plus per-axis texel boundaries."""
-    rand = rng.uniform(-1.5, 2.5, (n_random, len(sizes))).astype(F32)
-    edge = np.stack([rng.choice(_boundaries(s), n_edge) for s in sizes], 1).astype(F32)
-    return np.concatenate([rand, edge])
 
 
 def figures(ref, got):
@@ -248,17 +162,6 @@ def test_incomplete(mesa_clean):
         assert r is None, r
 
 
-def _rect_coords(rng, sizes, n=512):
-    """Unnormalised coordinates: random in [-S, 2S] and integer / half-integer boundaries +-1 ulp."""
-    cols = []
-    for S in sizes:
-        k = np.arange(-S, 2 * S + 1).astype(F32)
-        b = np.concatenate([k, np.nextafter(k, F32(np.inf)), np.nextafter(k, F32(-np.inf)), k + F32(0.5)])
-        col = np.concatenate([rng.uniform(-S, 2 * S, n // 2).astype(F32), rng.choice(b, n - n // 2)])
-        cols.append(col)
-    return np.stack(cols, 1).astype(F32)
-
-
 @pytest.mark.parametrize("name", ["RGBA8", "RGB565", "SRGB8_ALPHA8", "RGBA32F", "LUMINANCE8_ALPHA8"])
 def test_rectangle(mesa_clean, name):
     """GL_TEXTURE_RECTANGLE (texture(), unnormalised coordinates), 7x5, each legal wrap and filter."""
@@ -277,25 +180,6 @@ def test_rectangle(mesa_clean, name):
             if r:
                 failures.append(r)
     assert not failures, "\n".join(failures)
-
-
-def cube_dirs(rng, n=768):
-    """Directions: random, exact |x| = |y| = |z| ties (each sign), and face-edge coordinates."""
-    rand = rng.uniform(-1, 1, (n // 3, 3)).astype(F32)
-    t = rng.uniform(-1, 1, n // 3).astype(F32)
-    o = rng.uniform(-1, 1, n // 3).astype(F32)
-    sg = rng.choice(np.array([-1, 1], F32), (n // 3, 3))
-    kind = rng.integers(0, 4, n // 3)
-    ties = np.where((kind == 0)[:, None], np.stack([t, t, o], 1),
-                    np.where((kind == 1)[:, None], np.stack([t, o, t], 1),
-                             np.where((kind == 2)[:, None], np.stack([o, t, t], 1), np.stack([t, t, t], 1))))
-    ties = (ties * sg).astype(F32)
-    # on a face: major = +-1, minor coordinates on texel boundaries of an 8-texel face
-    maj = rng.integers(0, 3, n - 2 * (n // 3))
-    b = ((np.arange(-4, 5) / 4.0).astype(F32))
-    pts = np.stack([rng.choice(b, maj.size), rng.choice(b, maj.size), rng.choice(b, maj.size)], 1).astype(F32)
-    pts[np.arange(maj.size), maj] = rng.choice(np.array([-1, 1], F32), maj.size)
-    return np.concatenate([rand, ties, pts]).astype(F32)
 
 
 @pytest.mark.parametrize("name", ["RGBA8", "RGB565", "SRGB8_ALPHA8", "RGBA32F"])

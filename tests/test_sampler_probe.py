@@ -20,62 +20,24 @@ then checks it still fails and has not got worse.
 from __future__ import annotations
 
 import itertools
-import zlib
 
 import numpy as np
 import pytest
 
 from conformance.probe import probe_2d
+from conformance.sampler_suite import (BORDER, MAG_FILTERS, MIN_FILTERS, SIZES, WRAP_PAIRS, WRAPS,
+                                       edge_coords_2d as test_coords, lod_states, mip_chain, quad_coords)
+from conformance.sampler_suite import LODS_2D as LODS
+from conformance.sampler_suite import seed_of as _seed
 from pygl_soft.soft.sampler import fragment_groups, sample_2d, sample_2d_implicit
 
 pytestmark = pytest.mark.mesa
-
-SIZES = [(1, 1), (4, 4), (5, 3), (16, 16), (256, 1)]
-MIN_FILTERS = ["NEAREST", "LINEAR", "NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_NEAREST",
-               "NEAREST_MIPMAP_LINEAR", "LINEAR_MIPMAP_LINEAR"]
-MAG_FILTERS = ["NEAREST", "LINEAR"]
-WRAPS = ["REPEAT", "CLAMP_TO_EDGE", "MIRRORED_REPEAT", "CLAMP_TO_BORDER", "CLAMP"]
-# (wrap_s, wrap_t): each wrap on both axes, and each paired with REPEAT
-# (which moves the other axis's float formulas onto the float path too).
-WRAP_PAIRS = [(w, w) for w in WRAPS] + [(w, "REPEAT") for w in WRAPS[1:]] + [("REPEAT", w) for w in WRAPS[1:]]
-BORDER = (0.25, 1.5, -1.0, 0.7)  # out-of-range channels: clamped to [0, 1] when sampled
-LODS = np.array([-3, -1, -0.5, -1e-7, 0, 1e-7, 0.25, 0.4999999, 0.5, 0.5000001, 0.75, 1, 1.25, 1.4999999,
-                 1.5, 1.5000001, 2, 2.5, 3, 3.5, 4, 5, 8, 9, 20], np.float32)
 
 #: case id -> (exact share, largest difference in 1/255 steps, reason)
 EXPECTED_FAILURES: dict[str, tuple[float, float, str]] = {}
 
 
-def _seed(*parts) -> int:
-    return zlib.crc32(repr(parts).encode())
-
-
-def mip_chain(rng, w, h):
-    """A complete random RGBA8 chain, level 0 first."""
-    levels = []
-    while True:
-        levels.append(rng.integers(0, 256, (h, w, 4), dtype=np.uint8))
-        if w == 1 and h == 1:
-            return levels
-        w, h = max(1, w // 2), max(1, h // 2)
-
-
-def _boundaries(size):
-    k = np.arange(-2 * size, 3 * size + 1)
-    b = (k / size).astype(np.float32)
-    up, down = np.nextafter(b, np.float32(np.inf)), np.nextafter(b, np.float32(-np.inf))
-    return np.concatenate([b, up, down, ((k + 0.5) / size).astype(np.float32)])
-
-
-def test_coords(rng, w, h, n_random=256):
-    """(N, 2) float32: random in [-2, 3], then boundary values of both axes."""
-    rand = rng.uniform(-2, 3, (n_random, 2)).astype(np.float32)
-    bs, bt = _boundaries(w), _boundaries(h)
-    m = min(max(bs.size, bt.size), 512)
-    edge = np.stack([rng.choice(bs, m), rng.choice(bt, m)], 1).astype(np.float32)
-    return np.concatenate([rand, edge])
-
-
+# generators shared with the conformance suite (conformance/sampler_suite.py)
 test_coords.__test__ = False  # a helper, not a test
 
 
@@ -127,28 +89,7 @@ def test_filter_wrap_lod(mesa_clean, size, min_filter, mag_filter):
     assert not failures, "\n".join(failures)
 
 
-def _lod_states(n=48):
-    rng = np.random.default_rng(20261212)
-    for i in range(n):
-        w, h = [(16, 16), (5, 3), (8, 2), (32, 8)][i % 4]
-        nlev = len(mip_chain(np.random.default_rng(0), w, h))
-        st = dict(min_filter=MIN_FILTERS[i % 6], mag_filter=MAG_FILTERS[(i // 6) % 2],
-                  wrap_s=WRAPS[(i // 12) % 5], wrap_t=WRAPS[i % 5], border_color=BORDER)
-        r = rng.random(5)
-        if r[0] < 0.6:
-            st["base_level"] = int(rng.integers(0, nlev))
-        if r[1] < 0.6:
-            st["max_level"] = max(st.get("base_level", 0), int(rng.integers(0, nlev + 1)))
-        if r[2] < 0.6:
-            st["min_lod"] = float(rng.choice([-2, -0.5, 0, 0.3, 0.5, 1, 1.7, 2.5]))
-        if r[3] < 0.6:
-            st["max_lod"] = float(rng.choice([-1, 0, 0.3, 0.5, 1, 1.7, 2.5, 14.9, 15, 16]))
-        if r[4] < 0.6:
-            st["lod_bias"] = float(rng.choice([-20, -1.3, -0.5, -0.5 / 256, 0.5 / 256, 0.75 / 256, 0.3, 1, 2.5, 17]))
-        yield i, (w, h), st
-
-
-LOD_STATES = list(_lod_states())
+LOD_STATES = list(lod_states())
 
 
 @pytest.mark.parametrize("i,size,state", LOD_STATES, ids=[f"lodstate{i}" for i, _, _ in LOD_STATES])
@@ -212,30 +153,6 @@ def test_huge_coords_and_lods(mesa_clean, size, min_filter, mag_filter):
         except AssertionError as exc:
             failures.append(str(exc))
     assert not failures, "\n".join(failures)
-
-
-def quad_coords(rng, quad_rows=2):
-    """Coordinates for ``texture()``: whole 2x2 quads with chosen derivatives.
-
-    Each quad: a random top-left in [-2, 3], ``dx`` / ``dy`` random with a
-    scale 2^-10 .. 2, and for 30% of quads exact power-of-two axis-aligned
-    derivatives (the LOD then lands on integers); TR = TL + dx,
-    BL = TL + dy, BR = TL + dx + dy.
-    """
-    shape = (quad_rows, 128)
-    base = rng.uniform(-2, 3, shape + (2,)).astype(np.float32)
-    sc = (2.0 ** rng.uniform(-10, 1, shape + (1,))).astype(np.float32)
-    dx = (rng.uniform(-1, 1, shape + (2,)) * sc).astype(np.float32)
-    dy = (rng.uniform(-1, 1, shape + (2,)) * sc).astype(np.float32)
-    k = rng.random(shape) < 0.3
-    p2 = (2.0 ** rng.integers(-9, 2, shape)).astype(np.float32)
-    zero = np.zeros(int(k.sum()), np.float32)
-    dx[k] = np.stack([p2[k], zero], 1)
-    dy[k] = np.stack([zero, p2[k]], 1)
-    c = np.zeros((quad_rows * 2, 256, 2), np.float32)
-    c[0::2, 0::2], c[0::2, 1::2] = base, base + dx
-    c[1::2, 0::2], c[1::2, 1::2] = base + dy, base + dx + dy
-    return c.reshape(-1, 2)
 
 
 @pytest.mark.parametrize("size,min_filter,mag_filter", FAMILIES,
