@@ -32,7 +32,7 @@ from .state import LINEAR, REPEAT
 F32 = np.float32
 _ONE_MINUS = F32(1.0) - F32(2.0 ** -24)
 
-__all__ = ["nearest_taps", "linear_taps", "lerp8", "sample_level", "cvt_i32",
+__all__ = ["nearest_taps", "linear_taps", "offset_normalised", "lerp8", "sample_level", "cvt_i32",
            "PackedLevels", "lerp8_packed", "lerp_into", "sample_packed", "unpack"]
 
 _I32_MIN = -(2 ** 31)
@@ -52,22 +52,49 @@ def _wrap_i32(v: np.ndarray) -> np.ndarray:
     return ((v + 2 ** 31) & 0xFFFFFFFF) - 2 ** 31
 
 
-def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool) -> np.ndarray:
-    """Texel index of a NEAREST axis (int64)."""
+def offset_normalised(u: np.ndarray, offset, size: int) -> np.ndarray:
+    """``fl(u + fl(offset / S))``: a texel offset moved into normalised coordinates.
+
+    What llvmpipe does on the axes whose wrap works on the normalised
+    coordinate (NPOT REPEAT, MIRRORED_REPEAT; ``lp_build_div`` is a true
+    divide), on both paths.
+    """
+    o = (np.asarray(offset).astype(F32) / F32(size)).astype(F32)
+    return (u.astype(F32) + o).astype(F32)
+
+
+def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None) -> np.ndarray:
+    """Texel index of a NEAREST axis (int64).
+
+    ``offset`` (int, or (N,) ints): ``textureOffset``'s texel offset, added
+    to the integer texel index before the wrap (``lp_build_sample_image_nearest``),
+    or to the normalised coordinate for NPOT REPEAT (:func:`offset_normalised`).
+    """
     u = u.astype(F32)
     if wrap == REPEAT and not pot:
+        if offset is not None:
+            u = offset_normalised(u, offset, size)
         fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
         return cvt_i32(np.trunc((fr * F32(size)).astype(F32)))
     i = cvt_i32(np.floor((u * F32(size)).astype(F32)))
+    if offset is not None:
+        i = _wrap_i32(i + np.asarray(offset, np.int64))
     if wrap == REPEAT:
         return i & (size - 1)
     return np.clip(i, 0, size - 1)
 
 
-def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
-    """(i0, i1, w) of a LINEAR axis: int64 indices and 8-bit weight of ``i1``."""
+def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None):
+    """(i0, i1, w) of a LINEAR axis: int64 indices and 8-bit weight of ``i1``.
+
+    ``offset``: added to ``i0 = c >> 8`` before the wrap
+    (``lp_build_sample_image_linear``), or to the normalised coordinate for
+    NPOT REPEAT (:func:`offset_normalised`).
+    """
     u = u.astype(F32)
     if wrap == REPEAT and not pot:
+        if offset is not None:
+            u = offset_normalised(u, offset, size)
         fr = (u - np.floor(u)).astype(F32)
         c = cvt_i32(np.rint(((fr * F32(size)).astype(F32) * F32(256)).astype(F32))) - 128
         w = c & 255
@@ -80,6 +107,8 @@ def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     c = _wrap_i32(cvt_i32(np.rint((u * F32(size * 256)).astype(F32))) - 128)
     w = c & 255
     i0 = c >> 8
+    if offset is not None:
+        i0 = _wrap_i32(i0 + np.asarray(offset, np.int64))
     if wrap == REPEAT:
         return i0 & (size - 1), (i0 + 1) & (size - 1), w
     return np.clip(i0, 0, size - 1), np.clip(i0 + 1, 0, size - 1), w

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..linearf import fma_f32
-from .filter8 import cvt_i32
+from .filter8 import _wrap_i32, cvt_i32, offset_normalised
 from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, MIRRORED_REPEAT, REPEAT
 
 F32 = np.float32
@@ -32,13 +32,31 @@ _HALF = F32(0.5)
 _ONE_MINUS = F32(1.0) - F32(2.0 ** -24)
 INV255 = F32(1.0 / 255.0)
 
-__all__ = ["nearest_taps", "linear_taps", "lerpf", "sample_level", "to_float", "INV255"]
+__all__ = ["nearest_taps", "linear_taps", "nearest_weight", "minps", "maxps", "lerpf", "sample_level", "to_float",
+           "INV255"]
+
+
+def minps(a, b):
+    """x86 ``minps(a, b)``: ``a < b ? a : b``, so the *second* operand where either is NaN.
+
+    What llvmpipe's ``lp_build_min`` / ``lp_build_min_ext(...,
+    GALLIVM_NAN_RETURN_OTHER_SECOND_NONNAN)`` compile to on SSE / AVX
+    (``lp_build_min_simple``); ``np.minimum`` would propagate the NaN instead.
+    """
+    return np.where(a < b, a, b).astype(F32)
+
+
+def maxps(a, b):
+    """x86 ``maxps(a, b)``: ``a > b ? a : b`` (the second operand where either is NaN)."""
+    return np.where(a > b, a, b).astype(F32)
 
 
 def _mirror(u):
-    # lp_build_coord_mirror: distance to the nearest even integer, exact
+    # lp_build_coord_mirror: distance to the nearest even integer, exact;
+    # posOnly ends with max_ext(|m|, 0, RETURN_OTHER_SECOND_NONNAN) = maxps:
+    # a NaN / +-Inf coordinate (Inf - rint(Inf) = NaN) mirrors to 0 (measured)
     h = (u * _HALF).astype(F32)
-    return np.abs((F32(2) * (h - np.rint(h)).astype(F32)).astype(F32))
+    return maxps(np.abs((F32(2) * (h - np.rint(h)).astype(F32)).astype(F32)), F32(0))
 
 
 def to_float(v, out=None) -> np.ndarray:
@@ -50,21 +68,47 @@ def to_float(v, out=None) -> np.ndarray:
     return np.multiply(np.asarray(v), INV255, out=out, dtype=F32)
 
 
-def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
-    """(index, inside) of a NEAREST axis; ``inside`` is False where the border is used."""
+def _add_offset_f(x, offset):
+    """``fl(x + float(offset))``, or ``x`` without an offset."""
+    if offset is None:
+        return x
+    return (x + np.asarray(offset).astype(F32)).astype(F32)
+
+
+def _add_offset_i(i, offset):
+    """Integer texel index plus the offset, in int32 (``lp_build_add`` on the int vector)."""
+    if offset is None:
+        return i
+    return _wrap_i32(i + np.asarray(offset, np.int64))
+
+
+def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None):
+    """(index, inside) of a NEAREST axis; ``inside`` is False where the border is used.
+
+    ``offset`` (int or (N,) ints, ``textureOffset``), as
+    ``lp_build_sample_wrap_nearest``: added to the integer index for POT
+    REPEAT and CLAMP_TO_BORDER, to the scaled float coordinate ``fl(u*S)``
+    for CLAMP / CLAMP_TO_EDGE, and to the normalised coordinate as
+    ``fl(offset / S)`` for NPOT REPEAT and MIRRORED_REPEAT.
+    """
     u = u.astype(F32)
     S = F32(size)
     inside = np.ones(u.shape, bool)
+    if offset is not None and (wrap == MIRRORED_REPEAT or (wrap == REPEAT and not pot)):
+        u = offset_normalised(u, offset, size)
+        offset = None
     if wrap == REPEAT:
         if pot:
-            i = cvt_i32(np.floor((u * S).astype(F32))) & (size - 1)
+            i = _add_offset_i(cvt_i32(np.floor((u * S).astype(F32))), offset) & (size - 1)
         else:
-            fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
+            # lp_build_fract_safe: minps(fract, 1 - 2^-24); NaN / +-Inf
+            # (Inf - floor(Inf) = NaN) give 1 - 2^-24, the last texel
+            fr = minps((u - np.floor(u)).astype(F32), _ONE_MINUS)
             i = cvt_i32(np.trunc((fr * S).astype(F32)))
     elif wrap in (CLAMP_TO_EDGE, CLAMP):
-        i = np.clip(cvt_i32(np.floor((u * S).astype(F32))), 0, size - 1)
+        i = np.clip(cvt_i32(np.floor(_add_offset_f((u * S).astype(F32), offset))), 0, size - 1)
     elif wrap == CLAMP_TO_BORDER:
-        i = cvt_i32(np.floor((u * S).astype(F32)))
+        i = _add_offset_i(cvt_i32(np.floor((u * S).astype(F32))), offset)
         inside = (i >= 0) & (i < size)
         i = np.clip(i, 0, size - 1)
     elif wrap == MIRRORED_REPEAT:
@@ -74,20 +118,37 @@ def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     return i, inside
 
 
-def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
-    """(i0, i1, w, in0, in1) of a LINEAR axis; ``in*`` False where the border is used."""
+def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None):
+    """(i0, i1, w, in0, in1) of a LINEAR axis; ``in*`` False where the border is used.
+
+    ``offset`` as ``lp_build_sample_wrap_linear``: added (as a float) to
+    ``fl(u*S)`` before the clamps for CLAMP, CLAMP_TO_EDGE and
+    CLAMP_TO_BORDER, *after* the ``- 0.5`` for POT REPEAT, and to the
+    normalised coordinate as ``fl(offset / S)`` for NPOT REPEAT and
+    MIRRORED_REPEAT.
+    """
     u = u.astype(F32)
     S = F32(size)
+    if offset is not None and (wrap == MIRRORED_REPEAT or (wrap == REPEAT and not pot)):
+        u = offset_normalised(u, offset, size)
+        offset = None
     if wrap == REPEAT and not pot:
         x = ((((u - np.floor(u)).astype(F32)) * S).astype(F32) - _HALF).astype(F32)
     elif wrap == CLAMP_TO_EDGE:
-        x = np.maximum((np.minimum((u * S).astype(F32), S) - _HALF).astype(F32), F32(0))
+        us = _add_offset_f((u * S).astype(F32), offset)
+        # minps(u*S, S): a NaN coordinate becomes S (then S - 0.5: the last texel)
+        x = maxps((minps(us, S) - _HALF).astype(F32), F32(0))
     elif wrap == CLAMP:
-        x = (np.clip((u * S).astype(F32), F32(0), S) - _HALF).astype(F32)
+        us = _add_offset_f((u * S).astype(F32), offset)
+        # lp_build_clamp = maxps(minps(u*S, S), 0): NaN becomes S, so the
+        # taps are S-1 and S (border) at weight 0.5
+        x = (maxps(minps(us, S), F32(0)) - _HALF).astype(F32)
     elif wrap == MIRRORED_REPEAT:
         x = ((_mirror(u) * S).astype(F32) - _HALF).astype(F32)
-    elif wrap in (REPEAT, CLAMP_TO_BORDER):
-        x = ((u * S).astype(F32) - _HALF).astype(F32)
+    elif wrap == REPEAT:
+        x = _add_offset_f(((u * S).astype(F32) - _HALF).astype(F32), offset)
+    elif wrap == CLAMP_TO_BORDER:
+        x = (_add_offset_f((u * S).astype(F32), offset) - _HALF).astype(F32)
     else:
         raise ValueError(f"unsupported wrap mode 0x{wrap:04X}")
     fl = np.floor(x)
@@ -100,9 +161,11 @@ def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
         if pot:
             i0, i1 = i0 & (size - 1), i1 & (size - 1)
         else:
-            i0 = np.where(i0 < 0, size - 1, i0)
-            i1 = np.where(i1 >= size, 0, i1)
-            i0, i1 = np.mod(i0, size), np.mod(i1, size)
+            # lp_build_coord_repeat_npot_linear: i0 = S-1 where x < 0, an
+            # *unordered* compare (lp_build_compare), so also where x is NaN
+            # (NaN / +-Inf coordinates); i1 = i0 + 1, or 0 where i0 = S-1
+            i0 = np.where(~(x >= 0), size - 1, i0)
+            i1 = np.where(i0 == size - 1, 0, i0 + 1)
     elif wrap in (CLAMP_TO_EDGE, MIRRORED_REPEAT):
         i0, i1 = np.clip(i0, 0, size - 1), np.clip(i1, 0, size - 1)
     else:  # CLAMP, CLAMP_TO_BORDER: texels outside take the border colour
@@ -111,9 +174,46 @@ def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool):
     return i0, i1, w, in0, in1
 
 
+def nearest_weight(w):
+    """The 0 / 1 weight of a NEAREST sample in a linearly filtered vector.
+
+    ``lp_build_sample_image_linear`` with a ``linear_mask``: ``w > 0.5``, an
+    *unordered* compare (``lp_build_cmp``), so a NaN weight (NaN / +-Inf
+    coordinates on REPEAT / CLAMP_TO_BORDER) becomes 1: the second tap
+    (measured: texel 1 of an 8-wide REPEAT axis).
+    """
+    return np.where(w <= _HALF, F32(0), F32(1)).astype(F32)
+
+
+_QUIET = np.uint32(0x00400000)
+_DEFAULT_NAN = np.uint32(0xFFC00000)  # x86 "real indefinite": a NaN made from no NaN
+
+
+def _first_nan(res, *ops):
+    """``res`` with each NaN replaced by x86's choice: the first NaN operand
+    (quietened), else the default NaN. numpy's loops may swap operands, so
+    the choice is made here, not left to the arithmetic."""
+    bad = np.isnan(res)
+    if not bad.any():
+        return res
+    out = np.where(bad, _DEFAULT_NAN, res.view(np.uint32))
+    for op in reversed(ops):
+        op = np.broadcast_to(np.asarray(op, F32), res.shape)
+        out = np.where(bad & np.isnan(op), op.view(np.uint32) | _QUIET, out)
+    return out.astype(np.uint32).view(F32)
+
+
 def lerpf(w, a, b):
-    """``fma(w, b - a, a)`` in float32 (one rounding for the fma)."""
-    return fma_f32(w, (b - a).astype(F32), a)
+    """``fma(w, b - a, a)`` in float32 (one rounding for the fma).
+
+    NaN results follow x86 (measured, RGBA32F / RGBA8 textures with NaN
+    payloads and NaN / +-Inf coordinates): ``b - a`` keeps ``b``'s NaN over
+    ``a``'s; the fma keeps the weight's NaN, then the difference's, then
+    ``a``'s; a NaN made from none (``Inf - Inf``, ``0 * Inf``) is 0xFFC00000.
+    """
+    with np.errstate(invalid="ignore", over="ignore"):
+        d = _first_nan((b - a).astype(F32), b, a)
+        return _first_nan(fma_f32(w, d, a), w, d, a)
 
 
 def _fetch(texf, border, yi, xi, inside):
@@ -137,8 +237,8 @@ def sample_level(tex: np.ndarray, s, t, img_filter: int, wrap_s: int, wrap_t: in
         x0, x1, wx, ix0, ix1 = linear_taps(s, W, wrap_s, pot[0])
         y0, y1, wy, iy0, iy1 = linear_taps(t, H, wrap_t, pot[1])
         if nearest_mask is not None:
-            wx = np.where(nearest_mask, (wx > _HALF).astype(F32), wx).astype(F32)
-            wy = np.where(nearest_mask, (wy > _HALF).astype(F32), wy).astype(F32)
+            wx = np.where(nearest_mask, nearest_weight(wx), wx).astype(F32)
+            wy = np.where(nearest_mask, nearest_weight(wy), wy).astype(F32)
         wx, wy = wx[:, None], wy[:, None]
         top = lerpf(wx, _fetch(texf, border, y0, x0, iy0 & ix0), _fetch(texf, border, y0, x1, iy0 & ix1))
         bot = lerpf(wx, _fetch(texf, border, y1, x0, iy1 & ix0), _fetch(texf, border, y1, x1, iy1 & ix1))

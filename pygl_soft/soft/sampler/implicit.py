@@ -12,13 +12,17 @@ bias and no MIN/MAX_LOD clamp, the integer level is
 ``lambda = 0.5 * fast_log2(rho2)`` (piecewise linear between powers of two)
 followed by the same bias / clamp / level rules as an explicit LOD
 (:mod:`.lod`). Measured with the probe's fragment layout (quads of
-arbitrary derivatives, random and power-of-two); derivatives giving an
-infinite or NaN rho are not covered yet.
+arbitrary derivatives, random and power-of-two). Maxima use x86 ``maxps``
+(a NaN first operand gives the second), comparisons are unordered (a NaN
+rho^2 minifies and, from its exponent bits, picks the last level), and
+denormal results are flushed (FTZ); all measured. Every non-cube target,
+the shader bias and gradients: :mod:`.derivs`.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from ..linearf import flush_denormals
 from .filter8 import cvt_i32
 from .lod import _quantised_bias, adjust_lambda, level_range
 from .state import LINEAR, NEAREST, SamplerParams, mip_filter
@@ -31,18 +35,21 @@ __all__ = ["quad_rho2", "quad_rho2_grid", "expand_quads", "implicit_levels", "fa
 def quad_rho2_grid(coords: np.ndarray, width: int, size) -> np.ndarray:
     """(rows / 2, width / 2) float32 rho^2, one per 2x2 quad; N a multiple of 2 * width."""
     W, H = size
-    c = np.asarray(coords, F32).reshape(-1, width, 2)
+    c = flush_denormals(np.asarray(coords, F32)).reshape(-1, width, 2)
     tl = c[0::2, 0::2]
-    ddx = (c[0::2, 1::2] - tl).astype(F32)
-    ddy = (c[1::2, 0::2] - tl).astype(F32)
+    ddx = flush_denormals((c[0::2, 1::2] - tl).astype(F32))
+    ddy = flush_denormals((c[1::2, 0::2] - tl).astype(F32))
     dim = np.array([W, H], F32)
 
     def sq(d):
-        v = (d * dim).astype(F32)
-        v = (v * v).astype(F32)
-        return (v[..., 0] + v[..., 1]).astype(F32)
+        # each result flushed to zero when denormal (the JIT's FTZ)
+        v = flush_denormals((d * dim).astype(F32))
+        v = flush_denormals((v * v).astype(F32))
+        return flush_denormals((v[..., 0] + v[..., 1]).astype(F32))
 
-    return np.maximum(sq(ddx), sq(ddy))
+    # x86 maxps: a NaN rho_x gives rho_y (measured)
+    a, b = sq(ddx), sq(ddy)
+    return np.where(a > b, a, b).astype(F32)
 
 
 def expand_quads(q: np.ndarray) -> np.ndarray:
@@ -77,7 +84,7 @@ def implicit_levels(rho2: np.ndarray, params: SamplerParams, n_levels: int):
     simple = bias == 0 and min_lod <= 0 and max_lod >= 15 and mf != LINEAR
     if simple:
         # lp_build_ilog2_sqrt: (floor(log2(rho2)) + 1) >> 1 from the exponent bits
-        is_min = rho2 > 1
+        is_min = ~(rho2 <= 1)  # unordered compare: a NaN rho^2 minifies (measured)
         e = ((rho2.view(np.uint32).astype(np.int64) >> 23) & 0xFF) - 127
         ip = np.maximum((e + 1) >> 1, 0)
         if mf is None:
@@ -86,7 +93,7 @@ def implicit_levels(rho2: np.ndarray, params: SamplerParams, n_levels: int):
             lv = np.clip(first + np.where(is_min, ip, 0), first, last)
         return is_min, lv, lv, zero
     lam = adjust_lambda((F32(0.5) * fast_log2(rho2)).astype(F32), params)
-    is_min = lam > 0
+    is_min = ~(lam <= 0)
     if mf is None:
         lv = np.full(n, first, np.int64)
         return is_min, lv, lv, zero

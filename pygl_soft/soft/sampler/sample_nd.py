@@ -12,8 +12,11 @@ Generalises :func:`.sample2d.sample_2d` (which stays the RGBA8 2D entry):
 * axes are filtered x, then y, then z, with the per-axis formulas of
   :mod:`.filter8` / :mod:`.filterf` (the 8-bit path re-quantises after each
   lerp; the float path uses ``fma`` lerps);
-* cube maps (not seamless): face and face coordinates from
-  :func:`cube_faces`, wrap forced to CLAMP_TO_EDGE, AoS when the format fits;
+* cube maps: face and face coordinates from :func:`.cube.cube_faces`, wrap
+  forced to CLAMP_TO_EDGE, AoS when the format fits; with ``seamless=True``
+  (GL_TEXTURE_CUBE_MAP_SEAMLESS) LINEAR filtering goes through
+  :func:`.cube.seamless_linear` on the float path (never AoS once either
+  image filter is LINEAR);
   rectangles: unnormalised coordinates (:mod:`.unnorm`), one level;
 * 2D arrays: ``layer = clamp(round_half_even(r), 0, layers - 1)``
   (``lp_build_layer_coord``), no filtering across layers; the level sizes
@@ -30,7 +33,8 @@ import itertools
 import numpy as np
 
 from ..linearf import flush_denormals
-from . import filter8, filterf, unnorm
+from . import filter8, filterf, shadow, unnorm
+from .cube import cube_faces, cube_lookup, seamless_linear
 from .lod import select_levels
 from .sample2d import linear_groups
 from .state import CLAMP_TO_EDGE, LINEAR, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
@@ -74,33 +78,6 @@ def incomplete_result(n: int) -> np.ndarray:
     return out
 
 
-def cube_faces(v: np.ndarray):
-    """(face, s, t) of (N, 3) direction vectors, as ``lp_build_cube_lookup``.
-
-    Major axis: x if ``|x| > |y|`` else y, then z if ``|z| >= max(|x|, |y|)``
-    (ties go z over y over x); the face's sign from the sign bit. Face
-    coordinates per GL 4.6 Table 8.19, ``s = fl(sc * fl(0.5 / |ma|)) + 0.5``,
-    not fused (measured 100% on 2048 random directions, LINEAR RGBA32F; the
-    fused form 61%). Seamless filtering (GL_TEXTURE_CUBE_MAP_SEAMLESS) is not
-    modelled.
-    Faces are numbered +X, -X, +Y, -Y, +Z, -Z.
-    """
-    v = np.asarray(v, F32)
-    x, y, z = v[:, 0], v[:, 1], v[:, 2]
-    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
-    xmaj = ax > ay
-    zmaj = az >= np.maximum(ax, ay)
-    face = np.where(zmaj, 4 + np.signbit(z), np.where(xmaj, np.signbit(x), 2 + np.signbit(y))).astype(np.int64)
-    ma = np.where(zmaj, az, np.where(xmaj, ax, ay))
-    conds = [face == k for k in range(6)]
-    sc = np.select(conds, [-z, z, x, x, x, -x]).astype(F32)
-    tc = np.select(conds, [-y, -y, z, -z, -y, -y]).astype(F32)
-    with np.errstate(divide="ignore"):
-        im = (F32(0.5) / ma).astype(F32)
-    half = np.full_like(im, F32(0.5))
-    return face, ((sc * im).astype(F32) + half).astype(F32), ((tc * im).astype(F32) + half).astype(F32)
-
-
 def _lerp_daz(w, a, b):
     """``fma(w, b - a, a)`` under DAZ/FTZ: denormal operands and results are signed zeros.
 
@@ -115,19 +92,24 @@ def _gather(tex, idx):
     return tex[tuple(reversed(idx))]
 
 
-def _level8(tex, cs, wraps, pots, img_filter, rect=False):
-    """AoS: one level, (N,) coordinate per axis (x first) -> (N, 4) int64."""
+def _level8(tex, cs, wraps, pots, img_filter, rect=False, offs=None):
+    """AoS: one level, (N,) coordinate per axis (x first) -> (N, 4) int64.
+
+    ``offs``: per-axis (N,) texel offsets (``textureOffset``) or None.
+    """
     tex = tex.astype(np.int64)
     d = len(cs)
+    offs = offs or [None] * d
     if img_filter == NEAREST:
         if rect:
-            return _gather(tex, [unnorm.nearest8(c, tex.shape[d - 1 - k], w) for k, (c, w) in enumerate(zip(cs, wraps))])
-        return _gather(tex, [filter8.nearest_taps(c, tex.shape[d - 1 - k], w, p)
+            return _gather(tex, [unnorm.nearest8(c, tex.shape[d - 1 - k], w, offs[k])
+                                 for k, (c, w) in enumerate(zip(cs, wraps))])
+        return _gather(tex, [filter8.nearest_taps(c, tex.shape[d - 1 - k], w, p, offs[k])
                              for k, (c, w, p) in enumerate(zip(cs, wraps, pots))])
     if rect:
-        taps = [unnorm.linear8(c, tex.shape[d - 1 - k], w) for k, (c, w) in enumerate(zip(cs, wraps))]
+        taps = [unnorm.linear8(c, tex.shape[d - 1 - k], w, offs[k]) for k, (c, w) in enumerate(zip(cs, wraps))]
     else:
-        taps = [filter8.linear_taps(c, tex.shape[d - 1 - k], w, p)
+        taps = [filter8.linear_taps(c, tex.shape[d - 1 - k], w, p, offs[k])
                 for k, (c, w, p) in enumerate(zip(cs, wraps, pots))]
     # corners, x fastest; reduce x, then y, then z
     vals = {}
@@ -142,25 +124,32 @@ def _level8(tex, cs, wraps, pots, img_filter, rect=False):
     return vals[()]
 
 
-def _levelf(texf, cs, wraps, pots, img_filter, border, nearest_mask=None, rect=False):
-    """Float path: one level of float32 texels -> (N, 4) float32."""
+def _levelf(texf, cs, wraps, pots, img_filter, border, nearest_mask=None, rect=False, compare=None, offs=None):
+    """Float path: one level of float32 texels -> (N, 4) float32.
+
+    ``compare`` = (func, refs): depth compare of each texel before filtering
+    (:mod:`.shadow`). ``offs``: per-axis (N,) texel offsets or None.
+    """
     d = len(cs)
     sizes = [texf.shape[d - 1 - k] for k in range(d)]
+    offs = offs or [None] * d
     if img_filter == NEAREST:
         idx, inside = [], np.ones(cs[0].shape, bool)
-        for c, S, w, p in zip(cs, sizes, wraps, pots):
-            i, ins = unnorm.nearestf(c, S, w) if rect else filterf.nearest_taps(c, S, w, p)
+        for c, S, w, p, o in zip(cs, sizes, wraps, pots, offs):
+            i, ins = unnorm.nearestf(c, S, w, o) if rect else filterf.nearest_taps(c, S, w, p, o)
             idx.append(i)
             inside &= ins
         v = _gather(texf, idx)
-        return np.where(inside[:, None], v, border[None, :]).astype(F32)
-    taps = [unnorm.linearf(c, S, w) if rect else filterf.linear_taps(c, S, w, p)
-            for c, S, w, p in zip(cs, sizes, wraps, pots)]
+        v = np.where(inside[:, None], v, border[None, :]).astype(F32)
+        return v if compare is None else shadow.compare_nearest(v, compare)
+    taps = [unnorm.linearf(c, S, w, o) if rect else filterf.linear_taps(c, S, w, p, o)
+            for c, S, w, p, o in zip(cs, sizes, wraps, pots, offs)]
     weights = []
     for t in taps:
         w = t[2]
         if nearest_mask is not None:
-            w = np.where(nearest_mask, (w > F32(0.5)).astype(F32), w).astype(F32)
+            # w > 0.5, unordered (lp_build_cmp): a NaN weight becomes 1
+            w = np.where(nearest_mask, filterf.nearest_weight(w), w).astype(F32)
         weights.append(w[:, None])
     vals = {}
     for bits in itertools.product((0, 1), repeat=d):
@@ -169,6 +158,8 @@ def _levelf(texf, cs, wraps, pots, img_filter, border, nearest_mask=None, rect=F
         for k in range(d):
             ins &= taps[k][3 + bits[k]]
         vals[bits] = np.where(ins[:, None], _gather(texf, idx), border[None, :]).astype(F32)
+    if compare is not None:
+        return shadow.filter_compared(vals, weights, compare, _lerp_daz)
     for k in range(d):
         nv = {}
         for bits in itertools.product((0, 1), repeat=d - k - 1):
@@ -178,7 +169,8 @@ def _levelf(texf, cs, wraps, pots, img_filter, border, nearest_mask=None, rect=F
 
 
 def sample_nd(levels, fmt, params, coords: np.ndarray, lod, *, target: str = "2D",
-              groups=None) -> np.ndarray:
+              groups=None, seamless: bool = False, compare=None, depth_mode=None, sel=None,
+              offsets=None, cube_derivs: bool = False) -> np.ndarray:
     """Sample stored texels of ``fmt`` as llvmpipe's ``textureLod`` does.
 
     Parameters
@@ -199,18 +191,51 @@ def sample_nd(levels, fmt, params, coords: np.ndarray, lod, *, target: str = "2D
     target : {'1D', '2D', '3D', '2D_ARRAY', '1D_ARRAY'}
     groups : numpy.ndarray, optional
         SIMD-vector ids (:func:`.sample2d.fragment_groups`).
+    seamless : bool
+        GL_TEXTURE_CUBE_MAP_SEAMLESS (``target='CUBE'`` only).
+    cube_derivs : bool
+        Cube faces by the derivative form of ``lp_build_cube_lookup``
+        (``ima = 1 / ma``), as ``texture()`` with a LOD to compute uses it
+        (:func:`.cube.sample_cube_implicit` sets it, with ``sel``).
+    compare : tuple, optional
+        ``(func, refs)``: COMPARE_REF_TO_TEXTURE with COMPARE_FUNC ``func``
+        (GL enum) and (N,) float32 references (a depth format only; see
+        :mod:`.shadow`).
+    depth_mode : int, str or tuple, optional
+        DEPTH_TEXTURE_MODE of a depth format (default LUMINANCE; GLSL 1.30
+        rules), or a resolved format swizzle (:func:`.shadow.depth_swizzle`).
+    sel : tuple, optional
+        ``(is_min, level0, level1, frac)`` per sample, replacing the level
+        selection from ``lod`` (used by :mod:`.derivs` for ``texture()`` /
+        ``textureGrad``; ``lod`` is then ignored).
+    offsets : sequence of int or of (N,) int arrays, optional
+        ``textureOffset`` / ``textureLodOffset``: one texel offset per
+        filtered axis (not the layer; not for cube maps), applied per axis
+        as llvmpipe's wrap code does (see :func:`.filterf.linear_taps`,
+        :func:`.filter8.linear_taps`). Pure-integer formats go to
+        :func:`.fetch.sample_integer` (int32 / uint32 results).
 
     Returns
     -------
     numpy.ndarray
         (N, 4) float32.
     """
+    if fmt is not None and fmt.is_integer:
+        from .fetch import sample_integer
+        return sample_integer(levels, fmt, params, coords, lod, target=target, groups=groups, offsets=offsets,
+                              sel=sel)
     with np.errstate(invalid="ignore", over="ignore"):
-        return _sample_nd(levels, fmt, params, coords, lod, target, groups)
+        return _sample_nd(levels, fmt, params, coords, lod, target, groups, seamless, compare, depth_mode, sel,
+                          offsets, cube_derivs)
 
 
-def _sample_nd(levels, fmt, params, coords, lod, target, groups):
+def _sample_nd(levels, fmt, params, coords, lod, target, groups, seamless=False, compare=None, depth_mode=None,
+               sel=None, offsets=None, cube_derivs=False):
     params, wrap_r, swizzle = _split_params(params)
+    swizzle = shadow.effective_swizzle(fmt, swizzle, depth_mode)
+    if compare is not None:
+        refs = np.broadcast_to(np.asarray(compare[1], F32), (len(coords),))
+        compare = (int(compare[0]), shadow.clamp_ref(fmt, refs))
     d, layered = TARGET_DIMS[target]
     rect = target == "RECT"
     if rect:  # one level, no LOD (texture() on a sampler2DRect)
@@ -224,13 +249,24 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
     aos = uses_aos_nd(fmt, params, wraps)
     cs = [coords[:, k] for k in range(d)]
     base_shape = levels[0].shape[:-1]
+    seamless_cube = False
+    cs_lin = None
     if target == "CUBE":
-        # seamless filtering off: every wrap is CLAMP_TO_EDGE on the face
-        face, fs, ft = cube_faces(coords[:, :3])
+        # llvmpipe forces CLAMP_TO_EDGE on a cube's face, seamless or not
+        # cube_derivs: the derivative form of the face projection (texture() /
+        # textureGrad with a LOD to compute, see cube.sample_cube_implicit)
+        face, fs, ft = cube_lookup(coords[:, :3], need_derivs=cube_derivs)
         coords = np.stack([fs, ft, face.astype(F32)], 1)
         cs = [fs, ft]
         wraps = [CLAMP_TO_EDGE, CLAMP_TO_EDGE]
-        aos = uses_aos_nd(fmt, params, wraps)
+        # a NaN face coordinate (NaN / infinite directions) on the float
+        # LINEAR path: lp_build_sample_wrap_linear's CLAMP_TO_EDGE takes
+        # minps(u * S, S) = S, i.e. samples as u = 1 (measured)
+        cs_lin = [np.where(np.isnan(c), F32(1), c).astype(F32) for c in cs]
+        # seamless + a LINEAR image filter: never AoS (lp_build_sample_soa_code)
+        seamless_cube = bool(seamless) and LINEAR in (image_filter(params.min_filter),
+                                                      image_filter(params.mag_filter))
+        aos = uses_aos_nd(fmt, params, wraps) and not seamless_cube
     if layered:
         nl = base_shape[0]
         # lp_build_layer_coord: round half to even, clamped to the layers
@@ -238,8 +274,15 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
         base_shape = base_shape[1:]
     sizes0 = list(reversed(base_shape))  # x first
     pots = [s & (s - 1) == 0 for s in sizes0]
+    offs = None if offsets is None else [np.broadcast_to(np.asarray(o, np.int64), (n,)) for o in offsets][:d]
 
-    sel = select_levels(lod, params, len(levels))
+    def sub_offs(i):
+        return None if offs is None else [o[i] for o in offs]
+
+    if sel is None:
+        sel = select_levels(lod, params, len(levels))
+    # else: (is_min, level0, level1, frac) chosen by the caller (derivs.py:
+    # implicit LOD, shader bias, gradients); lod is then unused
     is_min, l0, l1, frac = sel
     minf, magf = image_filter(params.min_filter), image_filter(params.mag_filter)
     blend = mip_filter(params.min_filter) == LINEAR
@@ -263,7 +306,8 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
 
     if aos:
         def f8(lv):
-            return per_level(lv, lambda tex, i: _level8(tex, [c[i] for c in cs], wraps, pots, minf, rect), np.int64)
+            return per_level(lv, lambda tex, i: _level8(tex, [c[i] for c in cs], wraps, pots, minf, rect, sub_offs(i)),
+                             np.int64)
         c = f8(l0)
         if blend:
             w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)[:, None]
@@ -277,13 +321,27 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
             res = np.empty((i.size, 4), F32)
             lin = linear[i]
             a, b = i[lin], i[~lin]
-            if a.size:
-                res[lin] = _levelf(tex, [c[a] for c in cs], wraps, pots, LINEAR, border, nearest_mask[a], rect)
+            cmp_a = cmp_b = None
+            if compare is not None:
+                cmp_a, cmp_b = (compare[0], compare[1][a]), (compare[0], compare[1][b])
+            if a.size and not seamless_cube:  # seamless lanes: see level_pass
+                res[lin] = _levelf(tex, [c[a] for c in (cs_lin or cs)], wraps, pots, LINEAR, border,
+                                   nearest_mask[a], rect, cmp_a, sub_offs(a))
             if b.size:
-                res[~lin] = _levelf(tex, [c[b] for c in cs], wraps, pots, NEAREST, border, rect=rect)
+                res[~lin] = _levelf(tex, [c[b] for c in cs], wraps, pots, NEAREST, border, rect=rect,
+                                    compare=cmp_b, offs=sub_offs(b))
             return res
 
-        out = per_level(l0, one, F32)
+        def level_pass(lv):
+            res = per_level(lv, one, F32)
+            if seamless_cube and linear.any():
+                li = np.nonzero(linear)[0]
+                res[li] = seamless_linear(lambda L: level_tex(L, texels_float), lv[li], face[li], fs[li], ft[li],
+                                          nearest_mask[li], None if groups is None else np.asarray(groups)[li],
+                                          fmt=fmt, compare=None if compare is None else (compare[0], compare[1][li]))
+            return res
+
+        out = level_pass(l0)
         if blend:
             # lp_build_sample_mipmap: the second level is fetched and blended
             # only when some lane of the SIMD vector has frac > 0; otherwise
@@ -299,6 +357,6 @@ def _sample_nd(levels, fmt, params, coords, lod, target, groups):
                 # that run linear) blends without that test (measured: Inf
                 # texels on level 1 give NaN at LOD 0 in such vectors)
                 need |= linear
-            blended = _lerp_daz(frac[:, None], out, per_level(l1, one, F32))
+            blended = _lerp_daz(frac[:, None], out, level_pass(l1))
             out = np.where(need[:, None], blended, out)
     return apply_swizzle(out.astype(F32), swizzle)

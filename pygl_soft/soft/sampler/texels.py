@@ -27,7 +27,7 @@ from ..linearf import fma_f32
 
 F32 = np.float32
 
-__all__ = ["fits_8unorm", "texels_8bit", "texels_float", "srgb_decode", "border_value",
+__all__ = ["fits_8unorm", "texels_8bit", "texels_float", "texels_int", "srgb_decode", "border_value",
            "rebase_index", "apply_swizzle"]
 
 # per base-format channel name: where (R, G, B, A) of the result come from:
@@ -42,6 +42,9 @@ _REBASE = {
     ("L", "A"): (0, 0, 0, 1),
     ("I",): (0, 0, 0, 0),
 }
+
+#: InternalFormat.kind of depth textures (sampled by :mod:`.shadow`)
+_DEPTH_KINDS = ("depth", "depth_float", "depth_stencil")
 
 #: GL enums of TEXTURE_SWIZZLE_* values
 _SW_RED, _SW_GREEN, _SW_BLUE, _SW_ALPHA, _SW_ZERO, _SW_ONE = 0x1903, 0x1904, 0x1905, 0x1906, 0, 1
@@ -114,7 +117,13 @@ def srgb_decode(v) -> np.ndarray:
 
 
 def texels_float(fmt, stored: np.ndarray) -> np.ndarray:
-    """(..., channels) stored texels -> (..., 4) float32 as the float path sees them."""
+    """(..., channels) stored texels -> (..., 4) float32 as the float path sees them.
+
+    Depth formats give (D, D, D, D) (:func:`.shadow.depth_texels`).
+    """
+    if fmt.kind in _DEPTH_KINDS:
+        from .shadow import depth_texels
+        return depth_texels(fmt, stored)
     v = np.asarray(stored)
     out = np.empty(v.shape, F32)
     names = fmt.channel_names
@@ -140,7 +149,11 @@ def border_value(fmt, border) -> np.ndarray:
     unorm / sRGB: [0, 1] (not quantised, not sRGB-decoded); snorm: [-1, 1];
     float / half: as given. The rebase picks channels by the base format
     (L8 border (r, r, r, 1), A8 (0, 0, 0, a), I8 (r, r, r, r), RGB8 alpha 1).
+    Depth formats: (r, r, r, r) (:func:`.shadow.depth_border`).
     """
+    if fmt.kind in _DEPTH_KINDS:
+        from .shadow import depth_border
+        return depth_border(fmt, border)
     b = np.asarray(border, F32).reshape(4)
     if fmt.kind in ("unorm", "srgb"):
         b = np.clip(b, F32(0), F32(1))
@@ -168,3 +181,19 @@ def apply_swizzle(rgba: np.ndarray, swizzle) -> np.ndarray:
         else:
             out[:, k] = 1 if s == _SW_ONE else 0
     return out
+
+
+def texels_int(fmt, stored: np.ndarray) -> np.ndarray:
+    """(..., channels) stored pure-integer texels -> (..., 4) int64, rebased (issue 3, fetch).
+
+    For ``fmt.kind`` 'int' / 'uint' (R8I .. RGBA32UI, RGB10_A2UI, the
+    integer L / A / LA / I formats): the stored value as is (no
+    normalisation), rebased as GL's Table 3.15 with an integer 1 for the
+    missing alpha (measured: RGB8UI, RGB16I, RG32I, LUMINANCE16UI sample
+    alpha 1). The caller views the result as int32 / uint32 (the GLSL
+    ``isampler`` / ``usampler`` result).
+    """
+    if fmt.kind not in ("int", "uint"):
+        raise ValueError(f"texels_int: {fmt.pipe} is not a pure-integer format")
+    v = np.asarray(stored).astype(np.int64)
+    return _rebase(v, fmt, 0, 1, np.int64)

@@ -19,21 +19,36 @@ _HALF = F32(0.5)
 __all__ = ["nearest8", "linear8", "nearestf", "linearf"]
 
 
-def nearest8(u, size, wrap):
-    """AoS NEAREST index: ``clamp(floor(u), 0, S-1)``."""
-    return np.clip(cvt_i32(np.floor(u.astype(F32))), 0, size - 1)
+def _off_i(i, offset):
+    return i if offset is None else _wrap_i32(i + np.asarray(offset, np.int64))
 
 
-def linear8(u, size, wrap):
-    """AoS LINEAR (i0, i1, w): ``c = rne(u * 256) - 128``, CLAMP_TO_EDGE clamps both taps."""
+def _off_f(u, offset):
+    u = u.astype(F32)
+    return u if offset is None else (u + np.asarray(offset).astype(F32)).astype(F32)
+
+
+def nearest8(u, size, wrap, offset=None):
+    """AoS NEAREST index: ``clamp(floor(u) + offset, 0, S-1)``."""
+    return np.clip(_off_i(cvt_i32(np.floor(u.astype(F32))), offset), 0, size - 1)
+
+
+def linear8(u, size, wrap, offset=None):
+    """AoS LINEAR (i0, i1, w): ``c = rne(u * 256) - 128``, ``i0 = (c >> 8) + offset``,
+    CLAMP_TO_EDGE clamps both taps."""
     c = _wrap_i32(cvt_i32(np.rint((u.astype(F32) * F32(256)).astype(F32))) - 128)
-    i0 = c >> 8
+    i0 = _off_i(c >> 8, offset)
     return np.clip(i0, 0, size - 1), np.clip(i0 + 1, 0, size - 1), c & 255
 
 
-def nearestf(u, size, wrap):
-    """Float-path NEAREST (index, inside)."""
-    i = cvt_i32(np.floor(u.astype(F32)))
+def nearestf(u, size, wrap, offset=None):
+    """Float-path NEAREST (index, inside); the offset is added to the float
+    coordinate for CLAMP / CLAMP_TO_EDGE and to the integer index for
+    CLAMP_TO_BORDER (``lp_build_sample_wrap_nearest``)."""
+    if wrap == CLAMP_TO_BORDER:
+        i = _off_i(cvt_i32(np.floor(u.astype(F32))), offset)
+    else:
+        i = cvt_i32(np.floor(_off_f(u, offset)))
     inside = np.ones(u.shape, bool)
     if wrap == CLAMP_TO_BORDER:
         inside = (i >= 0) & (i < size)
@@ -42,9 +57,9 @@ def nearestf(u, size, wrap):
     return np.clip(i, 0, size - 1), inside
 
 
-def linearf(u, size, wrap):
-    """Float-path LINEAR (i0, i1, w, in0, in1)."""
-    u = u.astype(F32)
+def linearf(u, size, wrap, offset=None):
+    """Float-path LINEAR (i0, i1, w, in0, in1); the offset is added to the coordinate first."""
+    u = _off_f(u, offset)
     S = F32(size)
     if wrap == CLAMP_TO_EDGE:
         x = np.maximum((np.minimum(u, S) - _HALF).astype(F32), F32(0))
