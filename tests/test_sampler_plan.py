@@ -77,3 +77,102 @@ def test_plan_matches_llvmpipe(mesa_clean, i):
     ref = probe_tex(levels, state, quads, target="2D", mode="implicit")
     got = plan.sample(levels, quads, width=256)
     assert np.array_equal(got.view(np.uint32), ref.view(np.uint32)), f"{(got != ref).any(1).sum()} of 512 differ"
+
+
+# ---------------------------------------------------------------- one entry point, every feature
+from conformance.probe import probe_glsl  # noqa: E402
+from conformance.sampler_suite import client_levels, cube_dirs, quad_coords, stored_levels  # noqa: E402
+
+GL_DEPTH_COMPONENT, GL_FLOAT, GL_LEQUAL = 0x1902, 0x1406, 0x0203
+
+
+def _exact(got, ref, what):
+    got = np.asarray(got)
+    same = (got.view(np.uint32) == ref.view(np.uint32)).all(1) if got.dtype.kind == "f" else (got == ref).all(1)
+    assert same.all(), f"{what}: {int((~same).sum())} of {len(same)} samples differ"
+
+
+def _grid(rng, k=2):
+    """Whole 2x2 quads of a 256-wide grid with chosen derivatives, k coordinates (x first)."""
+    q = quad_coords(rng)
+    if k == 2:
+        return q
+    extra = rng.uniform(-1, 2, (len(q), k - 2)).astype(np.float32)
+    return np.concatenate([q, extra], 1)
+
+
+def test_plan_implicit_lod_on_3d_with_bias(mesa_clean):
+    rng = np.random.default_rng(7)
+    client = client_levels(rng, "RGBA8", (8, 8, 8))
+    fmt, levels = stored_levels("RGBA8", client)
+    state = {"min_filter": "LINEAR_MIPMAP_LINEAR", "mag_filter": "NEAREST"}
+    coords = _grid(rng, 3)
+    bias = rng.uniform(-2, 2, len(coords)).astype(np.float32)
+    inp = np.concatenate([coords, bias[:, None]], 1)
+    ref = probe_glsl(client, state, [inp], "texture(tex, c.xyz, c.w)", target="3D")
+    got = plan_for("3D", fmt, state).sample(levels, coords, bias=bias)
+    _exact(got, ref, "3D texture(bias)")
+
+
+def test_plan_shadow_2d_linear(mesa_clean):
+    rng = np.random.default_rng(8)
+    depth = rng.random((8, 8), dtype=np.float32)
+    state = {"min_filter": "LINEAR", "mag_filter": "LINEAR", "wrap_s": "CLAMP_TO_EDGE"}
+    coords = rng.uniform(-0.2, 1.2, (512, 2)).astype(np.float32)
+    refs = rng.random(512, dtype=np.float32)
+    inp = np.concatenate([coords, np.zeros((512, 1), np.float32), refs[:, None]], 1)
+    mst = dict(state, compare_mode="COMPARE_REF_TO_TEXTURE", compare_func="LEQUAL")
+    ref = probe_glsl([depth], mst, [inp], "vec4(textureLod(tex, vec3(c.xy, c.w), 0.0))",
+                     sampler_type="sampler2DShadow", internalformat=0x81A6, format=GL_DEPTH_COMPONENT, type=GL_FLOAT)
+    from pygl_soft.formats import convert, internal
+    fmt = internal.lookup(0x81A6, GL_DEPTH_COMPONENT, GL_FLOAT)
+    stored = convert.to_storage(fmt, depth.reshape(-1, 1).astype(np.float64), GL_DEPTH_COMPONENT, GL_FLOAT)
+    got = plan_for("2D", fmt, state, compare_func=GL_LEQUAL).sample([stored.reshape(8, 8, -1)], coords,
+                                                                    np.zeros(512, np.float32), refs=refs)
+    _exact(np.repeat(got[:, :1], 4, 1), ref, "sampler2DShadow")
+
+
+def test_plan_seamless_cube_implicit(mesa_clean):
+    rng = np.random.default_rng(9)
+    client = [rng.integers(0, 256, (6, 8 >> i, 8 >> i, 4), dtype=np.uint8) for i in range(4)]
+    fmt = lookup(E.GL_RGBA8)
+    levels = [lv for lv in client]
+    state = {"min_filter": "LINEAR_MIPMAP_LINEAR", "mag_filter": "LINEAR"}
+    dirs = cube_dirs(rng, 512)
+    ref = probe_glsl(client, state, [dirs], "texture(tex, c.xyz)", target="CUBE", seamless=True)
+    got = plan_for("CUBE", fmt, state, seamless=True).sample(levels, dirs)
+    _exact(got, ref, "seamless samplerCube texture()")
+
+
+def test_plan_anisotropic_2d(mesa_clean):
+    rng = np.random.default_rng(10)
+    client = client_levels(rng, "RGBA8", (16, 16))
+    fmt, levels = stored_levels("RGBA8", client)
+    state = {"min_filter": "LINEAR_MIPMAP_LINEAR", "mag_filter": "LINEAR"}
+    coords = _grid(rng)
+    ref = probe_glsl(client, dict(state, max_anisotropy=8.0), [coords], "texture(tex, c.xy)")
+    plan = plan_for("2D", fmt, state, max_anisotropy=8.0)
+    assert "anisotropic filter" in plan.stages() and not plan.fast_2d
+    _exact(plan.sample(levels, coords), ref, "anisotropic texture()")
+
+
+def test_plan_integer_fetch_and_size(mesa_clean):
+    rng = np.random.default_rng(11)
+    client = [rng.integers(0, 2 ** 16, (4 >> i, 8 >> i, 4), dtype=np.uint16) for i in range(3)]
+    from pygl_soft.formats import client as cl, convert, internal
+    fmt = internal.lookup(E.GL_RGBA16UI, E.GL_RGBA_INTEGER, E.GL_UNSIGNED_SHORT)
+    levels = [convert.to_storage(fmt, cl.decode(lv.tobytes(), E.GL_RGBA_INTEGER, E.GL_UNSIGNED_SHORT, lv.size // 4),
+                                 E.GL_RGBA_INTEGER, E.GL_UNSIGNED_SHORT).reshape(lv.shape) for lv in client]
+    state = {"min_filter": "NEAREST_MIPMAP_NEAREST", "mag_filter": "NEAREST"}
+    texel = rng.integers(-1, 9, (512, 2)).astype(np.float32)
+    lod = rng.integers(-1, 4, 512).astype(np.float32)
+    inp = np.concatenate([texel, lod[:, None], np.zeros((512, 1), np.float32)], 1)
+    kw = dict(sampler_type="usampler2D", internalformat=E.GL_RGBA16UI, format=E.GL_RGBA_INTEGER,
+              type=E.GL_UNSIGNED_SHORT, out="uvec4")
+    ref = probe_glsl(client, state, [inp], "texelFetch(tex, ivec2(c.xy), int(c.z))", **kw)
+    plan = plan_for("2D", fmt, state)
+    assert plan.path == "integer"
+    _exact(plan.fetch(levels, texel.astype(np.int32), lod.astype(np.int32)), ref, "usampler2D texelFetch")
+    ref = probe_glsl(client, state, [inp], "uvec4(textureSize(tex, int(c.z)), 0, 0)", **kw)
+    got = plan.size(levels, lod.astype(np.int32), groups=fragment_groups(np.arange(512)))
+    _exact(np.concatenate([got, np.zeros((512, 2), got.dtype)], 1).astype(np.uint32), ref, "textureSize")

@@ -24,7 +24,8 @@ lambda
     mip filter: the integer level comes from exponent bits
     (``lp_build_ilog2_sqrt`` for rho^2, ``lp_build_ilog2`` = exponent of
     ``rho * fl(sqrt 2)`` for 1D) and minification is ``rho > 1``. Otherwise
-    ``lambda = 0.5 * fast_log2(rho^2)`` (1D squares rho first), ``+ shader
+    ``lambda = 0.5 * fast_log2(rho^2)`` (1D squares rho first; a NaN or
+    infinite rho^2 gives about 64, the last level), ``+ shader
     bias`` (per pixel, not per quad: measured), ``+ (q(TEXTURE_LOD_BIAS) +
     q(unit LOD bias))`` where ``q`` clamps to +-16 and rounds to 1/256 (so
     the two together reach +-32: measured), then ``minps(lambda, MAX_LOD)``
@@ -33,7 +34,8 @@ lambda
     MIN_LOD. These clamps and the "forced" case exist only when the min
     filter has mipmaps or differs from the mag filter.
 levels
-    Minification iff ``lambda > 0``. NEAREST mip: ``first + iround(lambda)``
+    Minification iff ``lambda > 0`` (``rho > 1`` on the exponent path), an
+    unordered compare: NaN minifies (measured). NEAREST mip: ``first + iround(lambda)``
     clamped; LINEAR: ``first + ifloor(lambda)``, frac ``lambda - floor``,
     both clamped with frac 0 outside (x86 conversion: lambda past the int32
     range or NaN gives INT_MIN, i.e. the base level). A view whose last level
@@ -61,7 +63,7 @@ from .implicit import fast_log2
 from .lod import _quantised_bias, level_range
 from .sample2d import fragment_groups
 from .sample_nd import TARGET_DIMS, _split_params, incomplete_result, sample_nd
-from .state import CLAMP_TO_EDGE, LINEAR, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
+from .state import CLAMP_TO_EDGE, NEAREST, REPEAT, SamplerParams, image_filter, mip_filter
 from .texels import fits_8unorm
 
 F32 = np.float32
@@ -317,7 +319,8 @@ def _as_dict(p: SamplerParams, wrap_r, swizzle, **changes):
 
 
 def sample_nd_implicit(levels, fmt, params, coords: np.ndarray, *, target: str = "2D", bias=None, grads=None,
-                       lod=None, unit_bias: float = 0.0, groups=None, width: int = 256) -> np.ndarray:
+                       lod=None, unit_bias: float = 0.0, groups=None, width: int = 256, compare=None,
+                       depth_mode=None) -> np.ndarray:
     """llvmpipe's ``texture()`` / ``texture(.., bias)`` / ``textureGrad`` / ``textureLod``, any non-cube target.
 
     Parameters
@@ -345,6 +348,8 @@ def sample_nd_implicit(levels, fmt, params, coords: np.ndarray, *, target: str =
         Framebuffer width of the fragment layout: sample ``i`` is pixel
         ``(i % width, i // width)``; implicit derivatives need N to be a
         multiple of ``2 * width``.
+    compare, depth_mode
+        As :func:`.sample_nd.sample_nd` (shadow samplers, depth textures).
 
     Returns
     -------
@@ -354,10 +359,12 @@ def sample_nd_implicit(levels, fmt, params, coords: np.ndarray, *, target: str =
     if target not in ("1D", "2D", "3D", "1D_ARRAY", "2D_ARRAY"):
         raise ValueError(f"sample_nd_implicit: target {target!r} not supported (cube and rectangle elsewhere)")
     with np.errstate(invalid="ignore", over="ignore"):
-        return _sample(levels, fmt, params, coords, target, bias, grads, lod, unit_bias, groups, width)
+        return _sample(levels, fmt, params, coords, target, bias, grads, lod, unit_bias, groups, width,
+                       compare, depth_mode)
 
 
-def _sample(levels, fmt, params, coords, target, bias, grads, lod, unit_bias, groups, width):
+def _sample(levels, fmt, params, coords, target, bias, grads, lod, unit_bias, groups, width, compare=None,
+            depth_mode=None):
     p, wrap_r, swizzle, max_aniso = split_params_aniso(params)
     coords = np.asarray(coords, F32)
     coords = coords.reshape(len(coords), -1)
@@ -412,4 +419,4 @@ def _sample(levels, fmt, params, coords, target, bias, grads, lod, unit_bias, gr
             out[idx] = sample_nd(levels, fmt, q, coords[idx], 0.0, target=target, groups=groups[idx], sel=sub)
         return out
     return sample_nd(levels, fmt, _as_dict(p, wrap_r, swizzle), coords, 0.0, target=target, groups=groups,
-                     sel=sel)
+                     sel=sel, compare=compare, depth_mode=depth_mode)
