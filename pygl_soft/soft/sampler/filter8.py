@@ -74,7 +74,10 @@ def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None) ->
     if wrap == REPEAT and not pot:
         if offset is not None:
             u = offset_normalised(u, offset, size)
-        fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
+        # x86 minps(fr, 1 - 2^-24): a NaN fraction (NaN / +-Inf u) takes the
+        # second operand, so the last texel (measured: texel S-1)
+        fr = (u - np.floor(u)).astype(F32)
+        fr = np.where(fr < _ONE_MINUS, fr, _ONE_MINUS)
         return cvt_i32(np.trunc((fr * F32(size)).astype(F32)))
     i = cvt_i32(np.floor((u * F32(size)).astype(F32)))
     if offset is not None:
@@ -249,14 +252,10 @@ def _cvt_i32_fast(x: np.ndarray) -> np.ndarray:
 def _nearest_axis(u, size, sizef, wrap, pot):
     """:func:`nearest_taps` with per-sample (N,) int32 ``size`` (``sizef`` as float32); int32."""
     if wrap == REPEAT and not pot:
-        fr = np.minimum((u - np.floor(u)).astype(F32), _ONE_MINUS)
-        i = _cvt_i32_fast(np.trunc((fr * sizef).astype(F32)))
-        # only a NaN u gets here out of [0, S-1] (INT32_MIN); the per-level
-        # path fails on it with an IndexError, so must the flat gather
-        # (which could otherwise wrap into another level)
-        if i.size and i.min() < 0:
-            raise IndexError("sampler: NaN coordinate on an NPOT REPEAT NEAREST axis is not modelled")
-        return i
+        # minps as in nearest_taps: a NaN fraction gives the last texel
+        fr = (u - np.floor(u)).astype(F32)
+        fr = np.where(fr < _ONE_MINUS, fr, _ONE_MINUS)
+        return _cvt_i32_fast(np.trunc((fr * sizef).astype(F32)))
     i = _cvt_i32_fast(np.floor((u * sizef).astype(F32)))
     if wrap == REPEAT:
         return i & (size - 1)

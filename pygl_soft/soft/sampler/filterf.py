@@ -18,6 +18,16 @@ MIRRORED_REPEAT     ``m*S - 0.5``, ``m = |u - 2*rne(u/2)|``; taps clamped  ``min
 
 Each lerp is ``fma(w, b - a, a)`` (correctly rounded fused multiply-add),
 x, then y, then the mip blend.
+
+NaN and +-Inf coordinates (measured; tests/test_sampler_nan.py): ``min`` /
+``max`` are x86 ``minps`` / ``maxps`` (:func:`minps`, :func:`maxps`: the
+second operand when either is NaN), float-to-int gives INT32_MIN
+(``cvttps2dq``), float compares in ``lp_build_cmp`` are unordered. So NaN
+mirrors to 0, clamps to ``S`` under LINEAR CLAMP / CLAMP_TO_EDGE, takes
+texel 0 under NEAREST CLAMP / CLAMP_TO_EDGE (+Inf too) and texel S-1 under
+NPOT REPEAT NEAREST; a NaN weight of a NEAREST sample in a linear vector
+becomes 1 (:func:`nearest_weight`); NaN results follow x86's operand order
+(:func:`lerpf`).
 """
 from __future__ import annotations
 

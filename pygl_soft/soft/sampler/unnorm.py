@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .filter8 import _wrap_i32, cvt_i32
+from .filterf import maxps, minps
 from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE
 
 F32 = np.float32
@@ -62,9 +63,11 @@ def linearf(u, size, wrap, offset=None):
     u = _off_f(u, offset)
     S = F32(size)
     if wrap == CLAMP_TO_EDGE:
-        x = np.maximum((np.minimum(u, S) - _HALF).astype(F32), F32(0))
+        # x86 minps / maxps (second operand on NaN): a NaN coordinate
+        # becomes S, as in filterf.linear_taps (measured)
+        x = maxps((minps(u, S) - _HALF).astype(F32), F32(0))
     elif wrap == CLAMP:
-        x = (np.clip(u, F32(0), S) - _HALF).astype(F32)
+        x = (maxps(minps(u, S), F32(0)) - _HALF).astype(F32)
     elif wrap == CLAMP_TO_BORDER:
         x = (u - _HALF).astype(F32)
     else:
