@@ -17,6 +17,22 @@ non-power-of-two sizes), mip chains of 1..13 levels at LODs on and around
 every switch point, the LOD parameters, implicit LOD in 2D, formats,
 swizzles, each target, and the stiff cases, one family each (``stiff:...``).
 
+Feature families (:class:`FeatureCase`: a GLSL expression for
+:func:`probe_glsl` and, per profile, the function computing it): depth
+sampled as a colour, shadow compare (2D, the other shadow targets, texture()
+with quad derivatives), DEPTH_TEXTURE_MODE under swizzles, seamless cube
+maps, cube-map implicit LOD, texelFetch (float and integer formats),
+textureSize, texel offsets, integer textures, implicit LOD / textureGrad /
+shader bias / unit bias on every non-cube target (cube textureGrad and bias
+too) and anisotropy. Their data come from the generators of the feature's
+test file (tests/test_sampler_shadow.py, test_sampler_cube.py,
+test_sampler_fetch.py, test_sampler_lod.py, imported from tests/); the
+llvmpipe profile runs the functions those tests call, the spec profile the
+matching :mod:`pygl_soft.soft.sampler.spec.entry` function. Families whose
+results are integers (``isampler`` / ``usampler``, textureSize) are compared
+as integers (:func:`compare_int`): their names end in ``[int units]`` and their
+"max diff" and RMSE columns are in integer units, not 1/255 steps.
+
 The generators shared with tests/test_sampler_probe.py and
 tests/test_sampler_formats.py live here (those tests import them).
 
@@ -43,7 +59,8 @@ import numpy as np
 
 F32 = np.float32
 
-__all__ = ["Case", "Figures", "registry", "select", "build", "run_case", "run_suite", "compare",
+__all__ = ["Case", "FeatureCase", "Figures", "compare_int", "INT_UNITS", "registry", "select", "build", "run_case",
+           "run_suite", "compare",
            "texture_complete", "EXPECTED_FAILURES", "FORMATS", "mip_chain", "edge_coords_2d", "quad_coords",
            "lod_states", "client_levels",
            "stored_levels", "make_coords", "rect_coords", "cube_dirs", "special_floats", "seed_of"]
@@ -290,30 +307,11 @@ class Case:
         return int(self.coords.shape[0])
 
 
-_NAN_COORDS = ("NaN / +-Inf coordinates on the float path (MIRRORED_REPEAT, CLAMP, or mixed min / mag "
-               "filters): Mesa returns finite texels where sample_nd returns NaN or other texels (measured "
-               "by this case); not modelled yet")
-_CRASH = ("sample_nd raises IndexError: a NaN / +-Inf coordinate under MIRRORED_REPEAT NEAREST becomes index "
-          "INT32_MIN (filterf.nearest_taps) and is not clamped; a crash to fix")
-
 #: case name -> (exact share, largest difference in 1/255 steps, reason) under the llvmpipe profile
-#: (figures of the full suite run on 2026-12-12; math.inf: the case raises)
-EXPECTED_FAILURES: dict[str, tuple[float, float, str]] = {
-    "nan-inf-coords-NEAREST-NEAREST-MIRRORED_REPEAT": (0.0, math.inf, _CRASH),
-    "nan-inf-coords-LINEAR-LINEAR-MIRRORED_REPEAT": (0.3857, 0.01, _NAN_COORDS),
-    "nan-inf-coords-LINEAR-LINEAR-CLAMP": (0.6857, 0.01, _NAN_COORDS),
-    "nan-inf-coords-LINEAR_MIPMAP_LINEAR-LINEAR-MIRRORED_REPEAT": (0.3547, 0.01, _NAN_COORDS),
-    "nan-inf-coords-LINEAR_MIPMAP_LINEAR-LINEAR-CLAMP": (0.6285, 0.01, _NAN_COORDS),
-    "nan-inf-coords-NEAREST_MIPMAP_NEAREST-NEAREST-MIRRORED_REPEAT": (0.0, math.inf, _CRASH),
-    "nan-inf-coords-LINEAR_MIPMAP_NEAREST-NEAREST-REPEAT": (0.8642, 234.01, _NAN_COORDS),
-    "nan-inf-coords-LINEAR_MIPMAP_NEAREST-NEAREST-CLAMP_TO_EDGE": (0.6476, 220.01, _NAN_COORDS),
-    "nan-inf-coords-LINEAR_MIPMAP_NEAREST-NEAREST-MIRRORED_REPEAT": (0.5023, 0.01, _NAN_COORDS),
-    "nan-inf-coords-LINEAR_MIPMAP_NEAREST-NEAREST-CLAMP": (0.6619, 240.0, _NAN_COORDS),
-    "nan-inf-coords-NEAREST_MIPMAP_LINEAR-LINEAR-REPEAT": (0.7714, 240.01, _NAN_COORDS),
-    "nan-inf-coords-NEAREST_MIPMAP_LINEAR-LINEAR-CLAMP_TO_EDGE": (0.7976, 202.01, _NAN_COORDS),
-    "nan-inf-coords-NEAREST_MIPMAP_LINEAR-LINEAR-MIRRORED_REPEAT": (0.0, math.inf, _CRASH),
-    "nan-inf-coords-NEAREST_MIPMAP_LINEAR-LINEAR-CLAMP": (0.8214, 253.01, _NAN_COORDS),
-}
+#: (figures of the full suite run; math.inf: the case raises). Empty: the 14 nan-inf-coords-* cases
+#: listed until 2026-12-12 are exact since the float path models x86 minps / maxps, the unordered
+#: nearest-weight compare and NaN propagation (tests/test_sampler_nan.py).
+EXPECTED_FAILURES: dict[str, tuple[float, float, str]] = {}
 
 _COORD_SWZ = {"1D": 1, "2D": 2, "3D": 3, "1D_ARRAY": 2, "2D_ARRAY": 3, "RECT": 2, "CUBE": 3}
 _GLSL_COORDS = {1: "c.x", 2: "c.xy", 3: "c.xyz"}
@@ -643,11 +641,762 @@ def _stiff_cases():
             yield name, F + "cube-zero-edges-corners", build
 
 
+# ---------------------------------------------------------------- feature families (issue 3)
+# Depth / shadow, cube maps (seamless, implicit LOD), texelFetch, integer textures,
+# textureSize, texel offsets, LOD for every target (implicit, textureGrad, shader bias,
+# unit bias) and anisotropy. Each case is built from the generators of the feature's
+# test file (tests/test_sampler_shadow.py, test_sampler_cube.py, test_sampler_fetch.py,
+# test_sampler_lod.py, imported as the tests import each other) and runs the llvmpipe
+# profile through the same functions those tests call.
+
+def _tests(name):
+    """A module of tests/ (the feature tests' generators), imported as pytest imports it."""
+    import importlib
+    import os
+    import sys
+
+    d = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests")
+    if d not in sys.path:
+        sys.path.insert(0, d)
+    return importlib.import_module(name)
+
+
+@dataclass
+class FeatureCase:
+    """A case given by its GLSL expression and, per profile, the function computing it.
+
+    ``client``, ``state``, ``inputs``, ``expr`` and ``probe_kw`` go to
+    :func:`conformance.probe.probe_glsl`; ``soft[profile]()`` returns pygl_soft's
+    (N, 4) result under that profile. ``integer``: the results are int32 / uint32,
+    compared as integers (:func:`compare_int`).
+    """
+
+    name: str
+    family: str
+    client: list
+    state: dict
+    inputs: list
+    expr: str
+    probe_kw: dict
+    soft: dict
+    integer: bool = False
+
+    @property
+    def samples(self) -> int:
+        return int(len(self.inputs[0]))
+
+
+#: the unit of the figures of integer families (they say so in their family name)
+INT_UNITS = " [int units]"
+_SOFT_KEYS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color", "min_lod", "max_lod",
+              "lod_bias", "base_level", "max_level", "swizzle")
+
+
+def _soft_params(state):
+    return {k: v for k, v in state.items() if k in _SOFT_KEYS}
+
+
+def _pad4(a):
+    a = np.asarray(a, F32).reshape(len(a), -1)
+    p = np.zeros((len(a), 4), F32)
+    p[:, :a.shape[1]] = a
+    return p
+
+
+def _groups(n):
+    from pygl_soft.soft.sampler.sample2d import fragment_groups
+
+    return fragment_groups(np.arange(n))
+
+
+def _spec():
+    from pygl_soft.soft.sampler import spec
+
+    return spec.entry
+
+
+# ------------------------------------------------ depth / shadow (tests/test_sampler_shadow.py)
+def _shadow_case(case_name, family, name, target, state, seed, *, func=None, form="lod", n=512, swizzle=None,
+                 depth_mode=None, mip=True, seamless=False):
+    """tests/test_sampler_shadow.py ``run_case``, split into probe and per-profile functions."""
+    from pygl_soft.soft.sampler import shadow
+    from pygl_soft.soft.sampler.implicit import expand_quads
+    from pygl_soft.soft.sampler.sample_nd import sample_nd
+
+    TS = _tests("test_sampler_shadow")
+    TS._pyopengl_types()
+    rng = np.random.default_rng(seed)
+    d, layered, stype, cexpr, has_lod = TS.TARGETS[target]
+    dims, layers = TS.SIZES[target]
+    if target == "RECT":
+        mip, form = False, "implicit"
+    if not has_lod and func is not None:
+        form = "implicit"
+    cl = TS.client_levels(rng, name, dims, layers, levels=mip)
+    f, st = TS.stored_levels(name, cl)
+    ifmt, fmt, typ, _ = TS.FORMATS[name]
+    if form == "implicit":
+        q = TS.make_coords(rng, target, n // 4)
+        rows = n // 256
+        coords = np.stack([expand_quads(q[:, k].reshape(rows // 2, 128)) for k in range(q.shape[1])], 1)
+        refs = expand_quads(TS.make_refs(rng, f, st, n // 4).reshape(rows // 2, 128)).astype(F32)
+        lod = np.full(n, F32(-1))
+    else:
+        coords = TS.make_coords(rng, target, n)
+        refs = TS.make_refs(rng, f, st, n)
+        lod = rng.choice(TS.LODS, n).astype(F32)
+    inp = _pad4(coords)
+    inp[:, 3] = refs
+    lodin = _pad4(lod)
+    mst = dict(state)
+    if swizzle is not None:
+        mst["swizzle"] = [int(v) for v in swizzle]
+    if depth_mode is not None:
+        mst["depth_mode"] = depth_mode
+    skw = None
+    if func is None:
+        ckey = {"1D": "c.x", "RECT": "c.xy", "CUBE": "c.xyz", "2D_ARRAY": "c.xyz"}.get(target, "c.xy")
+        expr = f"texture(tex, {ckey})" if form == "implicit" else f"textureLod(tex, {ckey}, c1.x)"
+    else:
+        mst.update(compare_mode="COMPARE_REF_TO_TEXTURE", compare_func=func)
+        expr = (f"vec4(texture(tex, {cexpr}))" if form == "implicit" else f"vec4(textureLod(tex, {cexpr}, c1.x))")
+        skw = stype
+    params = _soft_params(state)
+    if swizzle is not None:
+        params["swizzle"] = [int(v) for v in swizzle]
+    cmp = None if func is None else (shadow.COMPARE_FUNCS[func], refs)
+    coords = coords.astype(F32)
+
+    def shadow_r(got):
+        return np.repeat(got[:, :1], 4, axis=1) if func is not None else got
+
+    def ll():
+        return shadow_r(sample_nd(st, f, params, coords, lod, target=target, groups=_groups(n), compare=cmp,
+                                  depth_mode=depth_mode, seamless=seamless))
+
+    def sp():
+        E = _spec()
+        if form == "implicit":
+            got = E.sample_implicit(st, f, params, coords, 256, target, compare=cmp, depth_mode=depth_mode,
+                                    seamless=seamless)
+        else:
+            got = E.sample(st, f, params, coords, lod, target, compare=cmp, depth_mode=depth_mode, seamless=seamless)
+        return shadow_r(got)
+
+    return FeatureCase(case_name, family, cl, mst, [inp, lodin], expr,
+                       dict(target=target, sampler_type=skw, internalformat=ifmt, format=fmt, type=typ,
+                            seamless=seamless), {"llvmpipe": ll, "spec": sp})
+
+
+def _shadow_implicit_case(case_name, family, name, target, state, seed, func, n=512):
+    """tests/test_sampler_shadow.py ``implicit_case``: texture() on shadow samplers, real quad derivatives."""
+    from pygl_soft.soft.sampler import cube, derivs, shadow
+    from pygl_soft.soft.sampler.sample_nd import sample_nd
+    from pygl_soft.soft.sampler.state import SamplerParams
+
+    TS = _tests("test_sampler_shadow")
+    TS._pyopengl_types()
+    rng = np.random.default_rng(seed)
+    d, layered, stype, cexpr, _ = TS.TARGETS[target]
+    dims, layers = TS.SIZES[target]
+    cl = TS.client_levels(rng, name, dims, layers)
+    f, st = TS.stored_levels(name, cl)
+    ifmt, fmt, typ, _ = TS.FORMATS[name]
+    rows = n // 256
+    base = TS.make_coords(rng, target, n // 4)
+    if target == "CUBE":
+        d = 3
+    scale = (2.0 ** rng.uniform(-4, 4, (n // 4, d)) / np.array(dims[:1] * d if target == "CUBE" else dims, F32)
+             * rng.choice([-1, 1], (n // 4, d)))
+    dx = np.where(rng.random((n // 4, 1)) < 0.5, scale, scale * rng.uniform(-1, 1, (n // 4, d))).astype(F32)
+    dy = (scale[:, ::-1] if d >= 2 else scale * F32(0.5)).astype(F32)
+    g = np.zeros((rows, 256, base.shape[1]), F32)
+    bq = base.reshape(rows // 2, 128, -1)
+    for oy in (0, 1):
+        for ox in (0, 1):
+            v = bq.copy()
+            v[..., :d] = (bq[..., :d] + (ox * dx + oy * dy).reshape(rows // 2, 128, d)).astype(F32)
+            g[oy::2, ox::2] = v
+    coords = g.reshape(n, -1)
+    refs = TS.make_refs(rng, f, st, n)
+    inp = _pad4(coords)
+    inp[:, 3] = refs
+    mst = dict(state, compare_mode="COMPARE_REF_TO_TEXTURE", compare_func=func)
+    cmp = (shadow.COMPARE_FUNCS[func], refs)
+
+    def ll():
+        p = SamplerParams.from_dict({k: v for k, v in state.items() if k not in ("wrap_r",)})
+        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+            if target == "CUBE":
+                sel = cube.implicit_selection(coords, p, len(st), st[0].shape[1], 256, None, None, None)
+            else:
+                ddx, ddy = derivs.quad_derivatives(coords[:, :d])
+                size = [max(1, s >> p.base_level) for s in dims]
+                rho, squared = derivs.compute_rho(ddx, ddy, size, d, explicit=False)
+                sel = derivs.select_lod(rho, squared, p, len(st))
+        got = sample_nd(st, f, state, coords, 0.0, target=target, groups=_groups(n), compare=cmp, sel=sel,
+                        cube_derivs=target == "CUBE")
+        return np.repeat(got[:, :1], 4, axis=1)
+
+    def sp():
+        got = _spec().sample_implicit(st, f, _soft_params(state), coords, 256, target, compare=cmp)
+        return np.repeat(got[:, :1], 4, axis=1)
+
+    return FeatureCase(case_name, family, cl, mst, [inp], f"vec4(texture(tex, {cexpr}))",
+                       dict(target=target, sampler_type=stype, internalformat=ifmt, format=fmt, type=typ),
+                       {"llvmpipe": ll, "spec": sp})
+
+
+def _depth_cases():
+    TS = _tests("test_sampler_shadow")
+
+    def st(mn, mg, wrap, border):
+        return dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, wrap_r=wrap, border_color=border)
+    # depth sampled as a colour: every format x filter pair, wraps rotated (test_depth_as_colour)
+    for name in TS.FORMATS:
+        for i, (mn, mg) in enumerate(TS.FILTERS):
+            wrap = TS.WRAPS[i % 5]
+            cn = f"depth-colour-{name}-{mn}-{mg}-{wrap}"
+            yield cn, "depth-as-colour", (lambda cn=cn, name=name, s=st(mn, mg, wrap, TS.BORDERS[i % 3]): _shadow_case(
+                cn, "depth-as-colour", name, "2D", s, seed_of(cn)))
+    # 2D compare: every format x function, filters / wraps / borders rotated (test_compare_2d)
+    for name in TS.FORMATS:
+        for j, func in enumerate(TS.FUNCS):
+            for i in (j % 8, (j + 3) % 8):
+                mn, mg = TS.FILTERS[i]
+                wrap = TS.WRAPS[(i + j) % 5]
+                cn = f"shadow-{name}-{func}-{mn}-{mg}-{wrap}"
+                s = st(mn, mg, wrap, TS.BORDERS[(i + j) % 3])
+                yield cn, "shadow-compare", (lambda cn=cn, name=name, func=func, s=s:
+                                             _shadow_case(cn, "shadow-compare", name, "2D", s, seed_of(cn), func=func))
+    # the other shadow targets (test_compare_targets)
+    for target in ("1D", "RECT", "CUBE", "1D_ARRAY", "2D_ARRAY"):
+        t = list(TS.TARGETS).index(target)
+        filters, wraps = ((TS.FILTERS[:2] + TS.FILTERS[6:], TS.WRAPS[1:2] + TS.WRAPS[3:]) if target == "RECT"
+                          else (TS.FILTERS, TS.WRAPS))
+        for name in TS.FORMATS:
+            for k in range(2):
+                func = TS.FUNCS[(2 * k + t + len(name)) % 8]
+                mn, mg = filters[(k + t) % len(filters)]
+                wrap = wraps[(k + 2 * t) % len(wraps)]
+                cn = f"shadow-{target}-{name}-{func}-{mn}-{mg}-{wrap}"
+                yield cn, "shadow-compare-targets", (
+                    lambda cn=cn, name=name, target=target, func=func, s=st(mn, mg, wrap, TS.BORDERS[k % 3]):
+                    _shadow_case(cn, "shadow-compare-targets", name, target, s, seed_of(cn), func=func))
+    # seamless shadow cubes (test_compare_cube_seamless)
+    for name in ("DEPTH_COMPONENT24", "DEPTH_COMPONENT32F"):
+        for (mn, mg), func in zip([("LINEAR", "LINEAR"), ("LINEAR_MIPMAP_LINEAR", "LINEAR"), ("NEAREST", "LINEAR")],
+                                  ("LEQUAL", "GREATER", "NOTEQUAL")):
+            cn = f"shadow-cube-seamless-{name}-{func}-{mn}-{mg}"
+            s = st(mn, mg, "REPEAT", TS.BORDERS[0])
+            yield cn, "shadow-compare-targets", (lambda cn=cn, name=name, func=func, s=s:
+                                                 _shadow_case(cn, "shadow-compare-targets", name, "CUBE", s,
+                                                              seed_of(cn), func=func, n=1024, seamless=True))
+    # texture() on shadow samplers with quad derivatives (test_compare_implicit_lod)
+    for target in ("1D", "2D", "1D_ARRAY", "2D_ARRAY", "CUBE"):
+        for name in ("DEPTH_COMPONENT24", "DEPTH_COMPONENT32F"):
+            for (mn, mg), func in zip(TS.FILTERS[2:6], ("LEQUAL", "GREATER", "NOTEQUAL", "LESS")):
+                wrap = "CLAMP_TO_BORDER" if mn.startswith("LINEAR") else "REPEAT"
+                cn = f"shadow-implicit-{target}-{name}-{func}-{mn}-{mg}"
+                yield cn, "shadow-compare-implicit-lod", (
+                    lambda cn=cn, target=target, name=name, func=func, s=st(mn, mg, wrap, TS.BORDERS[0]):
+                    _shadow_implicit_case(cn, "shadow-compare-implicit-lod", name, target, s, seed_of(cn), func))
+    # DEPTH_TEXTURE_MODE under TEXTURE_SWIZZLE, plain and compared (test_depth_mode_swizzle)
+    for mode in (None, "LUMINANCE", "INTENSITY", "ALPHA", "RED"):
+        for name in ("DEPTH_COMPONENT16", "DEPTH32F_STENCIL8"):
+            for i, sw in enumerate(TS.SWIZZLES):
+                for func in (None, "LEQUAL"):
+                    cn = f"depth-mode-{mode}-{name}-swizzle{i}-{func}"
+                    yield cn, "depth-texture-mode", (
+                        lambda cn=cn, name=name, func=func, sw=sw, mode=mode: _shadow_case(
+                            cn, "depth-texture-mode", name, "2D",
+                            st("LINEAR_MIPMAP_LINEAR", "LINEAR", "CLAMP_TO_BORDER", TS.BORDERS[1]), seed_of(cn),
+                            func=func, swizzle=sw, depth_mode=mode))
+
+
+# ------------------------------------------------ cube maps (tests/test_sampler_cube.py)
+def _cube_lod_case(cn, family, name, state, seamless):
+    """test_seamless_filters: textureLod on a cube, an 8-4-2-1 chain, LODs at the switch points."""
+    from pygl_soft.soft.sampler.sample_nd import sample_nd
+
+    TC = _tests("test_sampler_cube")
+    rng = np.random.default_rng(seed_of(cn))
+    cl = TC.cube_client(rng, name)
+    coords = TC.mixed_dirs(rng)
+    lod = rng.choice(TC.LODS, len(coords)).astype(F32)
+    f, st = TC.stored(name, cl)
+    ifmt, fmt, typ, _ = TC.FORMATS[name]
+    inp = _pad4(coords)
+    inp[:, 3] = lod
+    n = len(coords)
+    return FeatureCase(cn, family, cl, state, [inp], "textureLod(tex, c.xyz, c.w)",
+                       dict(target="CUBE", internalformat=ifmt, format=fmt, type=typ, seamless=seamless),
+                       {"llvmpipe": lambda: sample_nd(st, f, state, coords, lod, target="CUBE", groups=_groups(n),
+                                                      seamless=seamless),
+                        "spec": lambda: _spec().sample(st, f, state, coords, lod, "CUBE", seamless=seamless)})
+
+
+def _cube_implicit_case(cn, family, name, state, seamless, mode, rows=8):
+    """test_implicit_lod / test_texture_grad / test_implicit_shader_bias on cubes."""
+    from pygl_soft.soft.sampler.cube import sample_cube_implicit
+
+    TC = _tests("test_sampler_cube")
+    rng = np.random.default_rng(seed_of(cn))
+    ifmt, fmt, typ, _ = TC.FORMATS[name]
+    kw, skw = {}, {}
+    if mode == "grad":
+        n = rows * 256
+        dirs = rng.uniform(-1, 1, (n, 3)).astype(F32)
+        sc = (10.0 ** rng.uniform(-4, 0, (n, 1))).astype(F32)
+        g = ((rng.standard_normal((n, 3)) * sc).astype(F32), (rng.standard_normal((n, 3)) * sc).astype(F32))
+        inputs = [_pad4(dirs), _pad4(g[0]), _pad4(g[1])]
+        expr = "textureGrad(tex, c.xyz, c1.xyz, c2.xyz)"
+        kw = dict(ddx=g[0], ddy=g[1])
+    else:
+        dirs = TC.quad_dirs(rng, rows)
+        inputs = [_pad4(dirs)]
+        expr = "texture(tex, c.xyz)"
+        if mode == "bias":
+            bias = rng.choice(np.array([-2, -0.5, 0, 0.25, 1, 3, 17, -17], F32), len(dirs))
+            inputs[0][:, 3] = bias
+            expr = "texture(tex, c.xyz, c.w)"
+            kw = skw = dict(bias=bias)
+    cl = TC.cube_client(rng, name, (16, 8, 4, 2, 1))
+    f, st = TC.stored(name, cl)
+
+    def sp():
+        E = _spec()
+        if mode == "grad":
+            return E.sample_grad(st, f, state, dirs, kw["ddx"], kw["ddy"], "CUBE", seamless=seamless)
+        return E.sample_implicit(st, f, state, dirs, 256, "CUBE", seamless=seamless, **skw)
+
+    return FeatureCase(cn, family, cl, state, inputs, expr,
+                       dict(target="CUBE", internalformat=ifmt, format=fmt, type=typ, seamless=seamless),
+                       {"llvmpipe": lambda: sample_cube_implicit(st, f, state, dirs, seamless=seamless, **kw),
+                        "spec": sp})
+
+
+def _cube_cases():
+    TC = _tests("test_sampler_cube")
+    for name in ["RGBA8", "RGBA32F", "RGB565", "SRGB8_ALPHA8", "RGBA16F", "RGBA8_SNORM", "R8", "LUMINANCE8_ALPHA8",
+                 "ALPHA8", "RGB8", "RGBA16"]:
+        filters = TC.FILTERS if name in ("RGBA8", "RGBA32F") else TC.FILTERS[:3] + TC.FILTERS[6:7]
+        for mn, mg in filters:
+            wrap = TC.WRAPS[seed_of(name, mn, mg) % len(TC.WRAPS)]
+            state = dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, border_color=(0.25, 1.5, -1.0, 0.7))
+            cn = f"cube-seamless-{name}-{mn}-{mg}-{wrap}"
+            yield cn, "cube-seamless", (lambda cn=cn, name=name, state=state: _cube_lod_case(
+                cn, "cube-seamless", name, state, True))
+    for name in ("RGBA8", "RGBA32F"):
+        for seamless in (False, True):
+            for mn, mg in TC.FILTERS:
+                cn = f"cube-implicit-{name}-{'seamless' if seamless else 'plain'}-{mn}-{mg}"
+                st = dict(min_filter=mn, mag_filter=mg)
+                yield cn, "cube-implicit-lod", (lambda cn=cn, name=name, s=seamless, st=st:
+                                                _cube_implicit_case(cn, "cube-implicit-lod", name, st, s, "implicit"))
+    for i, extra in enumerate([dict(lod_bias=1.25), dict(min_lod=1.5), dict(max_lod=1.25), dict(base_level=1),
+                               dict(min_lod=2.0, max_lod=2.0), dict(min_lod=2.5, max_lod=-1.0)]):
+        for mn, mg in [("LINEAR_MIPMAP_LINEAR", "LINEAR"), ("NEAREST_MIPMAP_NEAREST", "LINEAR")]:
+            cn = f"cube-implicit-state{i}-{mn}-{mg}"
+            st = dict(extra, min_filter=mn, mag_filter=mg)
+            yield cn, "cube-implicit-lod", (lambda cn=cn, st=st: _cube_implicit_case(
+                cn, "cube-implicit-lod", "RGBA32F", st, True, "implicit", rows=4))
+
+
+# ------------------------------------------------ texelFetch, integer textures, textureSize, offsets
+def _fetch_case(cn, family, target, ifmt, spec_, comps, dims, n_levels, layers, state, out="vec4", offsets=None):
+    """tests/test_sampler_fetch.py ``run_fetch``."""
+    from pygl_soft.soft.sampler.fetch import texel_fetch
+
+    TF = _tests("test_sampler_fetch")
+    rng = np.random.default_rng(seed_of(cn))
+    cl, st, f = TF.make_levels(rng, ifmt, spec_, comps, dims, n_levels, layers)
+    cexpr, d, layered = TF.FETCH_EXPR[target]
+    inp = TF.fetch_inputs(rng, list(dims) + ([layers] if layered else []), n_levels + 1,
+                          base=state.get("base_level", 0), layered=layered)
+    lod = "" if target == "RECT" else ", int(c.w)"
+    if offsets is None:
+        expr = f"texelFetch(tex, {cexpr}{lod})"
+    else:
+        ot = "int" if d == 1 else f"ivec{d}"
+        expr = f"texelFetchOffset(tex, {cexpr}{lod}, {ot}({', '.join(map(str, offsets))}))"
+    ncoord = d + layered
+    kw = dict(target=target, base_level=state.get("base_level", 0), max_level=state.get("max_level", len(cl) - 1),
+              offsets=offsets, swizzle=state.get("swizzle"))
+    ic, il = inp[:, :ncoord].astype(np.int64), inp[:, 3].astype(np.int64)
+    return FeatureCase(cn, family, cl, state, [inp], expr,
+                       dict(target=target, sampler_type=TF._PREFIX[out] + TF._SAMPLER[target], internalformat=ifmt,
+                            format=spec_[0], type=spec_[1], out=out),
+                       {"llvmpipe": lambda: texel_fetch(st, f, ic, il, **kw),
+                        "spec": lambda: _spec().texel_fetch(st, f, ic, il, **kw)}, integer=out != "vec4")
+
+
+def _size_case(cn, family, target, dims, layers, state):
+    """tests/test_sampler_fetch.py ``test_texture_size``: LODs -100..100, uniform per SIMD vector."""
+    from pygl_soft.soft.sampler.fetch import texture_size
+
+    TF = _tests("test_sampler_fetch")
+    rng = np.random.default_rng(seed_of("size", target, dims))
+    levels = TF._size_levels(rng, target, dims, layers)
+    lods = np.zeros(512, np.int64)
+    per = np.repeat(TF.SIZE_LODS, 4)
+    lods[: per.size] = per
+    lods[256: 256 + per.size] = per
+    inp = np.zeros((512, 4), F32)
+    inp[:, 3] = lods
+    kw = dict(target=target, base_level=state.get("base_level", 0), max_level=state.get("max_level", len(levels) - 1))
+
+    def full(fn):
+        def run():
+            got = fn(levels, lods, **kw)
+            out = np.zeros((512, 4), np.int32)
+            out[:, :got.shape[1]] = got
+            return out
+        return run
+    return FeatureCase(cn, family, levels, state, [inp], TF.SIZE_EXPR[target], dict(target=target, out="ivec4"),
+                       {"llvmpipe": full(texture_size), "spec": full(lambda *a, **k: _spec().texture_size(*a, **k))},
+                       integer=True)
+
+
+def _offset_case(cn, family, target, name, dims, layers, state, offsets, implicit=False):
+    """tests/test_sampler_fetch.py ``run_offset``: textureLodOffset / textureOffset."""
+    from pygl_soft.soft.sampler.sample_nd import sample_nd
+
+    TF = _tests("test_sampler_fetch")
+    rng = np.random.default_rng(seed_of(cn))
+    ifmt, spec_, comps = TF.float_spec(name)
+    n_levels = 1 if target == "RECT" else 20
+    cl, st, f = TF.make_levels(rng, ifmt, spec_, comps, dims, n_levels, layers)
+    d = len(dims)
+    coords = TF.offset_coords(rng, dims) * (np.array(dims, F32) if target == "RECT" else F32(1))
+    if layers is not None:
+        lay = rng.choice(np.array([-1, 0, 0.5, 1.5, 2, 7], F32), len(coords))
+        coords = np.concatenate([coords, lay[:, None]], 1)
+    coords = coords.astype(F32)
+    lod = rng.choice(TF.LODS, len(coords)).astype(F32)
+    inp = _pad4(coords)
+    inp[:, 3] = lod
+    offs = offsets[:d]
+    ot = "int" if d == 1 else f"ivec{d}"
+    ostr = f"{ot}({', '.join(map(str, offs))})"
+    if target == "RECT" or implicit:
+        expr = f"textureOffset(tex, {TF.LOD_EXPR[target]}, {ostr})"
+        lod = np.zeros(len(coords), F32)
+    else:
+        expr = f"textureLodOffset(tex, {TF.LOD_EXPR[target]}, c.w, {ostr})"
+    n = len(coords)
+    return FeatureCase(cn, family, cl, state, [inp], expr,
+                       dict(target=target, internalformat=ifmt, format=spec_[0], type=spec_[1]),
+                       {"llvmpipe": lambda: sample_nd(st, f, state, coords, lod, target=target, groups=_groups(n),
+                                                      offsets=offs),
+                        "spec": lambda: _spec().sample(st, f, state, coords, lod, target, offsets=offs)})
+
+
+def _integer_case(cn, family, target, ienum, dims, layers, state, offsets=None, lod_expr=True):
+    """tests/test_sampler_fetch.py ``run_integer``: texture / textureLod (+Offset) on integer textures."""
+    from pygl_soft.formats import client, convert, internal
+    from pygl_soft.soft.sampler.sample_nd import sample_nd
+
+    TF = _tests("test_sampler_fetch")
+    rng = np.random.default_rng(seed_of(cn))
+    ifmt, spec_, comps = TF.int_spec(ienum)
+    f = internal.lookup(ienum)
+    out = "ivec4" if f.kind == "int" else "uvec4"
+    n_levels = 1 if (target == "RECT" or not lod_expr) else 20
+    if target == "CUBE":
+        S = dims[0]
+        cl = [np.stack([TF.random_client(rng, spec_, (S >> k, S >> k), comps) for _ in range(6)]) for k in range(4)]
+        st = []
+        for lv in cl:
+            raw = client.decode(np.ascontiguousarray(lv).tobytes(), spec_[0], spec_[1], lv.size // 4)
+            st.append(convert.to_storage(f, raw, spec_[0], spec_[1]).reshape(lv.shape[:-1] + (f.channels,)))
+        coords = rng.uniform(-1, 1, (384, 3)).astype(F32)
+    else:
+        cl, st, f = TF.make_levels(rng, ifmt, spec_, comps, dims, n_levels, layers)
+        coords = TF.offset_coords(rng, dims)
+        if target == "RECT":
+            coords = coords * np.array(dims, F32)
+        if layers is not None:
+            lay = rng.choice(np.array([-1, 0, 0.5, 1.5, 2, 7], F32), len(coords))
+            coords = np.concatenate([coords, lay[:, None]], 1)
+    coords = coords.astype(F32)
+    lod = rng.choice(TF.LODS, len(coords)).astype(F32)
+    inp = _pad4(coords)
+    inp[:, 3] = lod
+    d = len(dims)
+    ostr = "" if offsets is None else f", {'int' if d == 1 else f'ivec{d}'}({', '.join(map(str, offsets[:d]))})"
+    fn = "texture" if (target == "RECT" or not lod_expr) else "textureLod"
+    fn += "Offset" if offsets is not None else ""
+    lodarg = "" if fn.startswith("textureOffset") or fn == "texture" else ", c.w"
+    expr = f"{fn}(tex, {TF.LOD_EXPR.get(target, 'c.xyz')}{lodarg}{ostr})"
+    if not lod_expr or target == "RECT":
+        lod = np.zeros(len(coords), F32)
+    offs = None if offsets is None else offsets[:d]
+    n = len(coords)
+    sp_params = _soft_params(state)
+    return FeatureCase(cn, family, cl, state, [inp], expr,
+                       dict(target=target, sampler_type=TF._PREFIX[out] + TF._SAMPLER.get(target, "samplerCube"),
+                            internalformat=ifmt, format=spec_[0], type=spec_[1], out=out),
+                       {"llvmpipe": lambda: sample_nd(st, f, state, coords, lod, target=target, groups=_groups(n),
+                                                      offsets=offs),
+                        "spec": lambda: _spec().sample_integer(st, f, sp_params, coords, lod, target, offsets=offs,
+                                                               border_color_i=state.get("border_color_i"))},
+                       integer=True)
+
+
+def _fetch_cases():
+    TF = _tests("test_sampler_fetch")
+    from pygl_soft.formats import internal
+
+    FI = "texel-fetch-integer" + INT_UNITS
+    for name in TF.FLOAT_FORMATS:
+        ifmt, spec_, comps = TF.float_spec(name)
+        for i, state in enumerate(TF.LEVEL_STATES):
+            cn = f"fetch-{name}-2D-{i}"
+            yield cn, "texel-fetch", (lambda cn=cn, a=(ifmt, spec_, comps), state=state: _fetch_case(
+                cn, "texel-fetch", "2D", *a, (8, 4), 4, None, state))
+    for k, ifmt in enumerate(TF.INT_FORMATS):
+        f = internal.lookup(ifmt)
+        state = TF.LEVEL_STATES[k % 4]
+        cn = f"fetch-{f.pipe}-2D-{k % 4}"
+        yield cn, FI, (lambda cn=cn, ifmt=ifmt, state=state, out="ivec4" if f.kind == "int" else "uvec4": _fetch_case(
+            cn, FI, "2D", *TF.int_spec(ifmt), (8, 4), 4, None, state, out=out))
+    for target, dims, layers in TF.TARGETS:
+        n_levels = 1 if target == "RECT" else 4
+        d = TF.FETCH_EXPR[target][1]
+        for name, ienum in TF.TARGET_FORMATS:
+            for offsets in [None, (-8, 7, 3)[:d], (1, -1, -2)[:d]]:
+                for base in ([0] if target == "RECT" or offsets is not None else [0, 1]):
+                    state = dict(TF.NEAREST, base_level=base) if base else dict(TF.NEAREST)
+                    cn = f"fetch-{name}-{target}-off{offsets}-base{base}"
+                    if ienum is None:
+                        a, out, fam = TF.float_spec(name), "vec4", "texel-fetch"
+                    else:
+                        a = TF.int_spec(ienum)
+                        out, fam = ("ivec4" if internal.lookup(ienum).kind == "int" else "uvec4"), FI
+                    yield cn, fam, (lambda cn=cn, fam=fam, target=target, a=a, dims=dims, nl=n_levels, layers=layers,
+                                    state=state, out=out, offsets=offsets: _fetch_case(
+                                        cn, fam, target, *a, dims, nl, layers, state, out=out, offsets=offsets))
+    for i, sw in enumerate(TF.SWIZZLES):
+        for name, ienum in [("RGBA8", None), ("LUMINANCE8_ALPHA8", None), ("RGB565", None), ("RGBA8UI", 0x8D7C),
+                            ("RG16I", 0x8239), ("LUMINANCE32UI", 0x8D74)]:
+            if ienum is None:
+                a, out, fam = TF.float_spec(name), "vec4", "texel-fetch"
+            else:
+                a = TF.int_spec(ienum)
+                out, fam = ("ivec4" if internal.lookup(ienum).kind == "int" else "uvec4"), FI
+            cn = f"fetch-{name}-swizzle{i}"
+            yield cn, fam, (lambda cn=cn, fam=fam, a=a, out=out, st=dict(TF.NEAREST, swizzle=[int(v) for v in sw]):
+                            _fetch_case(cn, fam, "2D", *a, (8, 4), 3, None, st, out=out))
+    # textureSize
+    FS = "texture-size" + INT_UNITS
+    for target, dims, layers in TF.SIZE_CASES:
+        states = [dict(TF.NEAREST)] if target == "RECT" else \
+            [dict(TF.NEAREST), dict(TF.NEAREST, base_level=1), dict(TF.NEAREST, base_level=2),
+             dict(min_filter="NEAREST_MIPMAP_NEAREST", mag_filter="NEAREST", base_level=1, max_level=2),
+             dict(TF.NEAREST, max_level=0)]
+        for i, state in enumerate(states):
+            if max(dims) == 1 and state.get("base_level", 0) >= 1:
+                continue  # a 1x1 texture has one level
+            cn = f"size-{target}-{'x'.join(map(str, dims))}-{i}"
+            yield cn, FS, (lambda cn=cn, t=target, dims=dims, layers=layers, state=state: _size_case(
+                cn, FS, t, dims, layers, state))
+    # texel offsets: textureLodOffset per target, formats, rectangles, textureOffset
+    for target, dims, layers in TF.OFFSET_TARGETS:
+        for name in ("RGBA8", "RGBA32F"):
+            for i, (mn, mg) in enumerate(TF.OFF_FILTERS):
+                wrap = TF.WRAPS[(i + len(dims) + len(name)) % 5]
+                offs = TF.OFFSET_SETS[i % 3]
+                state = dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, wrap_r=wrap,
+                             border_color=TF.BORDER)
+                cn = f"offset-{name}-{target}{'x'.join(map(str, dims))}-{mn}-{mg}-{wrap}-{offs}"
+                yield cn, "texture-offset", (lambda cn=cn, t=target, name=name, dims=dims, layers=layers, st=state,
+                                             offs=offs: _offset_case(cn, "texture-offset", t, name, dims, layers, st,
+                                                                     offs))
+    for name in ["RGB565", "SRGB8_ALPHA8", "RGBA16F", "LUMINANCE8_ALPHA8"]:
+        for i, (mn, mg) in enumerate(TF.OFF_FILTERS):
+            wrap = TF.WRAPS[(i + len(name)) % 5]
+            state = dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, border_color=TF.BORDER)
+            cn = f"offset-{name}-2D-{mn}-{mg}-{wrap}"
+            yield cn, "texture-offset", (lambda cn=cn, name=name, st=state, offs=TF.OFFSET_SETS[i % 3]: _offset_case(
+                cn, "texture-offset", "2D", name, (8, 4), None, st, offs))
+    for name in ("RGBA8", "RGBA32F"):
+        for flt in ("NEAREST", "LINEAR"):
+            for wrap in ("CLAMP_TO_EDGE", "CLAMP", "CLAMP_TO_BORDER"):
+                state = dict(min_filter=flt, mag_filter=flt, wrap_s=wrap, wrap_t=wrap, border_color=TF.BORDER)
+                cn = f"offset-{name}-RECT-{flt}-{wrap}"
+                yield cn, "texture-offset", (lambda cn=cn, name=name, st=state: _offset_case(
+                    cn, "texture-offset", "RECT", name, (7, 5), None, st, TF.OFFSET_SETS[1]))
+            for target, dims, layers in [("2D", (5, 3), None), ("2D_ARRAY", (8, 4), 3)]:
+                for wrap in ("REPEAT", "MIRRORED_REPEAT"):
+                    state = dict(min_filter=flt, mag_filter=flt, wrap_s=wrap, wrap_t=wrap, wrap_r=wrap,
+                                 border_color=TF.BORDER)
+                    cn = f"offset-{name}-{target}-textureOffset-{flt}-{wrap}"
+                    yield cn, "texture-offset", (lambda cn=cn, name=name, t=target, dims=dims, layers=layers, st=state:
+                                                 _offset_case(cn, "texture-offset", t, name, dims, layers, st,
+                                                              TF.OFFSET_SETS[0], implicit=True))
+    # integer textures: texture / textureLod (+Offset), every wrap, integer borders
+    FN = "integer-textures" + INT_UNITS
+    formats = [0x8D7C, 0x8D88, 0x8236, 0x8D7D]  # RGBA8UI, RGBA16I, R32UI, RGB8UI
+    for target, dims, layers in TF.INT_TARGETS:
+        wraps = ["CLAMP_TO_EDGE", "CLAMP", "CLAMP_TO_BORDER"] if target == "RECT" else TF.WRAPS
+        for mn in (["NEAREST"] if target == "RECT" else ["NEAREST", "NEAREST_MIPMAP_NEAREST"]):
+            for wi, wrap in enumerate(wraps):
+                ienum = formats[(wi + len(mn)) % 4]
+                border = TF.INT_BORDERS[(wi + ienum) % len(TF.INT_BORDERS)]
+                state = dict(min_filter=mn, mag_filter="NEAREST", wrap_s=wrap, wrap_t=wrap, wrap_r=wrap, **border)
+                offsets = None if (target == "CUBE" or wi % 2) else (-8, 7, 3)
+                cn = f"int-{ienum:x}-{target}{'x'.join(map(str, dims))}-{mn}-{wrap}-off{offsets}"
+                yield cn, FN, (lambda cn=cn, t=target, ienum=ienum, dims=dims, layers=layers, st=state, o=offsets:
+                               _integer_case(cn, FN, t, ienum, dims, layers, st, o))
+    for mn, mg in [("NEAREST", "LINEAR"), ("LINEAR", "NEAREST"), ("NEAREST_MIPMAP_LINEAR", "NEAREST")]:
+        for ienum in (0x8D7C, 0x8D88):
+            cn = f"int-incomplete-{ienum:x}-{mn}-{mg}"
+            yield cn, FN, (lambda cn=cn, ienum=ienum, st=dict(min_filter=mn, mag_filter=mg): _integer_case(
+                cn, FN, "2D", ienum, (8, 4), None, st))
+
+
+# ------------------------------------------------ LOD for every target (tests/test_sampler_lod.py)
+def _lod_case(cn, family, name, target, state, mode, unit_bias=0.0, special=False):
+    """tests/test_sampler_lod.py ``run``: texture(), texture(.., bias), textureGrad, textureLod."""
+    from pygl_soft.soft.sampler.derivs import sample_nd_implicit
+
+    TL = _tests("test_sampler_lod")
+    TFm = _tests("test_sampler_formats")
+    rng = np.random.default_rng(seed_of(cn))
+    ifmt, fmt, typ, _ = TFm.FORMATS[name]
+    cl, f, st = TL.make_levels(rng, name, target)
+    cs, gs, d = TL.SWZ[target]
+    k = d + (TL.SIZES[target][1] is not None)
+    c = TL.quad_coords(rng, k, d)
+    n = len(c)
+    both = np.concatenate([TL.SPECIALS, -TL.SPECIALS])
+    kw, extra = {}, []
+    if mode == "implicit":
+        if special:
+            m = rng.random(c.shape) < 0.03
+            c[m] = rng.choice(TL.SPECIALS, int(m.sum()))
+        expr = f"texture(tex, {cs})"
+    elif mode in ("bias", "lod"):
+        v = rng.uniform(-20, 20, n).astype(F32) if mode == "bias" else rng.uniform(-3, 12, n).astype(F32)
+        if special:
+            m = rng.random(n) < 0.2
+            v[m] = rng.choice(both, int(m.sum()))
+        expr = f"texture(tex, {cs}, c1.x)" if mode == "bias" else f"textureLod(tex, {cs}, c1.x)"
+        extra, kw = [v], {mode: v}
+    else:
+        sc = (2.0 ** rng.uniform(-12, 6, (n, 1))).astype(F32)
+        g1 = (rng.uniform(-1, 1, (n, d)) * sc).astype(F32)
+        g2 = (rng.uniform(-1, 1, (n, d)) * sc).astype(F32)
+        if special:
+            for g in (g1, g2):
+                m = rng.random(g.shape) < 0.1
+                g[m] = rng.choice(both, int(m.sum()))
+        expr = f"textureGrad(tex, {cs}, c1.{gs}, c2.{gs})"
+        extra, kw = [g1, g2], {"grads": (g1, g2)}
+
+    def sp():
+        E = _spec()
+        if mode == "implicit":
+            return E.sample_implicit(st, f, state, c, 256, target, unit_bias=unit_bias)
+        if mode == "bias":
+            return E.sample_implicit(st, f, state, c, 256, target, bias=kw["bias"], unit_bias=unit_bias)
+        if mode == "lod":
+            return E.sample(st, f, state, c, kw["lod"], target, unit_bias=unit_bias)
+        return E.sample_grad(st, f, state, c, *kw["grads"], target, unit_bias=unit_bias)
+
+    return FeatureCase(cn, family, cl, state, [_pad4(c)] + [_pad4(e) for e in extra], expr,
+                       dict(target=target, internalformat=ifmt, format=fmt, type=typ, unit_lod_bias=unit_bias),
+                       {"llvmpipe": lambda: sample_nd_implicit(st, f, state, c, target=target, unit_bias=unit_bias,
+                                                               **kw),
+                        "spec": sp})
+
+
+def _aniso_case(cn, name, target, size, state, mode):
+    """tests/test_sampler_lod.py ``test_anisotropic``: MAX_ANISOTROPY under texture() / textureGrad."""
+    from pygl_soft.soft.sampler.derivs import sample_nd_implicit
+
+    TL = _tests("test_sampler_lod")
+    TFm = _tests("test_sampler_formats")
+    ifmt, fmt, typ, _ = TFm.FORMATS[name]
+    rng = np.random.default_rng(seed_of(cn))
+    layers = 3 if target == "2D_ARRAY" else None
+    cl = TFm.client_levels(rng, name, size)
+    if layers:
+        cl = [np.stack([TFm.client_levels(rng, name, lv.shape[-2::-1])[0] for _ in range(layers)]) for lv in cl]
+    f, st = TFm.stored_levels(name, cl)
+    k = 3 if target in ("2D_ARRAY", "3D") else 2
+    cs, gs = ("c.xyz", "xyz" if target == "3D" else "xy") if k == 3 else ("c.xy", "xy")
+    c = TL.aniso_quads(rng, k)
+    n = len(c)
+    inputs, kw = [_pad4(c)], {}
+    if mode == "implicit":
+        expr = f"texture(tex, {cs})"
+    else:
+        g1 = rng.uniform(-0.1, 0.1, (n, len(gs))).astype(F32)
+        g2 = rng.uniform(-0.1, 0.1, (n, len(gs))).astype(F32)
+        inputs += [_pad4(g1), _pad4(g2)]
+        expr = f"textureGrad(tex, {cs}, c1.{gs}, c2.{gs})"
+        kw["grads"] = (g1, g2)
+    params = {k_: v for k_, v in state.items() if k_ != "max_anisotropy"}
+    return FeatureCase(cn, "anisotropy", cl, state, inputs, expr,
+                       dict(target=target, internalformat=ifmt, format=fmt, type=typ),
+                       {"llvmpipe": lambda: sample_nd_implicit(st, f, state, c, target=target, **kw),
+                        "spec": lambda: _spec().sample_aniso(st, f, params, c, state["max_anisotropy"], target=target,
+                                                             **kw)})
+
+
+def _lod_nd_cases():
+    TL = _tests("test_sampler_lod")
+    fams = {"implicit": "implicit-lod-nd", "grad": "texture-grad", "bias": "shader-bias", "lod": "unit-bias-lod"}
+    for target in TL.SWZ:
+        for name in TL.FORMATS:
+            for mn, mg in TL.FILTERS:
+                for mode in ("implicit", "grad", "bias"):
+                    cn = f"lodnd-{mode}-{name}-{target}-{mn}-{mg}"
+                    st = dict(min_filter=mn, mag_filter=mg)
+                    yield cn, fams[mode], (lambda cn=cn, fam=fams[mode], name=name, t=target, st=st, mode=mode:
+                                           _lod_case(cn, fam, name, t, st, mode))
+    for i, (extra, ub) in enumerate(TL.LOD_STATES):
+        for name, target in (("RGBA8", "2D"), ("RGBA32F", "3D")):
+            for mode in ("implicit", "bias", "grad", "lod"):
+                fam = fams[mode]
+                mn = ("LINEAR_MIPMAP_LINEAR", "NEAREST_MIPMAP_NEAREST")[i % 2]
+                st = dict(min_filter=mn, mag_filter="NEAREST", **extra)
+                cn = f"lodstate-{i}-{mode}-{name}-{target}-{mn}-ub{ub:g}"
+                yield cn, fam, (lambda cn=cn, fam=fam, name=name, t=target, st=st, mode=mode, ub=ub:
+                                _lod_case(cn, fam, name, t, st, mode, unit_bias=ub))
+    TC = _tests("test_sampler_cube")
+    for name in ("RGBA8", "RGBA32F"):
+        for seamless in (False, True):
+            for mn, mg in TC.FILTERS:
+                for mode, fam in (("grad", "texture-grad"), ("bias", "shader-bias")):
+                    if mode == "bias" and (mn, mg) == TC.FILTERS[0]:
+                        continue
+                    cn = f"cube-{mode}-{name}-{'seamless' if seamless else 'plain'}-{mn}-{mg}"
+                    yield cn, fam, (lambda cn=cn, fam=fam, name=name, s=seamless, mode=mode,
+                                    st=dict(min_filter=mn, mag_filter=mg): _cube_implicit_case(
+                                        cn, fam, name, st, s, mode, rows=8 if mode == "grad" else 4))
+    for name, target, size in TL.ANISO_CASES:
+        for i, (mn, mg) in enumerate([("LINEAR_MIPMAP_LINEAR", "LINEAR"), ("NEAREST_MIPMAP_NEAREST", "NEAREST"),
+                                      ("NEAREST_MIPMAP_LINEAR", "LINEAR"), ("LINEAR", "NEAREST")]):
+            for j, extra in enumerate(TL.ANISO_STATES):
+                state = dict(min_filter=mn, mag_filter=mg, max_anisotropy=(2.0, 16.0, 8.0, 3.7, 64.0)[j], **extra)
+                for mode in ("implicit", "grad"):
+                    if mn == "LINEAR" and mode != "implicit":
+                        continue  # llvmpipe segfaults there (test_anisotropic)
+                    if (i + j + (mode == "grad")) % 2:
+                        continue  # half of the grid keeps the default suite short
+                    cn = f"aniso-{name}-{target}-{mn}-{mg}-{j}-{mode}"
+                    yield cn, "anisotropy", (lambda cn=cn, name=name, t=target, size=size, st=state, mode=mode:
+                                             _aniso_case(cn, name, t, size, st, mode))
+
+
 def registry() -> list:
     """Every case of the suite as ``(name, family, builder)``; ``builder()`` returns the :class:`Case`."""
     out = []
     for gen in (_grid_cases, _mip_cases, _lod_param_cases, _implicit_cases, _format_cases, _target_cases,
-                _stiff_cases):
+                _stiff_cases, _depth_cases, _cube_cases, _fetch_cases, _lod_nd_cases):
         out.extend(gen())
     names = [n for n, _, _ in out]
     assert len(names) == len(set(names)), "duplicate sampler case names"
@@ -715,9 +1464,14 @@ class Figures:
     def mesa_per_msample(self) -> float:
         return self.mesa_seconds / self.samples * 1e6 if self.samples else float("nan")
 
+    @property
+    def units(self) -> str:
+        """The unit of ``max_diff`` and the RMSE: ``'integer'`` for integer families, else ``'1/255'``."""
+        return "integer" if self.family.endswith(INT_UNITS) else "1/255"
+
     def row(self) -> dict:
-        """The figures as a JSON-able dict."""
-        return dict(family=self.family, profile=self.profile, cases=self.cases, samples=self.samples,
+        """The figures as a JSON-able dict (``units``: see :attr:`units`; the ``*_255`` keys are in it)."""
+        return dict(family=self.family, profile=self.profile, units=self.units, cases=self.cases, samples=self.samples,
                     exact_share=self.share, max_diff_255=self.max_diff, rmse_255=self.rmse,
                     nonfinite_mismatches=self.nonfinite, soft_s_per_msample=self.soft_per_msample,
                     mesa_s_per_msample=self.mesa_per_msample, soft_seconds=self.soft_seconds,
@@ -783,6 +1537,8 @@ def run_case(case: Case, profiles=("llvmpipe", "spec")):
     """
     from pygl_soft.soft.sampler.profiles import sample
 
+    if isinstance(case, FeatureCase):
+        return _run_feature(case, profiles)
     ref, mesa_s = _probe(case)
     f, stored = stored_levels(case.fmt, case.client)
     if not texture_complete(case):
@@ -797,6 +1553,41 @@ def run_case(case: Case, profiles=("llvmpipe", "spec")):
             out[p] = exc
             continue
         out[p] = (compare(ref, got), time.perf_counter() - t0)
+    return out
+
+
+def compare_int(ref: np.ndarray, got: np.ndarray) -> dict:
+    """Per-case figures of two (N, 4) integer results, compared as integers.
+
+    A sample is exact when its four integers are equal; ``max_diff`` and the
+    squared sum are in integer units (int64 differences; uint32 and int32 read
+    as their own values), every channel counts as finite.
+    """
+    ref = np.asarray(ref)
+    got = np.asarray(got)
+    assert ref.shape == got.shape, (ref.shape, got.shape)
+    r, g = ref.astype(np.int64), got.astype(np.int64)
+    exact = (r == g).all(axis=1)
+    d = np.abs(r - g).astype(np.float64)
+    return dict(samples=len(ref), exact=int(exact.sum()), max_diff=float(d.max()) if d.size else 0.0,
+                sq_sum=float((d * d).sum()), finite=int(d.size), nonfinite=0)
+
+
+def _run_feature(case: FeatureCase, profiles):
+    from .probe import probe_glsl
+
+    ref, mesa_s = probe_glsl(case.client, case.state, case.inputs, case.expr, timing=True, **case.probe_kw)
+    out = {"mesa_seconds": mesa_s}
+    cmp = compare_int if case.integer else compare
+    for p in profiles:
+        t0 = time.perf_counter()
+        try:
+            with np.errstate(all="ignore"):
+                got = case.soft[p]()
+        except Exception as exc:  # a crash is a failure of its own; the suite goes on
+            out[p] = exc
+            continue
+        out[p] = (cmp(ref, got), time.perf_counter() - t0)
     return out
 
 

@@ -241,5 +241,332 @@ def test_profile_switch():
                           sample_implicit(levels, RGBA8, st, c, 256))
     with pytest.raises(ValueError):
         profiles.sample(levels, RGBA8, st, c, np.zeros(512, F32), profile="textbook")
+    # implicit LOD on other targets / formats: derivs.sample_nd_implicit (llvmpipe), spec.sample_implicit
+    from pygl_soft.soft.sampler.derivs import sample_nd_implicit
+    lv1 = [levels[0][0]]
+    assert np.array_equal(profiles.sample(lv1, RGBA8, st, c[:, :1], target="1D"),
+                          sample_nd_implicit(lv1, RGBA8, st, c[:, :1], target="1D"))
+    assert np.array_equal(profiles.sample(lv1, RGBA8, st, c[:, :1], target="1D", profile="spec"),
+                          sample_implicit(lv1, RGBA8, st, c[:, :1], 256, target="1D"))
     with pytest.raises(NotImplementedError):
-        profiles.sample(levels, RGBA8, st, c[:, :1], target="1D")
+        profiles.sample(levels, RGBA8, st, c, target="2D", offsets=(1, 1))
+
+
+def test_profile_switch_features():
+    """Grad, bias, offsets, compare, fetch and size dispatch to the profile's functions."""
+    from pygl_soft.soft.sampler.derivs import sample_nd_implicit
+    from pygl_soft.soft.sampler.fetch import texel_fetch, texture_size
+    from pygl_soft.soft.sampler.sample2d import fragment_groups
+    from pygl_soft.soft.sampler.sample_nd import sample_nd
+
+    rng = np.random.default_rng(8)
+    levels = [rng.uniform(0, 1, (8 >> k, 8 >> k, 4)).astype(F32) for k in range(4)]
+    c = rng.uniform(0, 1, (512, 2)).astype(F32)
+    g = (rng.uniform(-0.2, 0.2, (512, 2)).astype(F32), rng.uniform(-0.2, 0.2, (512, 2)).astype(F32))
+    st = dict(min_filter="LINEAR_MIPMAP_LINEAR", mag_filter="LINEAR")
+    assert np.array_equal(profiles.sample(levels, RGBA32F, st, c, grads=g),
+                          sample_nd_implicit(levels, RGBA32F, st, c, grads=g))
+    assert np.array_equal(profiles.sample(levels, RGBA32F, st, c, grads=g, profile="spec"),
+                          entry.sample_grad(levels, RGBA32F, st, c, *g))
+    lodv = rng.uniform(0, 3, 512).astype(F32)
+    assert np.array_equal(profiles.sample(levels, RGBA32F, st, c, lodv, offsets=(1, -2)),
+                          sample_nd(levels, RGBA32F, st, c, lodv, groups=fragment_groups(np.arange(512)),
+                                    offsets=(1, -2)))
+    assert np.array_equal(profiles.sample(levels, RGBA32F, st, c, lodv, offsets=(1, -2), profile="spec"),
+                          sample(levels, RGBA32F, st, c, lodv, offsets=(1, -2)))
+    ic = rng.integers(-1, 9, (64, 2))
+    il = rng.integers(0, 3, 64)
+    assert np.array_equal(profiles.texel_fetch(levels, RGBA32F, ic, il), texel_fetch(levels, RGBA32F, ic, il))
+    assert np.array_equal(profiles.texture_size(levels, il, profile="spec"), texture_size(levels, il))
+
+
+# ---------------------------------------------------------------- 8.14.2: texel offsets
+def test_offsets_added_to_integer_locations():
+    # NEAREST: i = wrap(floor(u) + o). u = -7 (s = -0.875 on 8 texels), o = -8 -> -15;
+    # MIRRORED_REPEAT on 8: fmod(-15, 16) - 8 = -7 -> mirror 6 -> 7 - 6 = 1
+    i, inside = wrap.nearest_taps(np.array([-7.0]), 8, MIRRORED_REPEAT, -8)
+    assert i[0] == 1 and inside[0]
+    # v = -1 on 4 texels, o = +7 -> 6 -> 3 - mirror(6 - 4) = 1 (the float mirror of
+    # t + 7/4 = 1.5 lands on the boundary 2: llvmpipe reads texel 2 there)
+    assert wrap.nearest_taps(np.array([-1.0]), 4, MIRRORED_REPEAT, 7)[0][0] == 1
+    # LINEAR: i0 = floor(u - 1/2) + o, alpha unchanged: u = 1.75, o = 3 on 4 texels, REPEAT
+    i0, i1, a, _, _ = wrap.linear_taps(np.array([1.75]), 4, REPEAT, 3)
+    assert (i0[0], i1[0], a[0]) == (0, 1, 0.25)     # 1 + 3 = 4 -> 0, 5 -> 1
+    # CLAMP_TO_BORDER: the offset can move a tap into the border
+    _, _, _, in0, in1 = wrap.linear_taps(np.array([3.75]), 4, CLAMP_TO_BORDER, 1)
+    assert not in0[0] and not in1[0]
+
+
+@pytest.mark.parametrize("flt", ["NEAREST", "LINEAR"])
+def test_offset_equals_shifted_coordinates_under_repeat(flt):
+    """Under REPEAT an offset o is a shift of o / size (exact for power-of-two sizes)."""
+    rng = np.random.default_rng(11)
+    levels = [rng.uniform(0, 1, (4, 8, 4)).astype(F32)]
+    c = rng.uniform(-1, 2, (256, 2)).astype(F32)
+    st = dict(min_filter=flt, mag_filter=flt, wrap_s="REPEAT", wrap_t="REPEAT")
+    off = sample(levels, RGBA32F, st, c, np.zeros(256, F32), offsets=(-3, 2))
+    shifted = (c + np.array([-3 / 8, 2 / 4], F32)).astype(F32)
+    plain = sample(levels, RGBA32F, st, shifted, np.zeros(256, F32))
+    assert np.allclose(off, plain, rtol=0, atol=1e-6)
+
+
+# ---------------------------------------------------------------- 8.23.1: depth compare, depth mode
+D16 = internal.lookup(0x81A5)
+D32F = internal.lookup(0x8CAC)
+
+
+def test_depth_decode_and_mode_table():
+    st = np.array([[0], [65535], [13107]], np.uint16)
+    assert texels.depth_decode(D16, st).tolist() == [0.0, 1.0, 13107 / 65535]
+    lv = [np.array([[[13107]]], np.uint16)]                     # D = 0.2, 1x1
+    c = np.full((1, 2), 0.5, F32)
+    want = {None: [0.2, 0.2, 0.2, 1.0], "LUMINANCE": [0.2, 0.2, 0.2, 1.0], "INTENSITY": [0.2] * 4,
+            "ALPHA": [0.0, 0.0, 0.0, 0.2], "RED": [0.2, 0.0, 0.0, 1.0]}
+    st = dict(min_filter="NEAREST", mag_filter="NEAREST")
+    for mode, w in want.items():
+        got = sample(lv, D16, st, c, np.zeros(1, F32), depth_mode=mode)
+        assert got[0].tolist() == np.array(w, F32).tolist(), mode
+
+
+def test_compare_per_texel_then_filter():
+    """2x1 depths (0.2, 0.8) at the centre u = 1: weights 1/2, 1/2 of the 0 / 1 results."""
+    lv = [np.array([[[0.2], [0.8]]], F32)]
+    st = dict(min_filter="LINEAR", mag_filter="LINEAR", wrap_s="CLAMP_TO_EDGE", wrap_t="CLAMP_TO_EDGE")
+    c = np.full((5, 2), 0.5, F32)
+    ref = np.array([0.5, 0.1, 0.9, np.nan, 0.8], F32)
+    got = sample(lv, D32F, st, c, np.zeros(5, F32), compare=("LEQUAL", ref))[:, 0]
+    # 0.5 <= 0.2: 0, 0.5 <= 0.8: 1 -> 0.5 (a filtered depth 0.5 compared would give 1)
+    assert got.tolist() == [0.5, 1.0, 0.0, 0.0, 0.5]
+    ne = sample(lv, D32F, st, c, np.zeros(5, F32), compare=("NOTEQUAL", ref))[:, 0]
+    assert ne.tolist() == [1.0, 1.0, 1.0, 1.0, 0.5]         # NaN != D is true
+
+
+def test_compare_reference_clamp_fixed_point_only():
+    # D = 1.0 stored: ref 1.5 clamps to 1 for unorm depth (1 <= 1 true), not for float depth
+    c = np.full((1, 2), 0.5, F32)
+    st = dict(min_filter="NEAREST", mag_filter="NEAREST")
+    ref = np.array([1.5], F32)
+    unorm = sample([np.array([[[65535]]], np.uint16)], D16, st, c, np.zeros(1, F32), compare=("LEQUAL", ref))
+    flt = sample([np.array([[[1.0]]], F32)], D32F, st, c, np.zeros(1, F32), compare=("LEQUAL", ref))
+    assert unorm[0, 0] == 1.0 and flt[0, 0] == 0.0
+    # the depth border: the border colour's red, clamped for fixed-point depth
+    assert texels.depth_border(D16, (1.5, 0, 0, 0)).tolist() == [1.0] * 4
+    assert texels.depth_border(D32F, (1.5, 0, 0, 0)).tolist() == [1.5] * 4
+
+
+# ---------------------------------------------------------------- 8.13.1: seamless cube maps
+def _face_cube(size=2):
+    """RGBA32F cube whose face k holds k everywhere (one level)."""
+    return [np.broadcast_to(np.arange(6, dtype=F32)[:, None, None, None], (6, size, size, 4)).copy()]
+
+
+def test_seamless_corner_is_the_average_of_three():
+    """(1, 1, 1) on a 2x2 face: +Z (ties: z), footprint texels (1, -1), (2, -1), (1, 0), (2, 0).
+
+    (1, 0) is +Z's own texel (4); (2, 0) lies past +Z's +x edge: +X (0); (1, -1)
+    past its top edge (tc = -1 is y = +1): +Y (2); (2, -1) is the corner: the
+    average of +Z, +X and +Y = 2. Bilinear weights 1/4 each: (4 + 0 + 2 + 2) / 4 = 2.
+    """
+    st = dict(min_filter="LINEAR", mag_filter="LINEAR")
+    d = np.array([[1.0, 1.0, 1.0]], F32)
+    got = sample(_face_cube(), RGBA32F, st, d, np.zeros(1, F32), target="CUBE", seamless=True)
+    assert got[0].tolist() == [2.0] * 4
+    # without seamless filtering the face's own (clamped) texels only
+    plain = sample(_face_cube(), RGBA32F, dict(st, wrap_s="CLAMP_TO_EDGE", wrap_t="CLAMP_TO_EDGE"), d,
+                   np.zeros(1, F32), target="CUBE")
+    assert plain[0].tolist() == [4.0] * 4
+
+
+def test_seamless_edge_takes_the_adjacent_face():
+    """(1, -0.999, 0): +X, s = 1/2, t = (0.999 + 1) / 2 on 2x2 faces.
+
+    u = 1: taps i = 0, 1 with weights 1/2 (both on the face); v = 2t = 1.999: taps
+    j = 1 (own face, 0) and j = 2, past the edge towards -y: -Y (face 3), with
+    weight beta = v - 1/2 - 1. The result is 3 beta.
+    """
+    st = dict(min_filter="LINEAR", mag_filter="LINEAR")
+    d = np.array([[1.0, -0.999, 0.0]], F32)
+    got = sample(_face_cube(), RGBA32F, st, d, np.zeros(1, F32), target="CUBE", seamless=True)
+    beta = 2.0 * (0.5 * (float(F32(0.999)) + 1.0)) - 1.5
+    assert got[0, 0] == F32(3.0 * beta)
+
+
+def test_seamless_neighbour_is_the_nearest_texel_across_the_edge():
+    """Every border location next to a face maps to the adjacent face's texel nearest in angle."""
+    S = 4
+    tex = np.arange(6 * S * S, dtype=np.float64).reshape(6, S, S, 1)
+    face, i, j = [], [], []
+    for f in range(6):
+        for k in range(S):
+            for (ii, jj) in ((-1, k), (S, k), (k, -1), (k, S)):
+                face.append(f)
+                i.append(ii)
+                j.append(jj)
+    face, i, j = np.array(face), np.array(i), np.array(j)
+    got = wrap.seamless_texel(tex, face, i, j)[:, 0].astype(np.int64)
+    # brute force: the border texel centre's direction against every texel centre of every face
+    def centre_dirs(fc, ii, jj):
+        dv = wrap.face_direction(fc, (2.0 * ii + 1) / S - 1, (2.0 * jj + 1) / S - 1)
+        return dv / np.linalg.norm(dv, axis=1, keepdims=True)
+    bd = centre_dirs(face, i, j)
+    af, aj, ai = np.meshgrid(np.arange(6), np.arange(S), np.arange(S), indexing="ij")
+    all_d = centre_dirs(af.ravel(), ai.ravel(), aj.ravel())
+    own = af.ravel()[None, :] == face[:, None]
+    score = np.where(own, -np.inf, bd @ all_d.T)
+    assert np.array_equal(got, np.argmax(score, axis=1))   # tex's value is the flat texel index
+
+
+def test_seamless_corner_compare_averages_compared_texels():
+    lv = [np.broadcast_to(np.array([0.1, 0.9, 0.1, 0.9, 0.1, 0.9], F32)[:, None, None, None], (6, 2, 2, 1)).copy()]
+    st = dict(min_filter="LINEAR", mag_filter="LINEAR")
+    d = np.array([[1.0, 1.0, 1.0]], F32)   # +Z own 0.1; +X 0.1; +Y 0.1; corner avg of +Z, +X, +Y
+    got = sample(lv, D32F, st, d, np.zeros(1, F32), target="CUBE", seamless=True,
+                 compare=("LESS", np.array([0.5], F32)))
+    assert got[0, 0] == 0.0     # 0.5 < 0.1 nowhere
+    lv[0][2] = 0.9              # +Y now 0.9: taps (1,-1) -> 1, corner -> 1/3, own 0, +X 0
+    got = sample(lv, D32F, st, d, np.zeros(1, F32), target="CUBE", seamless=True,
+                 compare=("LESS", np.array([0.5], F32)))
+    assert abs(got[0, 0] - 0.25 * (1 + 1 / 3)) < 1e-7
+
+
+# ---------------------------------------------------------------- 8.14.1: textureGrad, bias, cube, anisotropy
+def _level_chain(size=16):
+    """RGBA32F 2D chain whose level k holds k: LINEAR_MIPMAP_LINEAR returns lambda (clamped)."""
+    out, k = [], 0
+    while size >> k:
+        out.append(np.full((size >> k, size >> k, 4), k, F32))
+        k += 1
+    return out
+
+
+def test_texture_grad_lambda_and_shader_bias():
+    levels = _level_chain()
+    st = dict(min_filter="LINEAR_MIPMAP_LINEAR", mag_filter="LINEAR")
+    c = np.full((3, 2), 0.5, F32)
+    # rho = max(|(1/4, 0)| * 16, |(0, 1/16)| * 16) = 4 -> lambda 2; (3/16, 4/16) -> |(3, 4)| = 5
+    ddx = np.array([[0.25, 0], [0.25, 0], [3 / 16, 4 / 16]], F32)
+    ddy = np.array([[0, 1 / 16], [0, 1 / 16], [0, 0]], F32)
+    got = entry.sample_grad(levels, RGBA32F, st, c, ddx, ddy)[:, 0]
+    assert got[0] == 2.0 and got[2] == F32(math.log2(5.0))
+    # texture(.., bias): lambda_base + bias (+ TEXTURE_LOD_BIAS + unit bias), one clamp
+    g = entry.sample_grad(levels, RGBA32F, dict(st, lod_bias=0.25), c, ddx, ddy, unit_bias=0.5)[:, 0]
+    assert g[0] == 2.75
+    # 2 + clamp(10 + 10 - 3, -16, 16) = 18
+    assert lod.adjust_lambda(np.array([2.0]), _params(lod_bias=10.0), shader_bias=10.0, unit_bias=-3.0)[0] == 18.0
+
+
+def test_implicit_shader_bias_per_sample():
+    levels = _level_chain()
+    c = np.zeros((2, 256, 2), F32)
+    c[:, :, 0] = np.arange(256) / 64.0        # ds/dx = 1/64 -> 1/4 texel; dt/dy = 1/8 -> 2 texels: lambda 1
+    c[:, :, 1] = np.arange(2)[:, None] / 8.0
+    c = c.reshape(-1, 2).astype(F32)
+    bias = np.where(np.arange(512) % 2, 0.5, -2.0).astype(F32)
+    got = sample_implicit(levels, RGBA32F, dict(min_filter="LINEAR_MIPMAP_LINEAR", mag_filter="LINEAR"), c, 256,
+                          bias=bias)[:, 0]
+    # lambda 1 + 0.5 = 1.5 (minified, blend 1.5); 1 - 2 = -1: magnified, level 0
+    assert set(got[1::2].tolist()) == {1.5} and set(got[0::2].tolist()) == {0.0}
+
+
+def test_cube_face_derivatives_chain_rule():
+    v = np.array([[0.2, 0.3, 1.0], [-2.0, 0.5, 0.25]])
+    h = 1e-6
+    for k in range(3):
+        dv = np.zeros((2, 3))
+        dv[:, k] = 1.0
+        fdx, _ = lod.cube_face_derivatives(v, dv, dv)
+        _, s0, t0 = wrap.cube_faces(v)
+        _, s1, t1 = wrap.cube_faces(v + h * dv)
+        assert np.allclose(fdx, np.stack([(s1 - s0) / h, (t1 - t0) / h], 1), atol=1e-5)
+    # +Z, x = 0.2, z = 1: s = (x / z + 1) / 2 -> ds/dx = 1 / (2 z) = 0.5
+    fdx, _ = lod.cube_face_derivatives(v[:1], np.array([[1.0, 0, 0]]), np.zeros((1, 3)))
+    assert fdx[0].tolist() == [0.5, 0.0]
+
+
+def test_aniso_ext_reference_formula():
+    ddx = np.array([[8.0, 0], [8.0, 0], [0, 1.0], [3.0, 4.0], [0, 0]])
+    ddy = np.array([[0, 2.0], [0, 2.0], [0, 0], [0, 1.0], [0, 0]])
+    n, lam, along_x = lod.aniso_ext(ddx, ddy, 16.0)
+    # Pmax 8, Pmin 2 -> N 4, lambda log2(8 / 4) = 1; Pmin 0 -> N = maxAniso; (5, 1) -> N 5
+    assert n.tolist() == [4, 4, 16, 5, 1]
+    assert lam[:2].tolist() == [1.0, 1.0] and lam[3] == 0.0 and lam[4] == -np.inf
+    assert along_x.tolist() == [True, True, True, True, False]   # Px > Py (else along y)
+    n2, lam2, _ = lod.aniso_ext(ddx[:1], ddy[:1], 2.9)       # N capped at floor(2.9) = 2
+    assert n2[0] == 2 and lam2[0] == 2.0
+
+
+def test_aniso_probes_average_along_the_major_axis():
+    """A 1-texel-high stripe texture: 4 probes at x + (-1/2 + i/5) dPdx, i = 1..4, averaged."""
+    tex = np.zeros((1, 64, 4), F32)
+    tex[0, :, 0] = np.arange(64)
+    levels = [np.repeat(tex, 64, axis=0)]
+    st = dict(min_filter="NEAREST", mag_filter="NEAREST")
+    c = np.array([[0.5, 0.5]], F32)
+    ddx, ddy = np.array([[8 / 64, 0]], F32), np.array([[0, 2 / 64]], F32)
+    got = entry.sample_aniso(levels, RGBA32F, st, c, 16.0, grads=(ddx, ddy))
+    # u = 32 + 8 (-1/2 + i/5) -> 29.6, 31.2, 32.8, 34.4 -> texels 29, 31, 32, 34
+    assert got[0, 0] == (29 + 31 + 32 + 34) / 4
+
+
+# ---------------------------------------------------------------- texelFetch, textureSize, integer textures
+def test_texel_fetch_exact_and_out_of_range():
+    rng = np.random.default_rng(2)
+    levels = [rng.integers(0, 256, (4 >> k, 8 >> k, 4), dtype=np.uint8) for k in range(3)]
+    co = np.array([[1, 2], [7, 3], [8, 0], [-1, 0], [3, 1], [1, 1], [0, 0]])
+    lodv = np.array([0, 0, 0, 0, 1, 3, -1])
+    got = entry.texel_fetch(levels, RGBA8, co, lodv)
+    assert np.array_equal(got[0], (levels[0][2, 1] / 255).astype(F32))
+    assert np.array_equal(got[1], (levels[0][3, 7] / 255).astype(F32))
+    assert np.array_equal(got[4], (levels[1][1, 3] / 255).astype(F32))
+    assert (got[[2, 3, 5, 6]] == 0).all()                    # outside the image or the levels: zero
+    # BASE_LEVEL 1: lod 0 is level 1; offsets added before the bounds test
+    got = entry.texel_fetch(levels, RGBA8, np.array([[2, 0], [3, 1]]), 0, base_level=1, offsets=(1, 1))
+    assert np.array_equal(got[0], (levels[1][1, 3] / 255).astype(F32)) and (got[1] == 0).all()
+
+
+def test_texture_size_per_level():
+    levels = [np.zeros((3, 5 >> k or 1, 13 >> k or 1, 4), np.uint8) for k in range(4)]   # 2D array, 3 layers
+    got = entry.texture_size(levels, np.array([0, 1, 2, 3, 4, -1]), target="2D_ARRAY")
+    assert got.tolist() == [[13, 5, 3], [6, 2, 3], [3, 1, 3], [1, 1, 3], [0, 0, 0], [0, 0, 0]]
+    got = entry.texture_size(levels, np.array([0, 1, 2]), target="2D_ARRAY", base_level=1, max_level=2)
+    assert got.tolist() == [[6, 2, 3], [3, 1, 3], [0, 0, 0]]
+    cube = [np.zeros((6, 8 >> k, 8 >> k, 4), np.uint8) for k in range(4)]
+    assert entry.texture_size(cube, np.array([0, 2]), target="CUBE").tolist() == [[8, 8], [2, 2]]
+
+
+def test_integer_textures_nearest_border_incomplete():
+    u8 = internal.lookup(0x8D7C)          # RGBA8UI
+    tex = [np.arange(8 * 4 * 4, dtype=np.uint8).reshape(4, 8, 4)]
+    c = np.array([[0.5 / 8, 0.5 / 4], [1.1, 0.5]], F32)
+    st = dict(min_filter="NEAREST", mag_filter="NEAREST", wrap_s="CLAMP_TO_BORDER", wrap_t="CLAMP_TO_BORDER")
+    got = entry.sample_integer(tex, u8, st, c, np.zeros(2, F32), border_color_i=(300, -5, 7, 1))
+    assert got.dtype == np.uint32
+    assert got[0].tolist() == tex[0][0, 0].tolist()
+    assert got[1].tolist() == [255, 255, 7, 1]                # words clamped to 8 bits (-5 is 0xFFFFFFFB)
+    # GL min filter NEAREST: level_base only (no mipmapping), whatever the LOD
+    two = tex + [np.full((2, 4, 4), 9, np.uint8)]
+    assert entry.sample_integer(two, u8, st, c[:1], np.array([3.0], F32))[0].tolist() == tex[0][0, 0].tolist()
+    lin = entry.sample_integer(tex, u8, dict(st, mag_filter="LINEAR"), c, np.zeros(2, F32))
+    assert lin.tolist() == [[0, 0, 0, 1]] * 2                 # incomplete (8.17)
+
+
+def test_seamless_spec_agrees_with_llvmpipe_away_from_rounding():
+    """RGBA32F seamless LINEAR at LOD 0 on edge / corner directions: the two profiles agree to float32 rounding.
+
+    llvmpipe's seamless filter (cube.seamless_linear, bit-exact against Mesa)
+    also takes the adjacent faces' texels and the average of three at a corner,
+    so apart from its float32 arithmetic it is the spec's rule.
+    """
+    from pygl_soft.soft.sampler.sample2d import fragment_groups
+    from pygl_soft.soft.sampler.sample_nd import sample_nd
+
+    rng = np.random.default_rng(4)
+    levels = [rng.uniform(-3, 3, (6, 4, 4, 4)).astype(F32)]
+    n = 2048
+    d = (rng.uniform(0.6, 1, (n, 3)) * rng.choice([-1, 1], (n, 3))).astype(F32)
+    d[np.arange(n), rng.integers(0, 3, n)] = rng.choice(np.array([-1, 1], F32), n)   # near edges and corners
+    st = dict(min_filter="LINEAR", mag_filter="LINEAR")
+    a = sample_nd(levels, RGBA32F, st, d, np.zeros(n, F32), target="CUBE", groups=fragment_groups(np.arange(n)),
+                  seamless=True)
+    b = sample(levels, RGBA32F, st, d, np.zeros(n, F32), target="CUBE", seamless=True)
+    assert np.abs(a.astype(np.float64) - b).max() < 1e-5

@@ -22,6 +22,12 @@ pytestmark = pytest.mark.mesa
 
 SLICE_CASES = 60
 SLICE_SEED = 3
+#: the feature families (depth / shadow, cubes, fetch / integer / size / offsets, LOD, anisotropy)
+FEATURE_FAMILIES = ["depth-as-colour", "shadow-compare", "shadow-compare-targets", "shadow-compare-implicit-lod",
+                    "depth-texture-mode", "cube-seamless", "cube-implicit-lod", "texel-fetch",
+                    "texel-fetch-integer" + S.INT_UNITS, "texture-size" + S.INT_UNITS, "texture-offset",
+                    "integer-textures" + S.INT_UNITS, "implicit-lod-nd", "texture-grad", "shader-bias",
+                    "unit-bias-lod", "anisotropy"]
 
 
 def test_registry_names_families_and_selection():
@@ -34,7 +40,8 @@ def test_registry_names_families_and_selection():
               "stiff:huge-coords-repeat", "stiff:huge-coords-mirrored-repeat", "stiff:nan-inf-coords",
               "stiff:nan-inf-lods", "stiff:denormals", "stiff:lod-bias-16", "stiff:min-lod-gt-max-lod",
               "stiff:base-level-gt-max-level", "stiff:1x1-texture", "stiff:wide-16384",
-              "stiff:float-specials-linear", "stiff:implicit-zero-derivatives", "stiff:cube-zero-edges-corners"]:
+              "stiff:float-specials-linear", "stiff:implicit-zero-derivatives", "stiff:cube-zero-edges-corners",
+              ] + FEATURE_FAMILIES:
         assert f in fams, f
     assert set(S.EXPECTED_FAILURES) <= set(names)
     sel = S.select(reg, len(fams))
@@ -102,3 +109,27 @@ def test_svg_plot_handles_exact_and_off_scale_points():
     svg = error_time_svg(rows)
     xml.dom.minidom.parseString(svg)
     assert svg.count("<circle") >= 2 and "off scale" in svg and "0 (exact)" in svg
+
+
+def test_compare_int_counts_integer_units():
+    ref = np.array([[1, 2, 3, 4], [0, 0, 0, 1], [4000000000, 0, 0, 0]], np.uint32)
+    got = np.array([[1, 2, 3, 4], [0, 0, 0, 0], [3999999990, 0, 0, 0]], np.uint32)
+    c = S.compare_int(ref, got)
+    assert (c["samples"], c["exact"], c["max_diff"], c["sq_sum"], c["finite"], c["nonfinite"]) == (3, 1, 10.0, 101.0,
+                                                                                                 12, 0)
+
+
+def test_feature_families_slice_both_profiles(mesa_clean):
+    """Two fixed-seed cases of every feature family: llvmpipe exact, the spec profile measured, nothing raises."""
+    reg = [e for e in S.registry() if e[1] in FEATURE_FAMILIES]
+    entries = S.select(reg, 2 * len(FEATURE_FAMILIES), SLICE_SEED)
+    assert {e[1] for e in entries} == set(FEATURE_FAMILIES)
+    figs, failures = S.run_suite(entries)
+    assert not failures, failures
+    by = {(f.profile, f.family): f for f in figs}
+    for fam in FEATURE_FAMILIES:
+        ll, sp = by[("llvmpipe", fam)], by[("spec", fam)]
+        assert ll.exact == ll.samples > 0 and ll.max_diff == 0 and ll.raised == 0, ll.row()
+        assert sp.samples == ll.samples and sp.raised == 0, sp.row()
+        assert ll.mesa_seconds > 0 and sp.soft_seconds > 0
+    assert all(isinstance(S.build(e), S.FeatureCase) for e in entries)

@@ -48,9 +48,9 @@ import numpy as np
 
 from ..linearf import flush_denormals
 from .filter8 import cvt_i32
-from .sample_nd import TARGET_DIMS, sample_nd
+from .sample_nd import TARGET_DIMS, _levelf
 from .state import LINEAR, NEAREST, image_filter, mip_filter
-from .texels import apply_swizzle
+from .texels import apply_swizzle, border_value, texels_float
 
 F32 = np.float32
 
@@ -83,14 +83,37 @@ def _f(x):
 
 
 def _nearest(levels, fmt, params, target, s, t, rest, level, filt=NEAREST):
-    """Unswizzled texels at (s, t[, layer]) on ``level`` through :func:`.sample_nd.sample_nd`."""
-    n = s.shape[0]
-    c = np.stack([s, t] + ([rest] if rest is not None else []), 1)
-    q = dict(params, min_filter=filt, mag_filter=filt)
-    q.pop("swizzle", None)
-    lv = np.broadcast_to(np.asarray(level, np.int64), (n,))
-    sel = (np.zeros(n, bool), lv, lv, np.zeros(n, F32))
-    return sample_nd(levels, fmt, q, c, 0.0, target=target, sel=sel)
+    """Unswizzled float-path texels at (s, t[, r / layer]) on ``level`` (one per sample).
+
+    The anisotropic filter never runs on the 8-bit AoS path, so texels are
+    converted as the float path does (``texels_float``: RGB565 as 5/6-bit
+    unorm, not expanded to 8 bits) and fetched with the sampler's wraps and
+    border (``sample_nd._levelf``); ``filt`` LINEAR is the ``den == 0``
+    fallback (``lp_build_sample_image_linear``).
+    """
+    d, layered = TARGET_DIMS[target]
+    p = params
+    wraps = [p["wrap_s"], p["wrap_t"], p["wrap_r"]][:d]
+    shape = levels[0].shape[:-1]
+    if layered:
+        nl = shape[0]
+        shape = shape[1:]
+    pots = [int(sz) & (int(sz) - 1) == 0 for sz in reversed(shape)]
+    border = border_value(fmt, p["border_color"])
+    cs = [s, t] + ([rest] if d == 3 else [])
+    lv = np.broadcast_to(np.asarray(level, np.int64), s.shape)
+    if layered:
+        layer = np.clip(cvt_i32(np.rint(rest)), 0, nl - 1)   # lp_build_layer_coord
+    out = np.empty((s.shape[0], 4), F32)
+    for L in np.unique(lv):
+        idx = np.nonzero(lv == L)[0]
+        tex = texels_float(fmt, levels[int(L)])
+        groups = [(tex, idx)]
+        if layered:
+            groups = [(tex[int(ly)], idx[layer[idx] == ly]) for ly in np.unique(layer[idx])]
+        for tx, sub in groups:
+            out[sub] = _levelf(tx, [c[sub] for c in cs], wraps, pots, filt, border)
+    return out
 
 
 def _row(j, rows, v0, u0, nu, tex_v, U, B, C, dq_base, q_base, ddq, wl, hl, lv, rest, levels, fmt, params,

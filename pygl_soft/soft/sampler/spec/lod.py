@@ -21,6 +21,17 @@ Everything in float64, as the specification writes it:
   + lambda)``, ``d2 = d1 + 1``, weight ``frac(lambda)``; both ``q`` once
   ``level_base + lambda >= q``.
 
+* ``textureGrad`` (8.14.1): eq. 8.7 with the given ``dP/dx``, ``dP/dy`` in
+  place of the window derivatives; a shader ``bias`` (``texture(.., bias)``)
+  is added to ``bias_texobj`` (and the unit's ``TEXTURE_LOD_BIAS``, compatibility
+  profile) inside the clamp of eq. 8.5;
+* cube maps (8.13, 8.14.1): the derivatives are those of the face
+  coordinates ``s = (sc / |ma| + 1) / 2``, ``t = (tc / |ma| + 1) / 2`` of the
+  sample's own face, by the chain rule from the direction's derivatives
+  (:func:`cube_face_derivatives`), times the face size;
+* anisotropy (implementation-defined in GL 4.6, 8.14.1): the
+  EXT_texture_filter_anisotropic reference, :func:`aniso_ext`.
+
 Undefined inputs (the spec gives no answer): a NaN ``lambda`` is taken as
 magnification (no comparison with NaN is true, so ``lambda > c`` fails).
 """
@@ -36,7 +47,7 @@ F64 = np.float64
 MAX_TEXTURE_LOD_BIAS = 16.0
 
 __all__ = ["scale_factor", "lambda_base", "adjust_lambda", "level_range", "select_levels",
-           "MAX_TEXTURE_LOD_BIAS"]
+           "cube_face_derivatives", "aniso_ext", "MAX_TEXTURE_LOD_BIAS"]
 
 
 def scale_factor(ddx: np.ndarray, ddy: np.ndarray) -> np.ndarray:
@@ -53,11 +64,17 @@ def lambda_base(rho: np.ndarray) -> np.ndarray:
         return np.log2(np.asarray(rho, F64))
 
 
-def adjust_lambda(lam: np.ndarray, params, shader_bias=0.0) -> np.ndarray:
-    """Bias (clamped to +-MAX_TEXTURE_LOD_BIAS) then MIN_LOD / MAX_LOD (eq. 8.5, 8.6)."""
+def adjust_lambda(lam: np.ndarray, params, shader_bias=0.0, unit_bias=0.0) -> np.ndarray:
+    """Bias (clamped to +-MAX_TEXTURE_LOD_BIAS) then MIN_LOD / MAX_LOD (eq. 8.5, 8.6).
+
+    ``bias_texobj`` is the texture's LOD_BIAS plus the unit's ``unit_bias``
+    (compatibility profile: both add), ``shader_bias`` the GLSL ``bias``
+    argument (scalar or (N,)); their sum is clamped once.
+    """
     lam = np.asarray(lam, F64)
-    bias = np.clip(float(params.lod_bias) + np.asarray(shader_bias, F64), -MAX_TEXTURE_LOD_BIAS,
-                   MAX_TEXTURE_LOD_BIAS)
+    with np.errstate(invalid="ignore"):
+        bias = np.clip(float(params.lod_bias) + float(unit_bias) + np.asarray(shader_bias, np.float32).astype(F64),
+                       -MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS)
     with np.errstate(invalid="ignore"):
         lam = lam + bias
         lo, hi = float(params.min_lod), float(params.max_lod)
@@ -116,3 +133,57 @@ def select_levels(lam: np.ndarray, params, n_levels: int, base_size):
     d1 = np.where(is_min, d1, base)
     d2 = np.where(is_min, d2, base)
     return is_min, d1, d2, fl
+
+
+def cube_face_derivatives(v: np.ndarray, dvdx: np.ndarray, dvdy: np.ndarray):
+    """``(ds/dx, dt/dx), (ds/dy, dt/dy)`` of the face coordinates, (N, 2) each, float64.
+
+    ``s = (sc / |ma| + 1) / 2`` on the sample's own face (Table 8.19, major-axis
+    ties as :func:`.wrap.cube_faces`), so ``ds = (dsc |ma| - sc d|ma|) / (2 ma^2)``
+    with ``sc``, ``tc``, ``|ma|`` linear in the direction.
+    """
+    from .wrap import cube_faces
+
+    v = np.asarray(v, F64)
+    face, _, _ = cube_faces(v)
+    # per face: sc, tc, |ma| as rows of coefficients on (x, y, z)
+    coef_s = np.array([[0, 0, -1], [0, 0, 1], [1, 0, 0], [1, 0, 0], [1, 0, 0], [-1, 0, 0]], F64)
+    coef_t = np.array([[0, -1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1], [0, -1, 0], [0, -1, 0]], F64)
+    coef_m = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], F64)
+    cs, ct, cm = coef_s[face], coef_t[face], coef_m[face]
+    sc, tc, ma = (cs * v).sum(1), (ct * v).sum(1), (cm * v).sum(1)
+    out = []
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for dv in (np.asarray(dvdx, F64), np.asarray(dvdy, F64)):
+            dsc, dtc, dma = (cs * dv).sum(1), (ct * dv).sum(1), (cm * dv).sum(1)
+            m2 = 2.0 * ma * ma
+            out.append(np.stack([(dsc * ma - sc * dma) / m2, (dtc * ma - tc * dma) / m2], 1))
+    return out[0], out[1]
+
+
+def aniso_ext(ddx: np.ndarray, ddy: np.ndarray, max_aniso: float):
+    """EXT_texture_filter_anisotropic's reference footprint from texel-space derivatives.
+
+    ``Px = |d(u, v, w)/dx|``, ``Py = |d(u, v, w)/dy|``, ``Pmax = max``, ``Pmin = min``,
+    ``N = min(ceil(Pmax / Pmin), maxAniso)`` (``maxAniso`` taken as its floor:
+    N counts probes; ``Pmin = 0`` gives ``maxAniso``, ``Pmax = 0`` gives 1) and
+    ``lambda' = log2(Pmax / N)``.
+
+    Returns
+    -------
+    n : numpy.ndarray
+        (N,) int64 probe counts.
+    lam : numpy.ndarray
+        (N,) float64 ``lambda'`` (before bias and clamps).
+    along_x : numpy.ndarray
+        (N,) bool: the probes step along x (``Px > Py``), else along y.
+    """
+    ddx, ddy = np.asarray(ddx, F64), np.asarray(ddy, F64)
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        px, py = np.sqrt((ddx * ddx).sum(-1)), np.sqrt((ddy * ddy).sum(-1))
+        pmax, pmin = np.maximum(px, py), np.minimum(px, py)
+        cap = max(1, int(np.floor(max_aniso)))
+        ratio = np.where(pmax == 0, 1.0, np.ceil(pmax / pmin))
+        n = np.clip(np.nan_to_num(ratio, nan=1.0, posinf=cap), 1, cap).astype(np.int64)
+        lam = np.log2(pmax / n)
+    return n, lam, px > py

@@ -20,7 +20,15 @@ float32 ``s``):
 * cube maps (8.13, Table 8.19): the major axis is the largest magnitude (ties,
   which the spec leaves to the implementation: z over y over x), ``s = (sc /
   |ma| + 1) / 2``, ``t = (tc / |ma| + 1) / 2``; without seamless filtering the
-  face is then sampled as a 2D texture with the texture's own wrap modes.
+  face is then sampled as a 2D texture with the texture's own wrap modes;
+* texel offsets (8.14.2, ``textureOffset`` / ``texelFetchOffset``): the
+  constant offset is added to the integer texel location (``floor(u) + o``,
+  ``floor(u - 1/2) + o``) before the wrap;
+* seamless cube maps (8.13.1): NEAREST uses CLAMP_TO_EDGE on the face;
+  LINEAR uses CLAMP_TO_BORDER locations, and a border location is replaced
+  by the adjacent face's texel (:func:`seamless_texel`); a location in the
+  border in both ``u`` and ``v`` (a cube corner) has no unique neighbour and
+  is the average of the three available texels (the recommended method).
 
 Undefined inputs: NaN locations are taken as 0 and infinite or huge ones
 saturate at +-2^62 before ``floor`` (the spec does not define them; this
@@ -37,7 +45,7 @@ MIRROR_CLAMP_TO_EDGE = 0x8743
 _BIG = 2.0 ** 62
 
 __all__ = ["texel_space", "wrap_index", "nearest_taps", "linear_taps", "layer_index", "cube_faces",
-           "MIRROR_CLAMP_TO_EDGE"]
+           "face_direction", "seamless_texel", "MIRROR_CLAMP_TO_EDGE"]
 
 
 def _finite(u):
@@ -72,19 +80,25 @@ def wrap_index(i: np.ndarray, size: int, wrap: int, linear: bool) -> np.ndarray:
     raise ValueError(f"unsupported wrap mode 0x{wrap:04X}")
 
 
-def nearest_taps(u: np.ndarray, size: int, wrap: int):
-    """(index clamped into the image, inside) of a NEAREST axis at texel-space ``u``."""
-    i = wrap_index(np.floor(u).astype(np.int64), size, wrap, False)
+def nearest_taps(u: np.ndarray, size: int, wrap: int, offset=0):
+    """(index clamped into the image, inside) of a NEAREST axis at texel-space ``u``.
+
+    ``offset``: the texel offset (8.14.2), added to ``floor(u)`` before the wrap.
+    """
+    i = wrap_index(np.floor(u).astype(np.int64) + np.asarray(offset, np.int64), size, wrap, False)
     inside = (i >= 0) & (i < size)
     return np.clip(i, 0, size - 1), inside
 
 
-def linear_taps(u: np.ndarray, size: int, wrap: int):
-    """(i0, i1, alpha, in0, in1) of a LINEAR axis at texel-space ``u`` (alpha weights i1)."""
+def linear_taps(u: np.ndarray, size: int, wrap: int, offset=0):
+    """(i0, i1, alpha, in0, in1) of a LINEAR axis at texel-space ``u`` (alpha weights i1).
+
+    ``offset``: the texel offset (8.14.2), added to ``floor(u - 1/2)`` before the wrap.
+    """
     x = u - 0.5
     fl = np.floor(x)
     alpha = x - fl
-    i0 = fl.astype(np.int64)
+    i0 = fl.astype(np.int64) + np.asarray(offset, np.int64)
     j0 = wrap_index(i0, size, wrap, True)
     j1 = wrap_index(i0 + 1, size, wrap, True)
     in0, in1 = (j0 >= 0) & (j0 < size), (j1 >= 0) & (j1 < size)
@@ -110,3 +124,63 @@ def cube_faces(v: np.ndarray):
     tc = np.select(conds, [-y, -y, z, -z, -y, -y])
     with np.errstate(divide="ignore", invalid="ignore"):
         return face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)
+
+
+def face_direction(face: np.ndarray, sc: np.ndarray, tc: np.ndarray) -> np.ndarray:
+    """(N, 3) direction with major axis 1 whose Table 8.19 face coordinates are ``(sc, tc)``.
+
+    The inverse of Table 8.19 (``ma = 1``): +X ``(1, -tc, -sc)``, -X ``(-1, -tc, sc)``,
+    +Y ``(sc, 1, tc)``, -Y ``(sc, -1, -tc)``, +Z ``(sc, -tc, 1)``, -Z ``(-sc, -tc, -1)``.
+    """
+    one = np.ones_like(sc)
+    conds = [face == k for k in range(6)]
+    x = np.select(conds, [one, -one, sc, sc, sc, -sc])
+    y = np.select(conds, [-tc, -tc, one, -one, -tc, -tc])
+    z = np.select(conds, [-sc, sc, tc, -tc, one, -one])
+    return np.stack([x, y, z], 1)
+
+
+def _neighbour(face, i, j, size):
+    """(face, i, j) of the texel across the edge for a location one texel outside in one axis.
+
+    The border texel's centre, ``((2 i + 1) / size - 1, (2 j + 1) / size - 1)`` in
+    face coordinates, is turned into a direction and projected again: its
+    out-of-range coordinate (magnitude ``1 + 1 / size`` > 1) becomes the major
+    axis, i.e. the adjacent face, and the projection moves the other coordinate
+    by less than half a texel towards the face centre, so the texel index is
+    the adjacent face's edge texel next to ``(i, j)``.
+    """
+    sc = (2.0 * i + 1.0) / size - 1.0
+    tc = (2.0 * j + 1.0) / size - 1.0
+    f2, s2, t2 = cube_faces(face_direction(face, sc, tc))
+    i2 = np.clip(np.floor(s2 * size), 0, size - 1).astype(np.int64)
+    j2 = np.clip(np.floor(t2 * size), 0, size - 1).astype(np.int64)
+    return f2, i2, j2
+
+
+def seamless_texel(texels: np.ndarray, face: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Texel ``(i, j)`` of ``face`` for locations in ``[-1, size]`` (8.13.1), (N, C) float64.
+
+    ``texels`` is one level's decoded (6, size, size, C) array. Inside the face:
+    the texel itself; outside in one axis: the adjacent face's texel; outside
+    in both (a corner): the average of the three texels meeting at that corner
+    (this face's corner texel and the two adjacent faces' edge texels).
+    """
+    size = texels.shape[1]
+    i, j = np.asarray(i, np.int64), np.asarray(j, np.int64)
+    out_i = (i < 0) | (i >= size)
+    out_j = (j < 0) | (j >= size)
+    ci, cj = np.clip(i, 0, size - 1), np.clip(j, 0, size - 1)
+    res = texels[face, cj, ci].astype(F64)
+    one = out_i ^ out_j
+    if one.any():
+        f2, i2, j2 = _neighbour(face[one], i[one], j[one], size)
+        res[one] = texels[f2, j2, i2]
+    both = out_i & out_j
+    if both.any():
+        fb = face[both]
+        fa, ia, ja = _neighbour(fb, i[both], cj[both], size)      # across the u edge
+        fc, ic, jc = _neighbour(fb, ci[both], j[both], size)      # across the v edge
+        with np.errstate(invalid="ignore", over="ignore"):
+            res[both] = (texels[fb, cj[both], ci[both]].astype(F64) + texels[fa, ja, ia] + texels[fc, jc, ic]) / 3.0
+    return res
