@@ -12,9 +12,14 @@ from .core import teximage as _teximage
 from .core import queries as _queries
 from .core import mipmap as _mipmap
 from .core import framebuffer as _framebuffer
+from .core import matrix_calls as _matrix_calls
+from .core import immediate_calls as _immediate_calls
+from .core import state_calls as _state_calls
 
-_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer)
+_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer,
+            _matrix_calls, _immediate_calls, _state_calls)
 for _module in _MODULES:
     for _name in _module.__all__:
-        globals()[_name] = getattr(_module, _name)
+        # between glBegin and glEnd most entry points are GL_INVALID_OPERATION
+        globals()[_name] = _immediate_calls.guard(getattr(_module, _name))
 del _module, _name

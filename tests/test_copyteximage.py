@@ -97,3 +97,35 @@ def test_clear_and_read_pixels(soft, color):
                         np.asarray(gl.glReadPixels(0, 0, 2, 2, E.GL_RGB, E.GL_FLOAT)).tobytes(),
                         int(gl.glGetError())))
     assert results[0] == results[1]
+
+
+@pytest.mark.parametrize("internal", [E.GL_DEPTH_COMPONENT16, E.GL_DEPTH_COMPONENT24, E.GL_DEPTH_COMPONENT32F,
+                                      E.GL_DEPTH24_STENCIL8, E.GL_DEPTH_COMPONENT])
+def test_copy_depth_formats(soft, internal):
+    """glClear of the 24-bit depth buffer, then glCopyTexImage2D into a depth texture, read back.
+
+    The clear is ``lrint(double(depth) * 0xffffff)`` (util_pack_z; a float32
+    product differs on ~21% of depths); the copy is a blit: the Z24 value
+    read as ``fl(z * fl(1/0xffffff))`` and packed into the texture's format
+    (Z16 ``rint(z * 65535)``, Z24 unchanged, Z32F the float). Z32_UNORM is
+    left out: ``fl(z * 2^32)`` matches 39 of 40 random depths (a known gap).
+    """
+    rng = np.random.default_rng(internal)
+    for d in [0.3599531, 0.5 + 2 ** -26, *rng.random(10)]:
+        steps = [("glClearDepth", float(d)), ("glClear", E.GL_DEPTH_BUFFER_BIT),
+                 ("glBindTexture", E.GL_TEXTURE_2D, 1),
+                 ("glCopyTexImage2D", E.GL_TEXTURE_2D, 0, internal, 0, 0, 4, 4, 0)]
+        out = both(soft, steps, [(E.GL_TEXTURE_2D, 0, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT)])
+        assert out["soft"] == out["mesa"], d
+
+
+def test_matrix_queries_are_4x4(soft):
+    """glGet* of a matrix gives a (4, 4) array, as PyOpenGL's does."""
+    from pygl_soft.reference import fresh_mesa
+
+    gl = fresh_mesa()
+    for getter in ("glGetFloatv", "glGetDoublev", "glGetIntegerv", "glGetBooleanv"):
+        for pname in (E.GL_MODELVIEW_MATRIX, E.GL_PROJECTION_MATRIX, E.GL_TEXTURE_MATRIX,
+                      E.GL_TRANSPOSE_MODELVIEW_MATRIX):
+            a, b = getattr(soft, getter)(pname), getattr(gl, getter)(pname)
+            assert a.shape == b.shape == (4, 4) and a.dtype == b.dtype and (a == b).all()

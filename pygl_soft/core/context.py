@@ -61,6 +61,11 @@ class Context:
         #: Rows bottom to top, as GL addresses the window.
         self.color = np.zeros((self.height, self.width, 4), dtype=np.uint8)
         self.depth = np.full((self.height, self.width), 0xFFFFFF, dtype=np.uint32)
+        from ..pipeline.state import PipelineState
+
+        #: Fixed-function drawing state (matrices, viewport, current attributes,
+        #: glBegin/glEnd, texture enables and environments): pygl_soft.pipeline.
+        self.ff = PipelineState(self.width, self.height)
 
     def record_error(self, code: int, message: str) -> None:
         """Record a GL error; only the first one stays until glGetError."""

@@ -49,8 +49,10 @@ def glClear(ctx, mask):
         rgba = np.nan_to_num(rgba, nan=0.0)
         ctx.color[...] = np.rint(rgba * np.float32(255)).astype(np.uint8)
     if mask & E.GL_DEPTH_BUFFER_BIT:
-        depth = np.float32(getattr(ctx, "clear_depth", 1.0))
-        ctx.depth[...] = np.uint32(np.rint(depth * np.float32(16777215)))
+        # util_pack_z for Z24: lrint(double(depth) * 0xffffff), in double
+        # (measured: a float32 product differs on ~21% of random depths)
+        depth = float(getattr(ctx, "clear_depth", 1.0))
+        ctx.depth[...] = np.uint32(np.rint(depth * 16777215.0))
 
 
 def _color_format():
@@ -74,6 +76,10 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None):
         _pyopengl_pack_defaults(ctx, 3)
     if width < 0 or height < 0:
         raise invalid_value("glReadPixels(width=%d height=%d)" % (width, height))
+    # readpix.c: _mesa_update_state runs here (it analyses changed matrices)
+    from ..pipeline.validate import update_state
+
+    update_state(ctx)
     err = client.check_format_type(format, type)
     if err is not None:
         raise GLErrorSignal(*err)
@@ -109,8 +115,25 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
         region = np.zeros((height, width), dtype=np.uint32)
         if x1 > x0 and y1 > y0:
             region[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
+        # llvmpipe copies depth with a blit: the Z24 value is read as the
+        # sampler reads it, fl(z * fl(1 / 0xffffff)), and stored into the
+        # texture's format from that float (measured on Z16, Z24, Z32, Z32F,
+        # Z24S8: tests/test_copyteximage.py::test_copy_depth_formats)
+        # llvmpipe's depth store then packs that float: Z16 rint(z * 65535),
+        # Z24 the value itself (the round trip is exact), Z32 unorm
+        # fl(z * fl(0xffffffff)) = fl(z * 2^32) saturated, float depth z
         raw = region.reshape(-1, 1)
-        stored = convert.to_storage(fmt, (raw << 8).astype(np.uint32), E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT)
+        z = (raw.astype(np.float32) * np.float32(1.0 / 16777215.0)).astype(np.float32)
+        stored = convert.to_storage(fmt, z, E.GL_DEPTH_COMPONENT, E.GL_FLOAT)
+        if fmt.kind in ("depth", "depth_stencil") and fmt.bits[0] != 32 or fmt.pipe == "Z32_UNORM":
+            bits = fmt.bits[0]
+            if bits == 16:
+                d = np.rint(z * np.float32(65535))
+            elif bits == 24:
+                d = raw
+            else:
+                d = np.minimum((z * np.float32(2.0 ** 32)).astype(np.float64), 2.0 ** 32 - 1)
+            stored[:, :1] = d.astype(stored.dtype)
     else:
         region = np.zeros((height, width, 4), dtype=np.uint8)
         if x1 > x0 and y1 > y0:

@@ -23,9 +23,19 @@ __all__ = ["glGetError", "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetB
 _GETTERS: dict[int, Callable] = {}
 
 
-def register(pname: int, getter: Callable) -> None:
-    """Make ``getter(ctx) -> list`` the answer to glGet*(``pname``)."""
+#: pname -> the array shape PyOpenGL returns (its glget size table), where not flat
+_SHAPES: dict[int, tuple] = {}
+
+
+def register(pname: int, getter: Callable, shape: tuple | None = None) -> None:
+    """Make ``getter(ctx) -> list`` the answer to glGet*(``pname``).
+
+    ``shape``: the result's array shape as PyOpenGL gives it (matrices are
+    (4, 4)); by default a scalar for one value, else a flat array.
+    """
     _GETTERS[pname] = getter
+    if shape is not None:
+        _SHAPES[pname] = tuple(shape)
 
 
 def _limit(field: str):
@@ -81,8 +91,11 @@ def _lookup(ctx, pname: int, what: str) -> list:
     return getter(ctx)
 
 
-def _as_result(values: list, dtype):
+def _as_result(values: list, dtype, pname: int):
     array = np.array(values, dtype=dtype)
+    shape = _SHAPES.get(int(pname))
+    if shape is not None:
+        return array.reshape(shape)
     return array[0] if array.size == 1 else array
 
 
@@ -105,25 +118,25 @@ def glGetError(ctx):
 @entry(default=np.int32(0))
 def glGetIntegerv(ctx, pname):
     """Return integer state (an int32 scalar, or an array for vectors)."""
-    return _as_result([_to_int(v) for v in _lookup(ctx, pname, "glGetIntegerv")], np.int32)
+    return _as_result([_to_int(v) for v in _lookup(ctx, pname, "glGetIntegerv")], np.int32, pname)
 
 
 @entry(default=np.float32(0))
 def glGetFloatv(ctx, pname):
     """Return state as float32."""
-    return _as_result([float(v) for v in _lookup(ctx, pname, "glGetFloatv")], np.float32)
+    return _as_result([float(v) for v in _lookup(ctx, pname, "glGetFloatv")], np.float32, pname)
 
 
 @entry(default=np.float64(0))
 def glGetDoublev(ctx, pname):
     """Return state as float64."""
-    return _as_result([float(v) for v in _lookup(ctx, pname, "glGetDoublev")], np.float64)
+    return _as_result([float(v) for v in _lookup(ctx, pname, "glGetDoublev")], np.float64, pname)
 
 
 @entry(default=np.uint8(0))
 def glGetBooleanv(ctx, pname):
     """Return state as GL booleans (uint8 0 or 1)."""
-    return _as_result([1 if v else 0 for v in _lookup(ctx, pname, "glGetBooleanv")], np.uint8)
+    return _as_result([1 if v else 0 for v in _lookup(ctx, pname, "glGetBooleanv")], np.uint8, pname)
 
 
 _STRINGS = {

@@ -1,0 +1,244 @@
+"""Immediate mode: glBegin/glEnd, glVertex, glTexCoord, glMultiTexCoord, glColor in all variants.
+
+Conversions follow Mesa's vbo module (``src/mesa/vbo/vbo_attrib_tmp.h``)
+and ``main/macros.h``, in float32 as the C code computes them:
+
+* glColor*ub: ``u / 255.0f`` (a table of correctly rounded quotients);
+  *b: ``(2.0f*b + 1.0f) * (1.0f/255.0f)``; *s: the same with 65535;
+  *us: ``(float)u * (1.0f/65535.0f)``; *ui: ``(float)(u * (1.0 / 4294967295.0))``
+  in double; *i: ``(float)((2.0f*i + 1.0f) * (1.0 / 4294967294.0))``
+  (``2.0f*i`` in float, the rest in double); *d: cast to float. Three-
+  component colours get alpha 1.
+* glTexCoord / glVertex of integer types are plain casts; missing
+  components are (0, 0, 1) for (t, r, q) and (0, 1) for (z, w).
+
+Between glBegin and glEnd only the calls in Mesa's ``BeginEnd`` dispatch
+table run; every other entry point records GL_INVALID_OPERATION and does
+nothing (``generic_nop``; measured: glGetError there returns 0 and sets the
+error, glLoadIdentity and a nested glBegin set it). :func:`guard` wraps the
+other modules' entry points for that (pygl_soft/GL.py applies it).
+"""
+from __future__ import annotations
+
+import ctypes
+import functools
+
+import numpy as np
+
+from . import enums as E
+from .entry import current_context, entry, _snapshot
+from .errors import invalid_enum, invalid_operation
+
+F32 = np.float32
+
+__all__ = ["glBegin", "glEnd"]
+
+#: the primitive modes glBegin accepts (GL_POINTS .. GL_POLYGON); others are INVALID_ENUM
+_PRIM_MODES = set(range(0, 10))
+
+_CTYPES = {"b": ctypes.c_byte, "ub": ctypes.c_ubyte, "s": ctypes.c_short, "us": ctypes.c_ushort,
+           "i": ctypes.c_int, "ui": ctypes.c_uint}
+
+
+def _scalar(v, t):
+    """One argument as the C prototype receives it (ctypes wrap-around for integers)."""
+    if t == "f":
+        return F32(ctypes.c_float(float(v)).value)
+    if t == "d":
+        return float(v)
+    return _CTYPES[t](int(v)).value
+
+
+def _to_float(v, t) -> np.float32:
+    """A non-normalised conversion (vertices, texture coordinates): ``(GLfloat) v``."""
+    return F32(v)
+
+
+_F255 = F32(1.0) / F32(255.0)
+_F65535 = F32(1.0) / F32(65535.0)
+
+
+def _color_float(v, t) -> np.float32:
+    """The normalised colour conversions of ``main/macros.h``."""
+    if t in ("f", "d"):
+        return F32(v)
+    if t == "ub":
+        return F32(F32(v) / F32(255.0))
+    if t == "b":
+        return F32(F32(F32(F32(2.0) * F32(v)) + F32(1.0)) * _F255)
+    if t == "s":
+        return F32(F32(F32(F32(2.0) * F32(v)) + F32(1.0)) * _F65535)
+    if t == "us":
+        return F32(F32(v) * _F65535)
+    if t == "ui":
+        return F32(float(v) * (1.0 / 4294967295.0))
+    if t == "i":
+        return F32(float(F32(F32(F32(2.0) * F32(v)) + F32(1.0))) * (1.0 / 4294967294.0))
+    raise AssertionError(t)
+
+
+def _pad(values, defaults):
+    out = list(defaults)
+    out[:len(values)] = values
+    return np.array(out, F32)
+
+
+def _set_texcoord(ctx, unit, values):
+    ctx.ff.texcoord[unit] = _pad(values, (0, 0, 0, 1))
+
+
+def _vertex(ctx, values):
+    imm = ctx.ff.immediate
+    if imm.mode is None:
+        return  # a vertex outside glBegin/glEnd is ignored
+    imm.positions.append(_pad(values, (0, 0, 0, 1)))
+    imm.colors.append(ctx.ff.color.copy())
+    imm.texcoords.append(ctx.ff.texcoord.copy())
+
+
+def _make(name, n_args, t, vector, action, leading=0):
+    """Build the entry point ``name`` taking ``n_args`` values of C type ``t``."""
+    if vector:
+        def impl(ctx, *args):
+            head = args[:leading]
+            v = list(np.asarray(args[leading]).reshape(-1)[:n_args])
+            if len(v) < n_args:
+                raise ValueError(f"{name}: needs {n_args} values, got {len(v)}")
+            action(ctx, *head, [_scalar(x, t) for x in v])
+    else:
+        def impl(ctx, *args):
+            if len(args) != leading + n_args:
+                raise TypeError(f"{name} takes {leading + n_args} arguments ({len(args)} given)")
+            action(ctx, *args[:leading], [_scalar(x, t) for x in args[leading:]])
+    impl.__name__ = impl.__qualname__ = name
+    impl.__doc__ = f"``{name}`` (see the module docstring for the conversion)."
+    return entry()(impl)
+
+
+def _define(name, fn):
+    globals()[name] = fn
+    __all__.append(name)
+
+
+def _build():
+    for n in (2, 3, 4):
+        for t in ("d", "f", "i", "s"):
+            for vec in (False, True):
+                name = f"glVertex{n}{t}{'v' if vec else ''}"
+                _define(name, _make(name, n, t, vec,
+                                    lambda ctx, vals, t=t: _vertex(ctx, [_to_float(v, t) for v in vals])))
+    for n in (1, 2, 3, 4):
+        for t in ("d", "f", "i", "s"):
+            for vec in (False, True):
+                name = f"glTexCoord{n}{t}{'v' if vec else ''}"
+                _define(name, _make(name, n, t, vec, lambda ctx, vals, t=t: _set_texcoord(
+                    ctx, 0, [_to_float(v, t) for v in vals])))
+                name = f"glMultiTexCoord{n}{t}{'v' if vec else ''}"
+                _define(name, _make(name, n, t, vec, lambda ctx, target, vals, t=t: _multi_texcoord(
+                    ctx, target, [_to_float(v, t) for v in vals]), leading=1))
+    for n in (3, 4):
+        for t in ("b", "d", "f", "i", "s", "ub", "ui", "us"):
+            for vec in (False, True):
+                name = f"glColor{n}{t}{'v' if vec else ''}"
+                _define(name, _make(name, n, t, vec, lambda ctx, vals, t=t: _set_color(ctx, vals, t)))
+
+
+def _multi_texcoord(ctx, target, values):
+    # vbo_attrib_tmp.h: attr = VBO_ATTRIB_TEX0 + (target & 0x7); no error for a bad target
+    unit = (int(target) - E.GL_TEXTURE0) & 0x7
+    _set_texcoord(ctx, unit, values)
+
+
+def _set_color(ctx, values, t):
+    vals = [_color_float(v, t) for v in values]
+    ctx.ff.color = _pad(vals, (0, 0, 0, 1))
+
+
+_build()
+
+
+@entry()
+def glBegin(ctx, mode):
+    """Start a primitive (GL_TRIANGLES .. GL_POLYGON; points and lines are not drawn yet)."""
+    mode = int(mode)
+    if ctx.ff.inside_begin_end:
+        raise invalid_operation("glBegin")
+    # vbo_exec_Begin: the state update runs here, before the mode is checked
+    from ..pipeline.validate import update_state
+
+    update_state(ctx)
+    if mode not in _PRIM_MODES:
+        raise invalid_enum("glBegin(mode)")
+    imm = ctx.ff.immediate
+    imm.mode = mode
+    imm.positions, imm.colors, imm.texcoords = [], [], []
+
+
+@entry()
+def glEnd(ctx):
+    """End the primitive and draw it."""
+    imm = ctx.ff.immediate
+    if imm.mode is None:
+        raise invalid_operation("glEnd")
+    mode, pos, col, tc = imm.mode, imm.positions, imm.colors, imm.texcoords
+    imm.mode = None
+    imm.positions, imm.colors, imm.texcoords = [], [], []
+    if not pos:
+        return
+    from ..pipeline.draw import draw_arrays
+
+    draw_arrays(ctx, mode, np.array(pos, F32), np.array(col, F32), np.array(tc, F32))
+
+
+# --------------------------------------------------------------------------
+# The BeginEnd dispatch table
+
+#: entry points that run between glBegin and glEnd (Mesa's ``exec="beginend"``
+#: functions that pygl_soft has); every other one is GL_INVALID_OPERATION there
+_BEGIN_END_PREFIXES = ("glVertex", "glTexCoord", "glMultiTexCoord", "glColor", "glSecondaryColor", "glNormal",
+                       "glFogCoord", "glEdgeFlag", "glIndex", "glMaterial", "glEvalCoord", "glEvalPoint",
+                       "glArrayElement", "glCallList", "glVertexAttrib", "glBegin", "glEnd")
+
+
+def allowed_in_begin_end(name: str) -> bool:
+    """Whether Mesa's ``BeginEnd`` dispatch table has ``name``."""
+    return name.startswith(_BEGIN_END_PREFIXES) and not name.startswith(("glVertexAttribPointer",
+                                                                          "glVertexAttribIPointer",
+                                                                          "glVertexAttribLPointer",
+                                                                          "glColorPointer", "glColorMask",
+                                                                          "glColorMaterial",
+                                                                          "glTexCoordPointer", "glNormalPointer",
+                                                                          "glIndexPointer", "glEdgeFlagPointer",
+                                                                          "glFogCoordPointer",
+                                                                          "glSecondaryColorPointer",
+                                                                          "glVertexPointer"))
+
+
+def guard(fn):
+    """Wrap a public entry point so that between glBegin/glEnd it is Mesa's ``generic_nop``.
+
+    The call is logged (the replay makes the same call) and records
+    GL_INVALID_OPERATION; it returns 0, as ``generic_nop`` does. Outside
+    glBegin/glEnd the wrapper also counts changes of the active texture
+    unit (a texture-state event for :mod:`pygl_soft.pipeline.validate`).
+    """
+    name = getattr(fn, "gl_name", None)
+    if name is None or allowed_in_begin_end(name):
+        return fn
+
+    @functools.wraps(fn)
+    def guarded(*args):
+        ctx = current_context()
+        if ctx.ff.inside_begin_end:
+            ctx.call_log.append((name, tuple(_snapshot(a) for a in args)))
+            ctx.record_error(E.GL_INVALID_OPERATION, f"{name}: not allowed between glBegin and glEnd")
+            return 0
+        unit = ctx.active_unit
+        result = fn(*args)
+        if ctx.active_unit != unit:
+            # glActiveTexture flags _NEW_TEXTURE_STATE when the unit changes (texstate.c)
+            ctx.ff.texture_state_events += 1
+        return result
+
+    guarded.gl_name = name
+    return guarded
