@@ -111,6 +111,36 @@ def run_sampler(n_cases: int | None, seed: int = 1):
     return result, [f.row() for f in figs]
 
 
+def run_gl_quads(long: bool) -> FamilyResult:
+    """Textured quads drawn through the GL API (conformance/scenes_quads.py): every pixel compared.
+
+    The path users take: glTexImage / glTexParameter / glTexEnv, immediate
+    mode quads (full-screen affine quads whose interpolation is exact, and
+    the lecture's perspective rectangle), glReadPixels; the same call stream
+    replayed on Mesa.
+    """
+    from . import scenes_quads as Q
+
+    cases = Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long)
+    result = FamilyResult("gl-api-textured-quads", notes="long sweep" if long else "default slice")
+    progress = Progress("gl quads", len(cases))
+    worst = 0
+    for i, case in enumerate(cases):
+        fig = Q.run_case(case)
+        result.cases += 1
+        result.compared += fig.pixels
+        result.agreed += fig.exact
+        result.soft_seconds += fig.soft_seconds
+        result.mesa_seconds += fig.mesa_seconds
+        if fig.exact != fig.pixels or fig.errors[0] != fig.errors[1]:
+            result.mismatches.append((case.id, str(fig), "NEW"))
+            worst = max(worst, fig.max_diff)
+        progress.update(i + 1, f"cases, {result.compared} pixels, {len(result.mismatches)} inexact")
+    result.notes += (f"; largest difference {worst} (8-bit steps); times are draw + glReadPixels on each "
+                     "device (Mesa's include PyOpenGL's per-call overhead)")
+    return result
+
+
 def main(argv=None) -> int:
     """``pygl-soft conformance``: run the suite, print the table, write the report."""
     parser = argparse.ArgumentParser(prog="pygl-soft conformance", description=__doc__)
@@ -130,7 +160,7 @@ def main(argv=None) -> int:
     results = [sampler_result]
     if not args.sampler_only:
         results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
-                   run_mipmaps(not args.quick), sampler_result]
+                   run_mipmaps(not args.quick), sampler_result, run_gl_quads(not args.quick)]
     print(table(results))
     print(sampler_table(sampler_rows))
     from pygl_soft.reference import open_mesa
@@ -144,3 +174,7 @@ def main(argv=None) -> int:
     print(f"report written to {Path(args.report).resolve()}/index.html")
     new = [m for r in results for m in r.mismatches if "expected failure" not in str(m)]
     return 0 if not new else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
