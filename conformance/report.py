@@ -103,8 +103,12 @@ def error_time_svg(rows: list[dict], width: int = 760, height: int = 460) -> str
     families (error 0) sit on the "0 (exact)" line below the axis, errors past
     the top of the scale (float textures holding 3e38) on the "off scale"
     line above it. Grey squares mark llvmpipe's own time for the same samples.
-    Each point carries a ``<title>`` with its family and figures.
+    Each point carries a ``<title>`` with its family and figures. Families
+    compared in integer units are left out (their figures are in the table).
     """
+    # integer families ('[int units]') measure error in integer units, not
+    # 1/255 steps: they stay in the table and out of this plot
+    rows = [r for r in rows if r.get("units", "1/255") == "1/255"]
     ml, mr, mt, mb = 70, 170, 30, 50
     pw, ph = width - ml - mr, height - mt - mb
     xs = [r["soft_s_per_msample"] for r in rows] + [r["mesa_s_per_msample"] for r in rows]
