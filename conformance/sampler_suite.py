@@ -24,17 +24,24 @@ with quad derivatives), DEPTH_TEXTURE_MODE under swizzles, seamless cube
 maps, cube-map implicit LOD, texelFetch (float and integer formats),
 textureSize, texel offsets, integer textures, implicit LOD / textureGrad /
 shader bias / unit bias on every non-cube target (cube textureGrad and bias
-too) and anisotropy. Their data come from the generators of the feature's
-test file (tests/test_sampler_shadow.py, test_sampler_cube.py,
+too) and anisotropy. Their data come from the generators and tables of the
+feature's test file (tests/test_sampler_shadow.py, test_sampler_cube.py,
 test_sampler_fetch.py, test_sampler_lod.py, imported from tests/); the
 llvmpipe profile runs the functions those tests call, the spec profile the
-matching :mod:`pygl_soft.soft.sampler.spec.entry` function. Families whose
+matching :mod:`pygl_soft.soft.sampler.spec.entry` function. The builders the
+tests share (:func:`shadow_case`, :func:`shadow_implicit_case`,
+:func:`fetch_case`, :func:`offset_case`, :func:`integer_case`,
+:func:`lod_case`, :func:`aniso_texture`, :func:`nd_case`) are the one
+definition of those cases: a test passes its own generator (``rng=``), probes
+Mesa with :func:`probe_feature` and calls ``case.soft['llvmpipe']``. Families whose
 results are integers (``isampler`` / ``usampler``, textureSize) are compared
 as integers (:func:`compare_int`): their names end in ``[int units]`` and their
 "max diff" and RMSE columns are in integer units, not 1/255 steps.
 
 The generators shared with tests/test_sampler_probe.py and
-tests/test_sampler_formats.py live here (those tests import them).
+tests/test_sampler_formats.py live here (those tests import them); the format
+table, GL enums, dtype map and small helpers shared with every sampler test
+live in :mod:`conformance.sampler_data`.
 
 Figures per family and profile (:class:`Figures`): cases, samples, share of
 exact samples (all 4 channels bit-equal), largest difference and RMSE in
@@ -52,10 +59,12 @@ from __future__ import annotations
 import itertools
 import math
 import time
-import zlib
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from .sampler_data import (DTYPE, FORMATS, GL_ALPHA, GL_BLUE, GL_GREEN, GL_ONE, GL_RED, GL_ZERO, mip_sizes, pad4,
+                           random_texels, seed_of, stored_texels)
 
 F32 = np.float32
 
@@ -63,7 +72,9 @@ __all__ = ["Case", "FeatureCase", "Figures", "compare_int", "INT_UNITS", "regist
            "run_suite", "compare",
            "texture_complete", "EXPECTED_FAILURES", "FORMATS", "mip_chain", "edge_coords_2d", "quad_coords",
            "lod_states", "client_levels",
-           "stored_levels", "make_coords", "rect_coords", "cube_dirs", "special_floats", "seed_of"]
+           "stored_levels", "make_coords", "rect_coords", "cube_dirs", "special_floats", "seed_of",
+           "probe_feature", "nd_case", "shadow_case", "shadow_implicit_case", "fetch_case", "offset_case",
+           "integer_case", "lod_case", "aniso_texture"]
 
 # ---------------------------------------------------------------- shared generators
 # (moved here from tests/test_sampler_probe.py and tests/test_sampler_formats.py,
@@ -86,39 +97,6 @@ LODS_ND = np.array([-1, 0, 0.25, 0.5, 0.75, 1, 1.5, 2, 2.5, 3, 9], np.float32)
 FILTERS = [("NEAREST", "NEAREST"), ("LINEAR", "LINEAR"), ("LINEAR_MIPMAP_LINEAR", "LINEAR"),
            ("NEAREST_MIPMAP_NEAREST", "NEAREST"), ("LINEAR_MIPMAP_NEAREST", "NEAREST"),
            ("NEAREST_MIPMAP_LINEAR", "LINEAR")]
-
-GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT = 0x1401, 0x1400, 0x1403, 0x1406
-GL_RGB, GL_RGBA = 0x1907, 0x1908
-US_565, US_4444, US_5551 = 0x8363, 0x8033, 0x8034
-GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE = 0x1903, 0x1904, 0x1905, 0x1906, 0, 1
-
-#: name -> (internalformat, client format, client type, components (0: packed))
-FORMATS = {
-    "RGBA8": (0x8058, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGB8": (0x8051, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "R8": (0x8229, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RG8": (0x822B, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "LUMINANCE8": (0x8040, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "ALPHA8": (0x803C, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "LUMINANCE8_ALPHA8": (0x8045, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "INTENSITY8": (0x804B, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGBA4": (0x8056, GL_RGBA, US_4444, 0),
-    "RGB565": (0x8D62, GL_RGB, US_565, 0),
-    "RGB5_A1": (0x8057, GL_RGBA, US_5551, 0),
-    "SRGB8_ALPHA8": (0x8C43, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGBA16": (0x805B, GL_RGBA, GL_UNSIGNED_SHORT, 4),
-    "RGBA16F": (0x881A, GL_RGBA, GL_FLOAT, 4),
-    "RGBA32F": (0x8814, GL_RGBA, GL_FLOAT, 4),
-    "RGBA8_SNORM": (0x8F97, GL_RGBA, GL_BYTE, 4),
-}
-_DTYPE = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_FLOAT: np.float32,
-          US_565: np.uint16, US_4444: np.uint16, US_5551: np.uint16}
-
-
-def seed_of(*parts) -> int:
-    """A stable seed from any repr-able parts."""
-    return zlib.crc32(repr(parts).encode())
-
 
 def mip_chain(rng, w, h):
     """A complete random RGBA8 chain, level 0 first."""
@@ -213,34 +191,21 @@ def special_floats(rng, shape):
 def client_levels(rng, name, dims, special=False):
     """Random client data per level for ``dims`` (x first sizes; the layer count not halved)."""
     ifmt, fmt, typ, comps = FORMATS[name]
-    dt = _DTYPE[typ]
+    dt = DTYPE[typ]
     out = []
-    sizes = list(dims)
-    while True:
+    for sizes in mip_sizes(dims):
         shape = tuple(reversed(sizes)) + ((comps,) if comps else ())
-        if dt == np.float32:
-            out.append(special_floats(rng, shape) if special else rng.uniform(-3, 3, shape).astype(F32))
-        else:
-            info = np.iinfo(dt)
-            out.append(rng.integers(info.min, info.max + 1, shape, dtype=dt))
-        if all(s == 1 for s in sizes):
-            return out
-        sizes = [max(1, s // 2) for s in sizes]
+        out.append(special_floats(rng, shape) if special and dt == np.float32 else random_texels(rng, dt, shape))
+    return out
 
 
 def stored_levels(name, levels):
     """pygl_soft's stored texels for the same client data (``convert.to_storage``)."""
-    from pygl_soft.formats import client, convert, internal
+    from pygl_soft.formats import internal
 
     ifmt, fmt, typ, comps = FORMATS[name]
     f = internal.lookup(ifmt, fmt, typ)
-    out = []
-    for lv in levels:
-        shape = lv.shape[:-1] if comps else lv.shape
-        count = int(np.prod(shape))
-        raw = client.decode(np.ascontiguousarray(lv).tobytes(), fmt, typ, count)
-        out.append(convert.to_storage(f, raw, fmt, typ).reshape(shape + (f.channels,)))
-    return f, out
+    return f, stored_texels(f, levels, fmt, typ, comps)
 
 
 def boundaries_nd(size):
@@ -404,9 +369,10 @@ def _implicit_cases():
             yield name, "implicit-lod-2d", build
 
 
-def _nd_case(name, family, fmt, target, dims, state, layers=None, special=False, lods=LODS_ND):
-    """A format / target case built as tests/test_sampler_formats.py's ``run_case`` builds it."""
-    rng = np.random.default_rng(seed_of(name))
+def nd_case(name, family, fmt, target, dims, state, layers=None, special=False, lods=LODS_ND, rng=None):
+    """A format / target case: the case of tests/test_sampler_formats.py ``run_case`` (``rng`` gives the
+    data; None: the case name's)."""
+    rng = _rng(name) if rng is None else rng
     cl = client_levels(rng, fmt, dims, special)
     if layers is not None:  # arrays: every level keeps the layer count
         cl = [np.stack([client_levels(rng, fmt, lv.shape[-2::-1] if FORMATS[fmt][3] else lv.shape[::-1],
@@ -423,7 +389,7 @@ def _format_cases():
     for fmt in FORMATS:
         for (mn, mg), wrap in itertools.product(FILTERS, WRAPS):
             name = f"{fmt}-2D-{mn}-{mg}-{wrap}"
-            yield name, "formats-2d", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap: _nd_case(
+            yield name, "formats-2d", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap: nd_case(
                 name, "formats-2d", fmt, "2D", (8, 4), _state(mn, mg, wrap, wrap)))
     swz = [(GL_ALPHA, GL_ONE, GL_RED, GL_ZERO), (GL_GREEN, GL_GREEN, GL_BLUE, GL_RED),
            (GL_ZERO, GL_ONE, GL_ALPHA, GL_ALPHA)]
@@ -432,7 +398,7 @@ def _format_cases():
             for wrap in ["REPEAT", "CLAMP_TO_BORDER"]:
                 for (mn, mg) in FILTERS[:3]:
                     name = f"{fmt}-swizzle{i}-{wrap}-{mn}"
-                    yield name, "swizzle", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap, sw=sw: _nd_case(
+                    yield name, "swizzle", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap, sw=sw: nd_case(
                         name, "swizzle", fmt, "2D", (8, 4), _state(mn, mg, wrap, wrap, swizzle=[int(v) for v in sw])))
 
 
@@ -444,7 +410,7 @@ def _target_cases():
         for fmt, (mn, mg), wrap in itertools.product(tfmts, FILTERS, WRAPS):
             name = f"{fmt}-{target}-{mn}-{mg}-{wrap}"
             yield name, fam, (lambda name=name, fam=fam, fmt=fmt, target=target, dims=dims, layers=layers, mn=mn,
-                              mg=mg, wrap=wrap: _nd_case(name, fam, fmt, target, dims,
+                              mg=mg, wrap=wrap: nd_case(name, fam, fmt, target, dims,
                                                          _state(mn, mg, wrap, wrap, wrap_r=wrap), layers=layers))
     for fmt in ["RGBA8", "RGB565", "SRGB8_ALPHA8", "RGBA32F", "LUMINANCE8_ALPHA8"]:
         for flt, wrap in itertools.product(["NEAREST", "LINEAR"], ["CLAMP_TO_EDGE", "CLAMP", "CLAMP_TO_BORDER"]):
@@ -482,6 +448,14 @@ def _huge_coords(rng, n=768, top=1e7):
     p = np.concatenate([p, -p, np.nextafter(p, F32(np.inf)), np.nextafter(p, F32(-np.inf))])
     c[:256] = rng.choice(p, (256, 2))
     return c
+
+
+def _chain16_case(name, family, state):
+    """A 16x16 RGBA8 chain sampled at edge coordinates and :data:`LODS_2D` under ``state``."""
+    rng = _rng(name)
+    coords = edge_coords_2d(rng, 16, 16, 256)[:512]
+    lod = rng.choice(LODS_2D, len(coords)).astype(F32)
+    return Case(name, family, "RGBA8", "2D", mip_chain(rng, 16, 16), state, coords, lod)
 
 
 def _stiff_cases():
@@ -546,31 +520,21 @@ def _stiff_cases():
     for lo, hi in ((2.5, -1.0), (1.0, 0.5), (3.0, 2.0), (0.5, 0.25), (20.0, 1.0)):
         for mn in ("NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_LINEAR", "LINEAR"):
             name = f"min-lod{lo:g}-gt-max-lod{hi:g}-{mn}"
-
-            def build(name=name, lo=lo, hi=hi, mn=mn):
-                rng = np.random.default_rng(seed_of(name))
-                coords = edge_coords_2d(rng, 16, 16, 256)[:512]
-                lod = rng.choice(LODS_2D, len(coords)).astype(F32)
-                return Case(name, F + "min-lod-gt-max-lod", "RGBA8", "2D", mip_chain(rng, 16, 16),
-                            _state(mn, "NEAREST", "REPEAT", "REPEAT", min_lod=lo, max_lod=hi), coords, lod)
-            yield name, F + "min-lod-gt-max-lod", build
+            st = _state(mn, "NEAREST", "REPEAT", "REPEAT", min_lod=lo, max_lod=hi)
+            yield name, F + "min-lod-gt-max-lod", (lambda name=name, st=st: _chain16_case(
+                name, F + "min-lod-gt-max-lod", st))
     # BASE_LEVEL > MAX_LEVEL
     for base, top in ((2, 1), (4, 0), (3, 2)):
         for mn in ("NEAREST", "LINEAR", "NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_LINEAR"):
             name = f"base-level{base}-gt-max-level{top}-{mn}"
-
-            def build(name=name, base=base, top=top, mn=mn):
-                rng = np.random.default_rng(seed_of(name))
-                coords = edge_coords_2d(rng, 16, 16, 256)[:512]
-                lod = rng.choice(LODS_2D, len(coords)).astype(F32)
-                return Case(name, F + "base-level-gt-max-level", "RGBA8", "2D", mip_chain(rng, 16, 16),
-                            _state(mn, "LINEAR", "REPEAT", "REPEAT", base_level=base, max_level=top), coords, lod)
-            yield name, F + "base-level-gt-max-level", build
+            st = _state(mn, "LINEAR", "REPEAT", "REPEAT", base_level=base, max_level=top)
+            yield name, F + "base-level-gt-max-level", (lambda name=name, st=st: _chain16_case(
+                name, F + "base-level-gt-max-level", st))
     # 1x1 textures
     for fmt in ("RGBA8", "RGBA32F", "SRGB8_ALPHA8"):
         for (mn, mg), wrap in itertools.product(FILTERS, WRAPS):
             name = f"1x1-{fmt}-{mn}-{mg}-{wrap}"
-            yield name, F + "1x1-texture", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap: _nd_case(
+            yield name, F + "1x1-texture", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap: nd_case(
                 name, F + "1x1-texture", fmt, "2D", (1, 1), _state(mn, mg, wrap, wrap), lods=LODS_2D))
     # a 16384-texel-wide texture (15 levels)
     for mn, wrap in itertools.product(("NEAREST", "LINEAR", "NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_LINEAR"),
@@ -591,7 +555,7 @@ def _stiff_cases():
     for fmt in ("RGBA32F", "RGBA16F"):
         for (mn, mg), wrap in itertools.product([f for f in FILTERS if "LINEAR" in f[0] + f[1]], WRAPS):
             name = f"float-specials-{fmt}-{mn}-{mg}-{wrap}"
-            yield name, F + "float-specials-linear", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap: _nd_case(
+            yield name, F + "float-specials-linear", (lambda name=name, fmt=fmt, mn=mn, mg=mg, wrap=wrap: nd_case(
                 name, F + "float-specials-linear", fmt, "2D", (8, 4), _state(mn, mg, wrap, wrap), special=True))
     # implicit LOD: zero derivatives (log2 of 0), derivatives far past the last level, and
     # NaN / +-Inf derivatives (a non-finite corner, or finite corners 3e38 apart: rho overflows)
@@ -647,7 +611,8 @@ def _stiff_cases():
 # unit bias) and anisotropy. Each case is built from the generators of the feature's
 # test file (tests/test_sampler_shadow.py, test_sampler_cube.py, test_sampler_fetch.py,
 # test_sampler_lod.py, imported as the tests import each other) and runs the llvmpipe
-# profile through the same functions those tests call.
+# profile through the same functions those tests call; the public builders below are
+# what those tests build their cases with.
 
 def _tests(name):
     """A module of tests/ (the feature tests' generators), imported as pytest imports it."""
@@ -696,13 +661,6 @@ def _soft_params(state):
     return {k: v for k, v in state.items() if k in _SOFT_KEYS}
 
 
-def _pad4(a):
-    a = np.asarray(a, F32).reshape(len(a), -1)
-    p = np.zeros((len(a), 4), F32)
-    p[:, :a.shape[1]] = a
-    return p
-
-
 def _groups(n):
     from pygl_soft.soft.sampler.sample2d import fragment_groups
 
@@ -715,17 +673,34 @@ def _spec():
     return spec.entry
 
 
+def _rng(name):
+    """The generator a case named ``name`` draws its data from."""
+    return np.random.default_rng(seed_of(name))
+
+
+def probe_feature(case: FeatureCase, timing=False):
+    """Mesa's result of a :class:`FeatureCase` (:func:`conformance.probe.probe_glsl`; ``timing``: with seconds)."""
+    from .probe import probe_glsl
+
+    return probe_glsl(case.client, case.state, case.inputs, case.expr, timing=timing, **case.probe_kw)
+
+
 # ------------------------------------------------ depth / shadow (tests/test_sampler_shadow.py)
-def _shadow_case(case_name, family, name, target, state, seed, *, func=None, form="lod", n=512, swizzle=None,
-                 depth_mode=None, mip=True, seamless=False):
-    """tests/test_sampler_shadow.py ``run_case``, split into probe and per-profile functions."""
+def shadow_case(case_name, family, name, target, state, rng, *, func=None, form="lod", n=512, swizzle=None,
+                depth_mode=None, mip=True, seamless=False):
+    """Depth sampled as a colour or compared: the case of tests/test_sampler_shadow.py ``run_case``.
+
+    ``func`` None samples the depth as a colour, else COMPARE_REF_TO_TEXTURE
+    with that function (the shadow result in all four channels); ``form``
+    'lod' is textureLod where GLSL has it, 'implicit' texture() constant over
+    each 2x2 quad. ``rng`` gives the data.
+    """
     from pygl_soft.soft.sampler import shadow
     from pygl_soft.soft.sampler.implicit import expand_quads
     from pygl_soft.soft.sampler.sample_nd import sample_nd
 
     TS = _tests("test_sampler_shadow")
     TS._pyopengl_types()
-    rng = np.random.default_rng(seed)
     d, layered, stype, cexpr, has_lod = TS.TARGETS[target]
     dims, layers = TS.SIZES[target]
     if target == "RECT":
@@ -745,9 +720,9 @@ def _shadow_case(case_name, family, name, target, state, seed, *, func=None, for
         coords = TS.make_coords(rng, target, n)
         refs = TS.make_refs(rng, f, st, n)
         lod = rng.choice(TS.LODS, n).astype(F32)
-    inp = _pad4(coords)
+    inp = pad4(coords)
     inp[:, 3] = refs
-    lodin = _pad4(lod)
+    lodin = pad4(lod)
     mst = dict(state)
     if swizzle is not None:
         mst["swizzle"] = [int(v) for v in swizzle]
@@ -788,15 +763,15 @@ def _shadow_case(case_name, family, name, target, state, seed, *, func=None, for
                             seamless=seamless), {"llvmpipe": ll, "spec": sp})
 
 
-def _shadow_implicit_case(case_name, family, name, target, state, seed, func, n=512):
-    """tests/test_sampler_shadow.py ``implicit_case``: texture() on shadow samplers, real quad derivatives."""
+def shadow_implicit_case(case_name, family, name, target, state, rng, func, n=512):
+    """texture() on shadow samplers with real quad derivatives: the case of tests/test_sampler_shadow.py
+    ``implicit_case`` (``rng`` gives the data)."""
     from pygl_soft.soft.sampler import cube, derivs, shadow
     from pygl_soft.soft.sampler.sample_nd import sample_nd
     from pygl_soft.soft.sampler.state import SamplerParams
 
     TS = _tests("test_sampler_shadow")
     TS._pyopengl_types()
-    rng = np.random.default_rng(seed)
     d, layered, stype, cexpr, _ = TS.TARGETS[target]
     dims, layers = TS.SIZES[target]
     cl = TS.client_levels(rng, name, dims, layers)
@@ -819,21 +794,21 @@ def _shadow_implicit_case(case_name, family, name, target, state, seed, func, n=
             g[oy::2, ox::2] = v
     coords = g.reshape(n, -1)
     refs = TS.make_refs(rng, f, st, n)
-    inp = _pad4(coords)
+    inp = pad4(coords)
     inp[:, 3] = refs
     mst = dict(state, compare_mode="COMPARE_REF_TO_TEXTURE", compare_func=func)
     cmp = (shadow.COMPARE_FUNCS[func], refs)
 
     def ll():
         p = SamplerParams.from_dict({k: v for k, v in state.items() if k not in ("wrap_r",)})
-        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
-            if target == "CUBE":
+        if target == "CUBE":
+            with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
                 sel = cube.implicit_selection(coords, p, len(st), st[0].shape[1], 256, None, None, None)
-            else:
-                ddx, ddy = derivs.quad_derivatives(coords[:, :d])
-                size = [max(1, s >> p.base_level) for s in dims]
-                rho, squared = derivs.compute_rho(ddx, ddy, size, d, explicit=False)
-                sel = derivs.select_lod(rho, squared, p, len(st))
+        else:
+            ddx, ddy = derivs.quad_derivatives(coords[:, :d])
+            size = [max(1, s >> p.base_level) for s in dims]
+            rho, squared = derivs.compute_rho(ddx, ddy, size, d, explicit=False)
+            sel = derivs.select_lod(rho, squared, p, len(st))
         got = sample_nd(st, f, state, coords, 0.0, target=target, groups=_groups(n), compare=cmp, sel=sel,
                         cube_derivs=target == "CUBE")
         return np.repeat(got[:, :1], 4, axis=1)
@@ -857,8 +832,8 @@ def _depth_cases():
         for i, (mn, mg) in enumerate(TS.FILTERS):
             wrap = TS.WRAPS[i % 5]
             cn = f"depth-colour-{name}-{mn}-{mg}-{wrap}"
-            yield cn, "depth-as-colour", (lambda cn=cn, name=name, s=st(mn, mg, wrap, TS.BORDERS[i % 3]): _shadow_case(
-                cn, "depth-as-colour", name, "2D", s, seed_of(cn)))
+            yield cn, "depth-as-colour", (lambda cn=cn, name=name, s=st(mn, mg, wrap, TS.BORDERS[i % 3]): shadow_case(
+                cn, "depth-as-colour", name, "2D", s, _rng(cn)))
     # 2D compare: every format x function, filters / wraps / borders rotated (test_compare_2d)
     for name in TS.FORMATS:
         for j, func in enumerate(TS.FUNCS):
@@ -868,7 +843,7 @@ def _depth_cases():
                 cn = f"shadow-{name}-{func}-{mn}-{mg}-{wrap}"
                 s = st(mn, mg, wrap, TS.BORDERS[(i + j) % 3])
                 yield cn, "shadow-compare", (lambda cn=cn, name=name, func=func, s=s:
-                                             _shadow_case(cn, "shadow-compare", name, "2D", s, seed_of(cn), func=func))
+                                             shadow_case(cn, "shadow-compare", name, "2D", s, _rng(cn), func=func))
     # the other shadow targets (test_compare_targets)
     for target in ("1D", "RECT", "CUBE", "1D_ARRAY", "2D_ARRAY"):
         t = list(TS.TARGETS).index(target)
@@ -882,7 +857,7 @@ def _depth_cases():
                 cn = f"shadow-{target}-{name}-{func}-{mn}-{mg}-{wrap}"
                 yield cn, "shadow-compare-targets", (
                     lambda cn=cn, name=name, target=target, func=func, s=st(mn, mg, wrap, TS.BORDERS[k % 3]):
-                    _shadow_case(cn, "shadow-compare-targets", name, target, s, seed_of(cn), func=func))
+                    shadow_case(cn, "shadow-compare-targets", name, target, s, _rng(cn), func=func))
     # seamless shadow cubes (test_compare_cube_seamless)
     for name in ("DEPTH_COMPONENT24", "DEPTH_COMPONENT32F"):
         for (mn, mg), func in zip([("LINEAR", "LINEAR"), ("LINEAR_MIPMAP_LINEAR", "LINEAR"), ("NEAREST", "LINEAR")],
@@ -890,8 +865,8 @@ def _depth_cases():
             cn = f"shadow-cube-seamless-{name}-{func}-{mn}-{mg}"
             s = st(mn, mg, "REPEAT", TS.BORDERS[0])
             yield cn, "shadow-compare-targets", (lambda cn=cn, name=name, func=func, s=s:
-                                                 _shadow_case(cn, "shadow-compare-targets", name, "CUBE", s,
-                                                              seed_of(cn), func=func, n=1024, seamless=True))
+                                                 shadow_case(cn, "shadow-compare-targets", name, "CUBE", s,
+                                                              _rng(cn), func=func, n=1024, seamless=True))
     # texture() on shadow samplers with quad derivatives (test_compare_implicit_lod)
     for target in ("1D", "2D", "1D_ARRAY", "2D_ARRAY", "CUBE"):
         for name in ("DEPTH_COMPONENT24", "DEPTH_COMPONENT32F"):
@@ -900,7 +875,7 @@ def _depth_cases():
                 cn = f"shadow-implicit-{target}-{name}-{func}-{mn}-{mg}"
                 yield cn, "shadow-compare-implicit-lod", (
                     lambda cn=cn, target=target, name=name, func=func, s=st(mn, mg, wrap, TS.BORDERS[0]):
-                    _shadow_implicit_case(cn, "shadow-compare-implicit-lod", name, target, s, seed_of(cn), func))
+                    shadow_implicit_case(cn, "shadow-compare-implicit-lod", name, target, s, _rng(cn), func))
     # DEPTH_TEXTURE_MODE under TEXTURE_SWIZZLE, plain and compared (test_depth_mode_swizzle)
     for mode in (None, "LUMINANCE", "INTENSITY", "ALPHA", "RED"):
         for name in ("DEPTH_COMPONENT16", "DEPTH32F_STENCIL8"):
@@ -908,9 +883,9 @@ def _depth_cases():
                 for func in (None, "LEQUAL"):
                     cn = f"depth-mode-{mode}-{name}-swizzle{i}-{func}"
                     yield cn, "depth-texture-mode", (
-                        lambda cn=cn, name=name, func=func, sw=sw, mode=mode: _shadow_case(
+                        lambda cn=cn, name=name, func=func, sw=sw, mode=mode: shadow_case(
                             cn, "depth-texture-mode", name, "2D",
-                            st("LINEAR_MIPMAP_LINEAR", "LINEAR", "CLAMP_TO_BORDER", TS.BORDERS[1]), seed_of(cn),
+                            st("LINEAR_MIPMAP_LINEAR", "LINEAR", "CLAMP_TO_BORDER", TS.BORDERS[1]), _rng(cn),
                             func=func, swizzle=sw, depth_mode=mode))
 
 
@@ -926,7 +901,7 @@ def _cube_lod_case(cn, family, name, state, seamless):
     lod = rng.choice(TC.LODS, len(coords)).astype(F32)
     f, st = TC.stored(name, cl)
     ifmt, fmt, typ, _ = TC.FORMATS[name]
-    inp = _pad4(coords)
+    inp = pad4(coords)
     inp[:, 3] = lod
     n = len(coords)
     return FeatureCase(cn, family, cl, state, [inp], "textureLod(tex, c.xyz, c.w)",
@@ -949,12 +924,12 @@ def _cube_implicit_case(cn, family, name, state, seamless, mode, rows=8):
         dirs = rng.uniform(-1, 1, (n, 3)).astype(F32)
         sc = (10.0 ** rng.uniform(-4, 0, (n, 1))).astype(F32)
         g = ((rng.standard_normal((n, 3)) * sc).astype(F32), (rng.standard_normal((n, 3)) * sc).astype(F32))
-        inputs = [_pad4(dirs), _pad4(g[0]), _pad4(g[1])]
+        inputs = [pad4(dirs), pad4(g[0]), pad4(g[1])]
         expr = "textureGrad(tex, c.xyz, c1.xyz, c2.xyz)"
         kw = dict(ddx=g[0], ddy=g[1])
     else:
         dirs = TC.quad_dirs(rng, rows)
-        inputs = [_pad4(dirs)]
+        inputs = [pad4(dirs)]
         expr = "texture(tex, c.xyz)"
         if mode == "bias":
             bias = rng.choice(np.array([-2, -0.5, 0, 0.25, 1, 3, 17, -17], F32), len(dirs))
@@ -1004,12 +979,14 @@ def _cube_cases():
 
 
 # ------------------------------------------------ texelFetch, integer textures, textureSize, offsets
-def _fetch_case(cn, family, target, ifmt, spec_, comps, dims, n_levels, layers, state, out="vec4", offsets=None):
-    """tests/test_sampler_fetch.py ``run_fetch``."""
+def fetch_case(cn, family, target, ifmt, spec_, comps, dims, n_levels, layers, state, out="vec4", offsets=None,
+               rng=None):
+    """texelFetch (+Offset): the case of tests/test_sampler_fetch.py ``run_fetch`` (``rng`` gives the data;
+    None: the case name's)."""
     from pygl_soft.soft.sampler.fetch import texel_fetch
 
     TF = _tests("test_sampler_fetch")
-    rng = np.random.default_rng(seed_of(cn))
+    rng = _rng(cn) if rng is None else rng
     cl, st, f = TF.make_levels(rng, ifmt, spec_, comps, dims, n_levels, layers)
     cexpr, d, layered = TF.FETCH_EXPR[target]
     inp = TF.fetch_inputs(rng, list(dims) + ([layers] if layered else []), n_levels + 1,
@@ -1058,23 +1035,31 @@ def _size_case(cn, family, target, dims, layers, state):
                        integer=True)
 
 
-def _offset_case(cn, family, target, name, dims, layers, state, offsets, implicit=False):
-    """tests/test_sampler_fetch.py ``run_offset``: textureLodOffset / textureOffset."""
+def _offset_coords(rng, target, dims, layers):
+    """tests/test_sampler_fetch.py ``offset_coords`` (unnormalised on RECT), a random layer column on arrays."""
+    coords = _tests("test_sampler_fetch").offset_coords(rng, dims)  # looked up per call: a test swaps it
+    if target == "RECT":
+        coords = coords * np.array(dims, F32)
+    if layers is not None:
+        lay = rng.choice(np.array([-1, 0, 0.5, 1.5, 2, 7], F32), len(coords))
+        coords = np.concatenate([coords, lay[:, None]], 1)
+    return coords
+
+
+def offset_case(cn, family, target, name, dims, layers, state, offsets, implicit=False, rng=None):
+    """textureLodOffset / textureOffset: the case of tests/test_sampler_fetch.py ``run_offset`` (``rng``
+    gives the data; None: the case name's)."""
     from pygl_soft.soft.sampler.sample_nd import sample_nd
 
     TF = _tests("test_sampler_fetch")
-    rng = np.random.default_rng(seed_of(cn))
+    rng = _rng(cn) if rng is None else rng
     ifmt, spec_, comps = TF.float_spec(name)
     n_levels = 1 if target == "RECT" else 20
     cl, st, f = TF.make_levels(rng, ifmt, spec_, comps, dims, n_levels, layers)
     d = len(dims)
-    coords = TF.offset_coords(rng, dims) * (np.array(dims, F32) if target == "RECT" else F32(1))
-    if layers is not None:
-        lay = rng.choice(np.array([-1, 0, 0.5, 1.5, 2, 7], F32), len(coords))
-        coords = np.concatenate([coords, lay[:, None]], 1)
-    coords = coords.astype(F32)
+    coords = _offset_coords(rng, target, dims, layers).astype(F32)
     lod = rng.choice(TF.LODS, len(coords)).astype(F32)
-    inp = _pad4(coords)
+    inp = pad4(coords)
     inp[:, 3] = lod
     offs = offsets[:d]
     ot = "int" if d == 1 else f"ivec{d}"
@@ -1092,13 +1077,14 @@ def _offset_case(cn, family, target, name, dims, layers, state, offsets, implici
                         "spec": lambda: _spec().sample(st, f, state, coords, lod, target, offsets=offs)})
 
 
-def _integer_case(cn, family, target, ienum, dims, layers, state, offsets=None, lod_expr=True):
-    """tests/test_sampler_fetch.py ``run_integer``: texture / textureLod (+Offset) on integer textures."""
-    from pygl_soft.formats import client, convert, internal
+def integer_case(cn, family, target, ienum, dims, layers, state, offsets=None, lod_expr=True, rng=None):
+    """texture / textureLod (+Offset) on integer textures: the case of tests/test_sampler_fetch.py
+    ``run_integer`` (``rng`` gives the data; None: the case name's)."""
+    from pygl_soft.formats import internal
     from pygl_soft.soft.sampler.sample_nd import sample_nd
 
     TF = _tests("test_sampler_fetch")
-    rng = np.random.default_rng(seed_of(cn))
+    rng = _rng(cn) if rng is None else rng
     ifmt, spec_, comps = TF.int_spec(ienum)
     f = internal.lookup(ienum)
     out = "ivec4" if f.kind == "int" else "uvec4"
@@ -1106,22 +1092,14 @@ def _integer_case(cn, family, target, ienum, dims, layers, state, offsets=None, 
     if target == "CUBE":
         S = dims[0]
         cl = [np.stack([TF.random_client(rng, spec_, (S >> k, S >> k), comps) for _ in range(6)]) for k in range(4)]
-        st = []
-        for lv in cl:
-            raw = client.decode(np.ascontiguousarray(lv).tobytes(), spec_[0], spec_[1], lv.size // 4)
-            st.append(convert.to_storage(f, raw, spec_[0], spec_[1]).reshape(lv.shape[:-1] + (f.channels,)))
+        st = stored_texels(f, cl, spec_[0], spec_[1], comps)
         coords = rng.uniform(-1, 1, (384, 3)).astype(F32)
     else:
         cl, st, f = TF.make_levels(rng, ifmt, spec_, comps, dims, n_levels, layers)
-        coords = TF.offset_coords(rng, dims)
-        if target == "RECT":
-            coords = coords * np.array(dims, F32)
-        if layers is not None:
-            lay = rng.choice(np.array([-1, 0, 0.5, 1.5, 2, 7], F32), len(coords))
-            coords = np.concatenate([coords, lay[:, None]], 1)
+        coords = _offset_coords(rng, target, dims, layers)
     coords = coords.astype(F32)
     lod = rng.choice(TF.LODS, len(coords)).astype(F32)
-    inp = _pad4(coords)
+    inp = pad4(coords)
     inp[:, 3] = lod
     d = len(dims)
     ostr = "" if offsets is None else f", {'int' if d == 1 else f'ivec{d}'}({', '.join(map(str, offsets[:d]))})"
@@ -1153,13 +1131,13 @@ def _fetch_cases():
         ifmt, spec_, comps = TF.float_spec(name)
         for i, state in enumerate(TF.LEVEL_STATES):
             cn = f"fetch-{name}-2D-{i}"
-            yield cn, "texel-fetch", (lambda cn=cn, a=(ifmt, spec_, comps), state=state: _fetch_case(
+            yield cn, "texel-fetch", (lambda cn=cn, a=(ifmt, spec_, comps), state=state: fetch_case(
                 cn, "texel-fetch", "2D", *a, (8, 4), 4, None, state))
     for k, ifmt in enumerate(TF.INT_FORMATS):
         f = internal.lookup(ifmt)
         state = TF.LEVEL_STATES[k % 4]
         cn = f"fetch-{f.pipe}-2D-{k % 4}"
-        yield cn, FI, (lambda cn=cn, ifmt=ifmt, state=state, out="ivec4" if f.kind == "int" else "uvec4": _fetch_case(
+        yield cn, FI, (lambda cn=cn, ifmt=ifmt, state=state, out="ivec4" if f.kind == "int" else "uvec4": fetch_case(
             cn, FI, "2D", *TF.int_spec(ifmt), (8, 4), 4, None, state, out=out))
     for target, dims, layers in TF.TARGETS:
         n_levels = 1 if target == "RECT" else 4
@@ -1169,25 +1147,19 @@ def _fetch_cases():
                 for base in ([0] if target == "RECT" or offsets is not None else [0, 1]):
                     state = dict(TF.NEAREST, base_level=base) if base else dict(TF.NEAREST)
                     cn = f"fetch-{name}-{target}-off{offsets}-base{base}"
-                    if ienum is None:
-                        a, out, fam = TF.float_spec(name), "vec4", "texel-fetch"
-                    else:
-                        a = TF.int_spec(ienum)
-                        out, fam = ("ivec4" if internal.lookup(ienum).kind == "int" else "uvec4"), FI
+                    *a, out = TF.format_spec(name, ienum)
+                    fam = "texel-fetch" if ienum is None else FI
                     yield cn, fam, (lambda cn=cn, fam=fam, target=target, a=a, dims=dims, nl=n_levels, layers=layers,
-                                    state=state, out=out, offsets=offsets: _fetch_case(
+                                    state=state, out=out, offsets=offsets: fetch_case(
                                         cn, fam, target, *a, dims, nl, layers, state, out=out, offsets=offsets))
     for i, sw in enumerate(TF.SWIZZLES):
         for name, ienum in [("RGBA8", None), ("LUMINANCE8_ALPHA8", None), ("RGB565", None), ("RGBA8UI", 0x8D7C),
                             ("RG16I", 0x8239), ("LUMINANCE32UI", 0x8D74)]:
-            if ienum is None:
-                a, out, fam = TF.float_spec(name), "vec4", "texel-fetch"
-            else:
-                a = TF.int_spec(ienum)
-                out, fam = ("ivec4" if internal.lookup(ienum).kind == "int" else "uvec4"), FI
+            *a, out = TF.format_spec(name, ienum)
+            fam = "texel-fetch" if ienum is None else FI
             cn = f"fetch-{name}-swizzle{i}"
             yield cn, fam, (lambda cn=cn, fam=fam, a=a, out=out, st=dict(TF.NEAREST, swizzle=[int(v) for v in sw]):
-                            _fetch_case(cn, fam, "2D", *a, (8, 4), 3, None, st, out=out))
+                            fetch_case(cn, fam, "2D", *a, (8, 4), 3, None, st, out=out))
     # textureSize
     FS = "texture-size" + INT_UNITS
     for target, dims, layers in TF.SIZE_CASES:
@@ -1211,21 +1183,21 @@ def _fetch_cases():
                              border_color=TF.BORDER)
                 cn = f"offset-{name}-{target}{'x'.join(map(str, dims))}-{mn}-{mg}-{wrap}-{offs}"
                 yield cn, "texture-offset", (lambda cn=cn, t=target, name=name, dims=dims, layers=layers, st=state,
-                                             offs=offs: _offset_case(cn, "texture-offset", t, name, dims, layers, st,
+                                             offs=offs: offset_case(cn, "texture-offset", t, name, dims, layers, st,
                                                                      offs))
     for name in ["RGB565", "SRGB8_ALPHA8", "RGBA16F", "LUMINANCE8_ALPHA8"]:
         for i, (mn, mg) in enumerate(TF.OFF_FILTERS):
             wrap = TF.WRAPS[(i + len(name)) % 5]
             state = dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, border_color=TF.BORDER)
             cn = f"offset-{name}-2D-{mn}-{mg}-{wrap}"
-            yield cn, "texture-offset", (lambda cn=cn, name=name, st=state, offs=TF.OFFSET_SETS[i % 3]: _offset_case(
+            yield cn, "texture-offset", (lambda cn=cn, name=name, st=state, offs=TF.OFFSET_SETS[i % 3]: offset_case(
                 cn, "texture-offset", "2D", name, (8, 4), None, st, offs))
     for name in ("RGBA8", "RGBA32F"):
         for flt in ("NEAREST", "LINEAR"):
             for wrap in ("CLAMP_TO_EDGE", "CLAMP", "CLAMP_TO_BORDER"):
                 state = dict(min_filter=flt, mag_filter=flt, wrap_s=wrap, wrap_t=wrap, border_color=TF.BORDER)
                 cn = f"offset-{name}-RECT-{flt}-{wrap}"
-                yield cn, "texture-offset", (lambda cn=cn, name=name, st=state: _offset_case(
+                yield cn, "texture-offset", (lambda cn=cn, name=name, st=state: offset_case(
                     cn, "texture-offset", "RECT", name, (7, 5), None, st, TF.OFFSET_SETS[1]))
             for target, dims, layers in [("2D", (5, 3), None), ("2D_ARRAY", (8, 4), 3)]:
                 for wrap in ("REPEAT", "MIRRORED_REPEAT"):
@@ -1233,7 +1205,7 @@ def _fetch_cases():
                                  border_color=TF.BORDER)
                     cn = f"offset-{name}-{target}-textureOffset-{flt}-{wrap}"
                     yield cn, "texture-offset", (lambda cn=cn, name=name, t=target, dims=dims, layers=layers, st=state:
-                                                 _offset_case(cn, "texture-offset", t, name, dims, layers, st,
+                                                 offset_case(cn, "texture-offset", t, name, dims, layers, st,
                                                               TF.OFFSET_SETS[0], implicit=True))
     # integer textures: texture / textureLod (+Offset), every wrap, integer borders
     FN = "integer-textures" + INT_UNITS
@@ -1248,23 +1220,23 @@ def _fetch_cases():
                 offsets = None if (target == "CUBE" or wi % 2) else (-8, 7, 3)
                 cn = f"int-{ienum:x}-{target}{'x'.join(map(str, dims))}-{mn}-{wrap}-off{offsets}"
                 yield cn, FN, (lambda cn=cn, t=target, ienum=ienum, dims=dims, layers=layers, st=state, o=offsets:
-                               _integer_case(cn, FN, t, ienum, dims, layers, st, o))
+                               integer_case(cn, FN, t, ienum, dims, layers, st, o))
     for mn, mg in [("NEAREST", "LINEAR"), ("LINEAR", "NEAREST"), ("NEAREST_MIPMAP_LINEAR", "NEAREST")]:
         for ienum in (0x8D7C, 0x8D88):
             cn = f"int-incomplete-{ienum:x}-{mn}-{mg}"
-            yield cn, FN, (lambda cn=cn, ienum=ienum, st=dict(min_filter=mn, mag_filter=mg): _integer_case(
+            yield cn, FN, (lambda cn=cn, ienum=ienum, st=dict(min_filter=mn, mag_filter=mg): integer_case(
                 cn, FN, "2D", ienum, (8, 4), None, st))
 
 
 # ------------------------------------------------ LOD for every target (tests/test_sampler_lod.py)
-def _lod_case(cn, family, name, target, state, mode, unit_bias=0.0, special=False):
-    """tests/test_sampler_lod.py ``run``: texture(), texture(.., bias), textureGrad, textureLod."""
+def lod_case(cn, family, name, target, state, mode, unit_bias=0.0, special=False, rng=None):
+    """texture(), texture(.., bias), textureGrad, textureLod on a non-cube target: the case of
+    tests/test_sampler_lod.py ``run`` (``rng`` gives the data; None: the case name's)."""
     from pygl_soft.soft.sampler.derivs import sample_nd_implicit
 
     TL = _tests("test_sampler_lod")
-    TFm = _tests("test_sampler_formats")
-    rng = np.random.default_rng(seed_of(cn))
-    ifmt, fmt, typ, _ = TFm.FORMATS[name]
+    rng = _rng(cn) if rng is None else rng
+    ifmt, fmt, typ, _ = FORMATS[name]
     cl, f, st = TL.make_levels(rng, name, target)
     cs, gs, d = TL.SWZ[target]
     k = d + (TL.SIZES[target][1] is not None)
@@ -1273,7 +1245,7 @@ def _lod_case(cn, family, name, target, state, mode, unit_bias=0.0, special=Fals
     both = np.concatenate([TL.SPECIALS, -TL.SPECIALS])
     kw, extra = {}, []
     if mode == "implicit":
-        if special:
+        if special:  # NaN / Inf / huge coordinates make the quad's derivatives special
             m = rng.random(c.shape) < 0.03
             c[m] = rng.choice(TL.SPECIALS, int(m.sum()))
         expr = f"texture(tex, {cs})"
@@ -1305,37 +1277,46 @@ def _lod_case(cn, family, name, target, state, mode, unit_bias=0.0, special=Fals
             return E.sample(st, f, state, c, kw["lod"], target, unit_bias=unit_bias)
         return E.sample_grad(st, f, state, c, *kw["grads"], target, unit_bias=unit_bias)
 
-    return FeatureCase(cn, family, cl, state, [_pad4(c)] + [_pad4(e) for e in extra], expr,
+    return FeatureCase(cn, family, cl, state, [pad4(c)] + [pad4(e) for e in extra], expr,
                        dict(target=target, internalformat=ifmt, format=fmt, type=typ, unit_lod_bias=unit_bias),
                        {"llvmpipe": lambda: sample_nd_implicit(st, f, state, c, target=target, unit_bias=unit_bias,
                                                                **kw),
                         "spec": sp})
 
 
+def aniso_texture(rng, name, target, size):
+    """The texture and quads of tests/test_sampler_lod.py ``test_anisotropic``.
+
+    Returns ``(client levels, InternalFormat, stored levels, coordinates, GLSL
+    coordinate swizzle, gradient swizzle)``: a ``size`` chain of ``name`` (3
+    layers on 2D_ARRAY) and that test file's ``aniso_quads`` coordinates.
+    """
+    TL = _tests("test_sampler_lod")
+    layers = 3 if target == "2D_ARRAY" else None
+    cl = client_levels(rng, name, size)
+    if layers:
+        cl = [np.stack([client_levels(rng, name, lv.shape[-2::-1])[0] for _ in range(layers)]) for lv in cl]
+    f, st = stored_levels(name, cl)
+    k = 3 if target in ("2D_ARRAY", "3D") else 2
+    cs, gs = ("c.xyz", "xyz" if target == "3D" else "xy") if k == 3 else ("c.xy", "xy")
+    return cl, f, st, TL.aniso_quads(rng, k), cs, gs
+
+
 def _aniso_case(cn, name, target, size, state, mode):
     """tests/test_sampler_lod.py ``test_anisotropic``: MAX_ANISOTROPY under texture() / textureGrad."""
     from pygl_soft.soft.sampler.derivs import sample_nd_implicit
 
-    TL = _tests("test_sampler_lod")
-    TFm = _tests("test_sampler_formats")
-    ifmt, fmt, typ, _ = TFm.FORMATS[name]
-    rng = np.random.default_rng(seed_of(cn))
-    layers = 3 if target == "2D_ARRAY" else None
-    cl = TFm.client_levels(rng, name, size)
-    if layers:
-        cl = [np.stack([TFm.client_levels(rng, name, lv.shape[-2::-1])[0] for _ in range(layers)]) for lv in cl]
-    f, st = TFm.stored_levels(name, cl)
-    k = 3 if target in ("2D_ARRAY", "3D") else 2
-    cs, gs = ("c.xyz", "xyz" if target == "3D" else "xy") if k == 3 else ("c.xy", "xy")
-    c = TL.aniso_quads(rng, k)
+    ifmt, fmt, typ, _ = FORMATS[name]
+    rng = _rng(cn)
+    cl, f, st, c, cs, gs = aniso_texture(rng, name, target, size)
     n = len(c)
-    inputs, kw = [_pad4(c)], {}
+    inputs, kw = [pad4(c)], {}
     if mode == "implicit":
         expr = f"texture(tex, {cs})"
     else:
         g1 = rng.uniform(-0.1, 0.1, (n, len(gs))).astype(F32)
         g2 = rng.uniform(-0.1, 0.1, (n, len(gs))).astype(F32)
-        inputs += [_pad4(g1), _pad4(g2)]
+        inputs += [pad4(g1), pad4(g2)]
         expr = f"textureGrad(tex, {cs}, c1.{gs}, c2.{gs})"
         kw["grads"] = (g1, g2)
     params = {k_: v for k_, v in state.items() if k_ != "max_anisotropy"}
@@ -1356,7 +1337,7 @@ def _lod_nd_cases():
                     cn = f"lodnd-{mode}-{name}-{target}-{mn}-{mg}"
                     st = dict(min_filter=mn, mag_filter=mg)
                     yield cn, fams[mode], (lambda cn=cn, fam=fams[mode], name=name, t=target, st=st, mode=mode:
-                                           _lod_case(cn, fam, name, t, st, mode))
+                                           lod_case(cn, fam, name, t, st, mode))
     for i, (extra, ub) in enumerate(TL.LOD_STATES):
         for name, target in (("RGBA8", "2D"), ("RGBA32F", "3D")):
             for mode in ("implicit", "bias", "grad", "lod"):
@@ -1365,7 +1346,7 @@ def _lod_nd_cases():
                 st = dict(min_filter=mn, mag_filter="NEAREST", **extra)
                 cn = f"lodstate-{i}-{mode}-{name}-{target}-{mn}-ub{ub:g}"
                 yield cn, fam, (lambda cn=cn, fam=fam, name=name, t=target, st=st, mode=mode, ub=ub:
-                                _lod_case(cn, fam, name, t, st, mode, unit_bias=ub))
+                                lod_case(cn, fam, name, t, st, mode, unit_bias=ub))
     TC = _tests("test_sampler_cube")
     for name in ("RGBA8", "RGBA32F"):
         for seamless in (False, True):
@@ -1574,9 +1555,7 @@ def compare_int(ref: np.ndarray, got: np.ndarray) -> dict:
 
 
 def _run_feature(case: FeatureCase, profiles):
-    from .probe import probe_glsl
-
-    ref, mesa_s = probe_glsl(case.client, case.state, case.inputs, case.expr, timing=True, **case.probe_kw)
+    ref, mesa_s = probe_feature(case, timing=True)
     out = {"mesa_seconds": mesa_s}
     cmp = compare_int if case.integer else compare
     for p in profiles:

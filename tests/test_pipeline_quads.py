@@ -11,28 +11,29 @@ import pytest
 from conformance import scenes_quads as Q
 
 
-@pytest.mark.mesa
-@pytest.mark.parametrize("case", Q.quad_cases(), ids=lambda c: c.id)
-def test_quad_pixel_exact(mesa, case):
+def _assert_pixel_exact(case):
+    """Run ``case`` on both sides: its ``errors`` pair must be (0, 0) and every pixel equal Mesa's."""
     fig = Q.run_case(case)
     assert fig.errors == (0, 0)
     assert fig.exact == fig.pixels, str(fig)
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("case", Q.quad_cases(), ids=lambda c: c.id)
+def test_quad_pixel_exact(mesa, case):
+    _assert_pixel_exact(case)
 
 
 @pytest.mark.mesa
 @pytest.mark.parametrize("case", Q.env_cases(), ids=lambda c: c.id)
 def test_other_env_modes_pixel_exact(mesa, case):
-    fig = Q.run_case(case)
-    assert fig.errors == (0, 0)
-    assert fig.exact == fig.pixels, str(fig)
+    _assert_pixel_exact(case)
 
 
 @pytest.mark.mesa
 @pytest.mark.parametrize("case", Q.lecture_cases(), ids=lambda c: c.id)
 def test_lecture_perspective_pixel_exact(mesa, case):
-    fig = Q.run_case(case)
-    assert fig.errors == (0, 0)
-    assert fig.exact == fig.pixels, str(fig)
+    _assert_pixel_exact(case)
 
 
 def test_cases_cover_every_filter_and_wrap():

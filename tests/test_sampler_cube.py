@@ -7,13 +7,14 @@ absolute difference. See pygl_soft/soft/sampler/cube.py for the model.
 """
 from __future__ import annotations
 
-import zlib
-
 import numpy as np
 import pytest
 
 from conformance.probe import probe_glsl, probe_tex
-from pygl_soft.formats import client, convert, internal
+from conformance.sampler_data import (COLOUR_FORMATS, DTYPE, GL_FLOAT, GL_RGBA, GL_UNSIGNED_SHORT, figures,
+                                      random_texels, stored_texels)
+from conformance.sampler_data import seed_of as _seed
+from pygl_soft.formats import internal
 from pygl_soft.soft.sampler import fragment_groups
 from pygl_soft.soft.sampler.cube import _axis, cube_faces, cube_lookup, sample_cube_implicit
 from pygl_soft.soft.sampler.sample_nd import sample_nd
@@ -21,26 +22,9 @@ from pygl_soft.soft.sampler.sample_nd import sample_nd
 pytestmark = pytest.mark.mesa
 F32 = np.float32
 
-GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT = 0x1401, 0x1400, 0x1403, 0x1406
-GL_RGB, GL_RGBA = 0x1907, 0x1908
-US_565 = 0x8363
-
 #: name -> (internalformat, client format, client type, components (0: packed))
-FORMATS = {
-    "RGBA8": (0x8058, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGB8": (0x8051, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "R8": (0x8229, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "LUMINANCE8_ALPHA8": (0x8045, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "ALPHA8": (0x803C, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGB565": (0x8D62, GL_RGB, US_565, 0),
-    "SRGB8_ALPHA8": (0x8C43, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGBA16": (0x805B, GL_RGBA, GL_UNSIGNED_SHORT, 4),
-    "RGBA16F": (0x881A, GL_RGBA, GL_FLOAT, 4),
-    "RGBA32F": (0x8814, GL_RGBA, GL_FLOAT, 4),
-    "RGBA8_SNORM": (0x8F97, GL_RGBA, GL_BYTE, 4),
-}
-_DTYPE = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_FLOAT: np.float32,
-          US_565: np.uint16}
+FORMATS = {n: COLOUR_FORMATS[n] for n in ["RGBA8", "RGB8", "R8", "LUMINANCE8_ALPHA8", "ALPHA8", "RGB565",
+                                          "SRGB8_ALPHA8", "RGBA16", "RGBA16F", "RGBA32F", "RGBA8_SNORM"]}
 
 LODS = np.array([-1, 0, 0.25, 0.5, 0.75, 1, 1.5, 2, 2.5, 3, 9], F32)
 FILTERS = [("NEAREST", "NEAREST"), ("LINEAR", "LINEAR"), ("LINEAR_MIPMAP_LINEAR", "LINEAR"),
@@ -50,44 +34,17 @@ FILTERS = [("NEAREST", "NEAREST"), ("LINEAR", "LINEAR"), ("LINEAR_MIPMAP_LINEAR"
 WRAPS = ["REPEAT", "CLAMP_TO_EDGE", "MIRRORED_REPEAT", "CLAMP_TO_BORDER", "CLAMP"]
 
 
-def _seed(*parts) -> int:
-    return zlib.crc32(repr(parts).encode())
-
-
 def cube_client(rng, name, sizes=(8, 4, 2, 1)):
     """Random client data per level, (6, S, S, C) (packed types: (6, S, S))."""
     ifmt, fmt, typ, comps = FORMATS[name]
-    dt = _DTYPE[typ]
-    out = []
-    for S in sizes:
-        shape = (6, S, S) + ((comps,) if comps else ())
-        if dt == np.float32:
-            out.append(rng.uniform(-3, 3, shape).astype(F32))
-        else:
-            info = np.iinfo(dt)
-            out.append(rng.integers(info.min, info.max + 1, shape, dtype=dt))
-    return out
+    return [random_texels(rng, DTYPE[typ], (6, S, S) + ((comps,) if comps else ())) for S in sizes]
 
 
 def stored(name, levels):
     """(InternalFormat, stored levels) for the same client data (``convert.to_storage``)."""
     ifmt, fmt, typ, comps = FORMATS[name]
     f = internal.lookup(ifmt, fmt, typ)
-    out = []
-    for lv in levels:
-        shape = lv.shape[:-1] if comps else lv.shape
-        raw = client.decode(np.ascontiguousarray(lv).tobytes(), fmt, typ, int(np.prod(shape)))
-        out.append(convert.to_storage(f, raw, fmt, typ).reshape(shape + (f.channels,)))
-    return f, out
-
-
-def figures(ref, got):
-    """(samples, share of bitwise-exact samples, largest absolute difference)."""
-    exact = (ref.view(np.uint32) == got.view(np.uint32)).all(axis=1)
-    with np.errstate(invalid="ignore"):
-        d = np.abs(ref.astype(np.float64) - got)
-        diff = float(np.nanmax(np.where(exact[:, None], 0, d))) if ref.size else 0.0
-    return len(ref), float(exact.mean()), diff
+    return f, stored_texels(f, levels, fmt, typ, comps)
 
 
 def report(case_id, ref, got):
@@ -351,17 +308,23 @@ def _implicit_both(rng, name, state, dirs, seamless, sizes=(16, 8, 4, 2, 1), gra
     return ref, got, (f, st)
 
 
+def _each_filter(kind, name, seamless, sample):
+    """Every filter pair: ``sample(rng, state)`` -> (ref, got) with the pair's own generator; all must be exact."""
+    failures = []
+    for mn, mg in FILTERS:
+        rng = np.random.default_rng(_seed(kind, name, seamless, mn, mg))
+        ref, got = sample(rng, dict(min_filter=mn, mag_filter=mg))
+        failures.append(report(f"{kind}-{name}-{'seamless' if seamless else 'plain'}-{mn}-{mg}", ref, got))
+    failures = [f for f in failures if f]
+    assert not failures, "\n".join(failures)
+
+
 @pytest.mark.parametrize("name", ["RGBA8", "RGBA32F"])
 @pytest.mark.parametrize("seamless", [False, True])
 def test_implicit_lod(mesa_clean, name, seamless):
     """texture(samplerCube, dir): per-pixel cube derivatives from the 2x2 quads, every filter pair."""
-    failures = []
-    for mn, mg in FILTERS:
-        rng = np.random.default_rng(_seed("implicit", name, seamless, mn, mg))
-        ref, got, _ = _implicit_both(rng, name, dict(min_filter=mn, mag_filter=mg), quad_dirs(rng), seamless)
-        failures.append(report(f"implicit-{name}-{'seamless' if seamless else 'plain'}-{mn}-{mg}", ref, got))
-    failures = [f for f in failures if f]
-    assert not failures, "\n".join(failures)
+    _each_filter("implicit", name, seamless,
+                 lambda rng, state: _implicit_both(rng, name, state, quad_dirs(rng), seamless)[:2])
 
 
 @pytest.mark.parametrize("state", [dict(lod_bias=1.25), dict(min_lod=1.5), dict(max_lod=1.25),
@@ -412,17 +375,14 @@ def test_implicit_lod_is_per_pixel_on_the_face(mesa_clean):
 @pytest.mark.parametrize("seamless", [False, True])
 def test_texture_grad(mesa_clean, name, seamless):
     """textureGrad(samplerCube, dir, ddx, ddy): per-pixel LOD from the given gradients."""
-    failures = []
-    for mn, mg in FILTERS:
-        rng = np.random.default_rng(_seed("grad", name, seamless, mn, mg))
+    def sample(rng, state):
         n = 2048
         dirs = rng.uniform(-1, 1, (n, 3)).astype(F32)
         sc = (10.0 ** rng.uniform(-4, 0, (n, 1))).astype(F32)
         grad = ((rng.standard_normal((n, 3)) * sc).astype(F32), (rng.standard_normal((n, 3)) * sc).astype(F32))
-        ref, got, _ = _implicit_both(rng, name, dict(min_filter=mn, mag_filter=mg), dirs, seamless, grad=grad)
-        failures.append(report(f"grad-{name}-{'seamless' if seamless else 'plain'}-{mn}-{mg}", ref, got))
-    failures = [f for f in failures if f]
-    assert not failures, "\n".join(failures)
+        return _implicit_both(rng, name, state, dirs, seamless, grad=grad)[:2]
+
+    _each_filter("grad", name, seamless, sample)
 
 
 @pytest.mark.parametrize("case", sorted(STIFF))
@@ -541,8 +501,7 @@ def test_shadow_cube(mesa_clean, name, seamless):
             rng = np.random.default_rng(_seed("shadow", name, seamless, mn, mg, func))
             cl = [rng.uniform(0, 1, (6, S, S)).astype(F32) if dt == np.float32
                   else rng.integers(0, np.iinfo(dt).max, (6, S, S), dtype=dt) for S in (8, 4, 2, 1)]
-            st = [convert.to_storage(f, client.decode(np.ascontiguousarray(lv).tobytes(), fmt, typ, lv.size),
-                                     fmt, typ).reshape(lv.shape + (f.channels,)) for lv in cl]
+            st = stored_texels(f, cl, fmt, typ, 0)
             dirs = np.concatenate([quad_dirs(rng, 4, -3, -1), edge_dirs(rng, 1024, 0.7)])
             refs = rng.uniform(0, 1, len(dirs)).astype(F32)
             c = _vec4(dirs)

@@ -13,50 +13,26 @@ sampler state and offset).
 """
 from __future__ import annotations
 
-import zlib
-
 import numpy as np
 import pytest
 
+from conformance import sampler_suite as suite
 from conformance.probe import probe_glsl
-from pygl_soft.formats import client, convert, internal
+from conformance.sampler_data import (COLOUR_FORMATS, DTYPE, GL_ALPHA, GL_BLUE, GL_BYTE, GL_GREEN, GL_INT, GL_ONE,
+                                      GL_RED, GL_RGBA, GL_RGBA_INTEGER, GL_SHORT, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT,
+                                      GL_UNSIGNED_SHORT, GL_ZERO, mip_sizes, stored_texels)
+from conformance.sampler_data import seed_of as _seed
+from pygl_soft.formats import internal
 from pygl_soft.soft.sampler import fragment_groups
 from pygl_soft.soft.sampler.fetch import texel_fetch, texture_size
-from pygl_soft.soft.sampler.sample_nd import sample_nd
 
 pytestmark = pytest.mark.mesa
 F32 = np.float32
 
-GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402, 0x1403
-GL_INT, GL_UNSIGNED_INT, GL_FLOAT = 0x1404, 0x1405, 0x1406
-GL_RGB, GL_RGBA, GL_RGBA_INTEGER = 0x1907, 0x1908, 0x8D99
-US_565, US_4444 = 0x8363, 0x8033
-GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE = 0x1903, 0x1904, 0x1905, 0x1906, 0, 1
-
 #: float-result formats: name -> (internalformat, client format, client type, components (0: packed))
-FLOAT_FORMATS = {
-    "RGBA8": (0x8058, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGB8": (0x8051, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "R8": (0x8229, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RG8": (0x822B, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "LUMINANCE8": (0x8040, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "ALPHA8": (0x803C, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "LUMINANCE8_ALPHA8": (0x8045, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "INTENSITY8": (0x804B, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGBA4": (0x8056, GL_RGBA, US_4444, 0),
-    "RGB565": (0x8D62, GL_RGB, US_565, 0),
-    "SRGB8_ALPHA8": (0x8C43, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "SRGB8": (0x8C41, GL_RGBA, GL_UNSIGNED_BYTE, 4),
-    "RGBA16": (0x805B, GL_RGBA, GL_UNSIGNED_SHORT, 4),
-    "RGBA16F": (0x881A, GL_RGBA, GL_FLOAT, 4),
-    "RGB16F": (0x881B, GL_RGBA, GL_FLOAT, 4),
-    "RGBA32F": (0x8814, GL_RGBA, GL_FLOAT, 4),
-    "RGBA8_SNORM": (0x8F97, GL_RGBA, GL_BYTE, 4),
-    "RGBA16_SNORM": (0x8F9B, GL_RGBA, GL_SHORT, 4),
-}
-_DTYPE = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_SHORT: np.int16,
-          GL_FLOAT: np.float32, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32, US_565: np.uint16,
-          US_4444: np.uint16}
+FLOAT_FORMATS = {n: COLOUR_FORMATS[n] for n in [
+    "RGBA8", "RGB8", "R8", "RG8", "LUMINANCE8", "ALPHA8", "LUMINANCE8_ALPHA8", "INTENSITY8", "RGBA4", "RGB565",
+    "SRGB8_ALPHA8", "SRGB8", "RGBA16", "RGBA16F", "RGB16F", "RGBA32F", "RGBA8_SNORM", "RGBA16_SNORM"]}
 
 #: every pure-integer internal format modelled
 INT_FORMATS = sorted(f.enum for f in (internal.lookup(e) for e in internal.INTERNAL_FORMATS)
@@ -71,7 +47,7 @@ def int_client(ifmt):
     w = 8 if w <= 8 else 16 if w <= 16 else 32
     typ = {(True, 8): GL_BYTE, (False, 8): GL_UNSIGNED_BYTE, (True, 16): GL_SHORT,
            (False, 16): GL_UNSIGNED_SHORT, (True, 32): GL_INT, (False, 32): GL_UNSIGNED_INT}[(signed, w)]
-    dt = np.dtype(_DTYPE[typ])
+    dt = np.dtype(DTYPE[typ])
     info = np.iinfo(dt)
     lo, hi = int(info.min), int(info.max)
     if f.pipe == "R10G10B10A2_UINT":
@@ -79,19 +55,9 @@ def int_client(ifmt):
     return GL_RGBA_INTEGER, typ, dt, (lo, hi)
 
 
-def _seed(*parts) -> int:
-    return zlib.crc32(repr(parts).encode())
-
-
 def level_dims(dims, n_levels, layers=None):
-    """x-first sizes of each level; the layer count (last) kept."""
-    out, sizes = [], list(dims)
-    for _ in range(n_levels):
-        out.append(list(sizes) + ([layers] if layers is not None else []))
-        if all(s == 1 for s in sizes):
-            break
-        sizes = [max(1, s // 2) for s in sizes]
-    return out
+    """x-first sizes of the first ``n_levels`` levels (at most the chain); the layer count (last) kept."""
+    return [sizes + ([layers] if layers is not None else []) for sizes in mip_sizes(dims)[:n_levels]]
 
 
 def random_client(rng, spec, shape_xfirst, comps):
@@ -106,7 +72,7 @@ def random_client(rng, spec, shape_xfirst, comps):
 
 def float_spec(name):
     ifmt, fmt, typ, comps = FLOAT_FORMATS[name]
-    dt = np.dtype(_DTYPE[typ])
+    dt = np.dtype(DTYPE[typ])
     r = (0, 0) if dt == np.float32 else (int(np.iinfo(dt).min), int(np.iinfo(dt).max))
     return ifmt, (fmt, typ, dt, r), comps
 
@@ -115,18 +81,26 @@ def int_spec(ifmt):
     return ifmt, int_client(ifmt), 4
 
 
+def format_spec(name, ienum):
+    """(internalformat, client spec, components, GLSL result type): float format ``name`` when ``ienum``
+    is None, else the pure-integer format ``ienum`` (``ivec4`` / ``uvec4`` by its signedness)."""
+    if ienum is None:
+        return (*float_spec(name), "vec4")
+    return (*int_spec(ienum), "ivec4" if internal.lookup(ienum).kind == "int" else "uvec4")
+
+
 def make_levels(rng, ifmt, spec, comps, dims, n_levels, layers=None):
     """(client levels, stored levels, InternalFormat)."""
     fmt, typ = spec[0], spec[1]
     cl = [random_client(rng, spec, d, comps) for d in level_dims(dims, n_levels, layers)]
     f = internal.lookup(ifmt, fmt, typ)
-    st = []
-    for lv in cl:
-        shape = lv.shape[:-1] if comps else lv.shape
-        count = int(np.prod(shape))
-        raw = client.decode(np.ascontiguousarray(lv).tobytes(), fmt, typ, count)
-        st.append(convert.to_storage(f, raw, fmt, typ).reshape(shape + (f.channels,)))
-    return cl, st, f
+    return cl, stored_texels(f, cl, fmt, typ, comps), f
+
+
+def assert_exact(fails):
+    """Assert that no case failed: ``fails`` holds each case's failure line (or None where it was exact)."""
+    fails = [f for f in fails if f]
+    assert not fails, "\n".join(fails)
 
 
 def compare(case_id, ref, got):
@@ -180,25 +154,10 @@ def fetch_inputs(rng, dims_layer, n_lods, base=0, layered=False, n=384):
 
 def run_fetch(case_id, target, ifmt, spec, comps, dims, n_levels, layers, state, rng, out="vec4",
               offsets=None):
-    cl, st, f = make_levels(rng, ifmt, spec, comps, dims, n_levels, layers)
-    cexpr, d, layered = FETCH_EXPR[target]
-    inp = fetch_inputs(rng, list(dims) + ([layers] if layered else []), n_levels + 1,
-                       base=state.get("base_level", 0), layered=layered)
-    lod = "" if target == "RECT" else ", int(c.w)"
-    if offsets is None:
-        expr = f"texelFetch(tex, {cexpr}{lod})"
-    else:
-        ot = "int" if d == 1 else f"ivec{d}"
-        expr = f"texelFetchOffset(tex, {cexpr}{lod}, {ot}({', '.join(map(str, offsets))}))"
-    stype = _PREFIX[out] + _SAMPLER[target]
-    ref = probe_glsl(cl, state, [inp], expr, target=target, sampler_type=stype, internalformat=ifmt,
-                     format=spec[0], type=spec[1], out=out)
-    ncoord = d + layered
-    got = texel_fetch(st, f, inp[:, :ncoord].astype(np.int64), inp[:, 3].astype(np.int64), target=target,
-                      base_level=state.get("base_level", 0),
-                      max_level=state.get("max_level", len(cl) - 1), offsets=offsets,
-                      swizzle=state.get("swizzle"))
-    return compare(case_id, ref, got)
+    """texelFetch (+Offset) on both sides (the case: :func:`conformance.sampler_suite.fetch_case`)."""
+    case = suite.fetch_case(case_id, "", target, ifmt, spec, comps, dims, n_levels, layers, state, out=out,
+                            offsets=offsets, rng=rng)
+    return compare(case_id, suite.probe_feature(case), case.soft["llvmpipe"]())
 
 
 NEAREST = dict(min_filter="NEAREST", mag_filter="NEAREST")
@@ -214,10 +173,8 @@ def test_fetch_float_formats(mesa_clean, name):
     fails = []
     for i, state in enumerate(LEVEL_STATES):
         rng = np.random.default_rng(_seed("ff", name, i))
-        r = run_fetch(f"{name}-2D-{i}", "2D", ifmt, spec, comps, (8, 4), 4, None, state, rng)
-        if r:
-            fails.append(r)
-    assert not fails, "\n".join(fails)
+        fails.append(run_fetch(f"{name}-2D-{i}", "2D", ifmt, spec, comps, (8, 4), 4, None, state, rng))
+    assert_exact(fails)
 
 
 def test_fetch_integer_formats(mesa_clean):
@@ -228,10 +185,8 @@ def test_fetch_integer_formats(mesa_clean):
         out = "ivec4" if f.kind == "int" else "uvec4"
         for i, state in enumerate(LEVEL_STATES[:4]):
             rng = np.random.default_rng(_seed("fi", ifmt, i))
-            r = run_fetch(f"{f.pipe}-2D-{i}", "2D", *int_spec(ifmt), (8, 4), 4, None, state, rng, out=out)
-            if r:
-                fails.append(r)
-    assert not fails, "\n".join(fails)
+            fails.append(run_fetch(f"{f.pipe}-2D-{i}", "2D", *int_spec(ifmt), (8, 4), 4, None, state, rng, out=out))
+    assert_exact(fails)
 
 
 TARGETS = [("1D", (16,), None), ("3D", (8, 4, 4), None), ("1D_ARRAY", (8,), 3), ("2D_ARRAY", (8, 4), 3),
@@ -246,22 +201,15 @@ def test_fetch_targets(mesa_clean, target, dims, layers):
     fails = []
     n_levels = 1 if target == "RECT" else 4
     for name, ienum in TARGET_FORMATS:
-        if ienum is None:
-            ifmt, spec, comps = float_spec(name)
-            out = "vec4"
-        else:
-            ifmt, spec, comps = int_spec(ienum)
-            out = "ivec4" if internal.lookup(ienum).kind == "int" else "uvec4"
+        ifmt, spec, comps, out = format_spec(name, ienum)
         d = FETCH_EXPR[target][1]
         for offsets in [None, (-8, 7, 3)[:d], (1, -1, -2)[:d]]:
             for base in ([0] if target == "RECT" or offsets is not None else [0, 1]):
                 state = dict(NEAREST, base_level=base) if base else dict(NEAREST)
                 rng = np.random.default_rng(_seed("ft", target, name, offsets, base))
-                r = run_fetch(f"{name}-{target}-off{offsets}-base{base}", target, ifmt, spec, comps, dims,
-                              n_levels, layers, state, rng, out=out, offsets=offsets)
-                if r:
-                    fails.append(r)
-    assert not fails, "\n".join(fails)
+                fails.append(run_fetch(f"{name}-{target}-off{offsets}-base{base}", target, ifmt, spec, comps, dims,
+                                       n_levels, layers, state, rng, out=out, offsets=offsets))
+    assert_exact(fails)
 
 
 SWIZZLES = [(GL_ALPHA, GL_ONE, GL_RED, GL_ZERO), (GL_GREEN, GL_GREEN, GL_BLUE, GL_RED),
@@ -273,19 +221,12 @@ def test_fetch_swizzle(mesa_clean):
     fails = []
     for name, ienum in [("RGBA8", None), ("LUMINANCE8_ALPHA8", None), ("RGB565", None), ("RGBA8UI", 0x8D7C),
                         ("RG16I", 0x8239), ("LUMINANCE32UI", 0x8D74)]:
-        if ienum is None:
-            ifmt, spec, comps = float_spec(name)
-            out = "vec4"
-        else:
-            ifmt, spec, comps = int_spec(ienum)
-            out = "ivec4" if internal.lookup(ienum).kind == "int" else "uvec4"
+        ifmt, spec, comps, out = format_spec(name, ienum)
         for i, sw in enumerate(SWIZZLES):
             rng = np.random.default_rng(_seed("fs", name, i))
             state = dict(NEAREST, swizzle=[int(v) for v in sw])
-            r = run_fetch(f"{name}-swizzle{i}", "2D", ifmt, spec, comps, (8, 4), 3, None, state, rng, out=out)
-            if r:
-                fails.append(r)
-    assert not fails, "\n".join(fails)
+            fails.append(run_fetch(f"{name}-swizzle{i}", "2D", ifmt, spec, comps, (8, 4), 3, None, state, rng, out=out))
+    assert_exact(fails)
 
 
 def test_fetch_incomplete(mesa_clean):
@@ -320,10 +261,8 @@ def test_fetch_incomplete(mesa_clean):
         # the caller decides completeness: an incomplete texture is passed as no levels
         got = texel_fetch([], f, inp[:, :d + layered].astype(np.int64), inp[:, 3].astype(np.int64), target=target,
                           swizzle=state.get("swizzle"))
-        r = compare(f"incomplete-{cid}", ref, got)
-        if r:
-            fails.append(r)
-    assert not fails, "\n".join(fails)
+        fails.append(compare(f"incomplete-{cid}", ref, got))
+    assert_exact(fails)
 
 
 # ------------------------------------------------------------------ textureSize
@@ -381,10 +320,8 @@ def test_texture_size(mesa_clean, target, dims, layers):
                            max_level=state.get("max_level", len(levels) - 1))
         full = np.zeros((512, 4), np.int32)
         full[:, :got.shape[1]] = got
-        r = compare(f"size-{target}-{dims}-{i}", ref, full)
-        if r:
-            fails.append(r)
-    assert not fails, "\n".join(fails)
+        fails.append(compare(f"size-{target}-{dims}-{i}", ref, full))
+    assert_exact(fails)
 
 
 def test_texture_size_per_vector(mesa_clean):
@@ -414,10 +351,8 @@ def test_texture_size_incomplete(mesa_clean):
         got = texture_size([], inp[:, 3].astype(np.int64), target=target, groups=fragment_groups(np.arange(512)))
         full = np.zeros((512, 4), np.int32)
         full[:, :got.shape[1]] = got
-        r = compare(f"size-incomplete-{target}", ref, full)
-        if r:
-            fails.append(r)
-    assert not fails, "\n".join(fails)
+        fails.append(compare(f"size-incomplete-{target}", ref, full))
+    assert_exact(fails)
 
 
 # ------------------------------------------------------------------ texture offsets
@@ -445,33 +380,10 @@ def offset_coords(rng, sizes, n=384):
 
 
 def run_offset(case_id, target, name, dims, layers, state, offsets, rng, implicit=False):
-    ifmt, spec, comps = float_spec(name)
-    n_levels = 1 if target == "RECT" else 20
-    cl, st, f = make_levels(rng, ifmt, spec, comps, dims, n_levels, layers)
-    d = len(dims)
-    if target == "RECT":
-        coords = offset_coords(rng, dims) * np.array(dims, F32)
-    else:
-        coords = offset_coords(rng, dims)
-    if layers is not None:
-        lay = rng.choice(np.array([-1, 0, 0.5, 1.5, 2, 7], F32), len(coords))
-        coords = np.concatenate([coords, lay[:, None]], 1)
-    lod = rng.choice(LODS, len(coords)).astype(F32)
-    inp = np.zeros((len(coords), 4), F32)
-    inp[:, :coords.shape[1]] = coords
-    inp[:, 3] = lod
-    offs = offsets[:d]
-    ot = "int" if d == 1 else f"ivec{d}"
-    ostr = f"{ot}({', '.join(map(str, offs))})"
-    if target == "RECT" or implicit:
-        expr = f"textureOffset(tex, {LOD_EXPR[target]}, {ostr})"
-        lod = np.zeros(len(coords), F32)  # min == mag filter, no mipmaps: the LOD does not matter
-    else:
-        expr = f"textureLodOffset(tex, {LOD_EXPR[target]}, c.w, {ostr})"
-    ref = probe_glsl(cl, state, [inp], expr, target=target, internalformat=ifmt, format=spec[0], type=spec[1])
-    got = sample_nd(st, f, state, coords, lod, target=target, groups=fragment_groups(np.arange(len(coords))),
-                    offsets=offs)
-    return compare(case_id, ref, got)
+    """textureLodOffset / textureOffset on both sides (the case: :func:`conformance.sampler_suite.offset_case`,
+    coordinates from this module's ``offset_coords``)."""
+    case = suite.offset_case(case_id, "", target, name, dims, layers, state, offsets, implicit, rng=rng)
+    return compare(case_id, suite.probe_feature(case), case.soft["llvmpipe"]())
 
 
 OFFSET_TARGETS = [("2D", (8, 4), None), ("2D", (5, 3), None), ("1D", (16,), None), ("3D", (4, 4, 2), None),
@@ -495,11 +407,9 @@ def test_lod_offset(mesa_clean, target, dims, layers, name):
                 offsets = OFFSET_SETS[j]
                 rng = np.random.default_rng(_seed("off", target, dims, name, mn, wrap, j))
                 state = dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, wrap_r=wrap, border_color=BORDER)
-                r = run_offset(f"{name}-{target}{dims}-{mn}-{wrap}-off{j}", target, name, dims, layers, state,
-                               offsets, rng)
-                if r:
-                    fails.append(r)
-    assert not fails, "\n".join(fails)
+                fails.append(run_offset(f"{name}-{target}{dims}-{mn}-{wrap}-off{j}", target, name, dims, layers, state,
+                                        offsets, rng))
+    assert_exact(fails)
 
 
 @pytest.mark.parametrize("name", ["RGB565", "SRGB8_ALPHA8", "RGBA16F", "LUMINANCE8_ALPHA8"])
@@ -511,10 +421,9 @@ def test_lod_offset_formats(mesa_clean, name):
             for wrap in WRAPS:
                 rng = np.random.default_rng(_seed("offf", name, dims, mn, wrap))
                 state = dict(min_filter=mn, mag_filter=mg, wrap_s=wrap, wrap_t=wrap, border_color=BORDER)
-                r = run_offset(f"{name}-{dims}-{mn}-{wrap}", "2D", name, dims, None, state, OFFSET_SETS[0], rng)
-                if r:
-                    fails.append(r)
-    assert not fails, "\n".join(fails)
+                fails.append(run_offset(f"{name}-{dims}-{mn}-{wrap}", "2D", name, dims, None, state, OFFSET_SETS[0],
+                                        rng))
+    assert_exact(fails)
 
 
 @pytest.mark.parametrize("name", ["RGBA8", "RGBA32F"])
@@ -526,10 +435,9 @@ def test_rect_offset(mesa_clean, name):
             for j, offsets in enumerate(OFFSET_SETS):
                 rng = np.random.default_rng(_seed("offr", name, flt, wrap, j))
                 state = dict(min_filter=flt, mag_filter=flt, wrap_s=wrap, wrap_t=wrap, border_color=BORDER)
-                r = run_offset(f"{name}-RECT-{flt}-{wrap}-off{j}", "RECT", name, (7, 5), None, state, offsets, rng)
-                if r:
-                    fails.append(r)
-    assert not fails, "\n".join(fails)
+                fails.append(run_offset(f"{name}-RECT-{flt}-{wrap}-off{j}", "RECT", name, (7, 5), None, state,
+                                        offsets, rng))
+    assert_exact(fails)
 
 
 # ------------------------------------------------------------------ texture() on integer textures
@@ -543,51 +451,12 @@ INT_BORDERS = [dict(border_color_i=(300, -5, 70000, -100000)), dict(border_color
 
 
 def run_integer(case_id, target, ienum, dims, layers, state, rng, offsets=None, lod_expr=True):
-    ifmt, spec, comps = int_spec(ienum)
-    f = internal.lookup(ienum)
-    out = "ivec4" if f.kind == "int" else "uvec4"
-    # texture(): one level, as the implicit LOD is not this test's business (integer
-    # textures sample as NEAREST_MIPMAP_NEAREST whatever the GL min filter)
-    n_levels = 1 if (target == "RECT" or not lod_expr) else 20
-    if target == "CUBE":
-        S = dims[0]
-        cl = [np.stack([random_client(rng, spec, (S >> k, S >> k), comps) for _ in range(6)])
-              for k in range(4)]
-        st = []
-        for lv in cl:
-            raw = client.decode(np.ascontiguousarray(lv).tobytes(), spec[0], spec[1], lv.size // 4)
-            st.append(convert.to_storage(f, raw, spec[0], spec[1]).reshape(lv.shape[:-1] + (f.channels,)))
-        coords = rng.uniform(-1, 1, (384, 3)).astype(F32)
-    else:
-        cl, st, f = make_levels(rng, ifmt, spec, comps, dims, n_levels, layers)
-        coords = offset_coords(rng, dims)
-        if target == "RECT":
-            coords = coords * np.array(dims, F32)
-        if layers is not None:
-            lay = rng.choice(np.array([-1, 0, 0.5, 1.5, 2, 7], F32), len(coords))
-            coords = np.concatenate([coords, lay[:, None]], 1)
-    lod = rng.choice(LODS, len(coords)).astype(F32)
-    inp = np.zeros((len(coords), 4), F32)
-    inp[:, :coords.shape[1]] = coords
-    inp[:, 3] = lod
-    d = len(dims)
-    if offsets is not None:
-        ot = "int" if d == 1 else f"ivec{d}"
-        ostr = f", {ot}({', '.join(map(str, offsets[:d]))})"
-    else:
-        ostr = ""
-    fn = "texture" if (target == "RECT" or not lod_expr) else "textureLod"
-    fn += "Offset" if offsets is not None else ""
-    lodarg = "" if fn.startswith("textureOffset") or fn == "texture" else ", c.w"
-    expr = f"{fn}(tex, {LOD_EXPR[target]}{lodarg}{ostr})"
-    stype = _PREFIX[out] + _SAMPLER[target]
-    ref = probe_glsl(cl, state, [inp], expr, target=target, sampler_type=stype, internalformat=ifmt,
-                     format=spec[0], type=spec[1], out=out)
-    if not lod_expr or target == "RECT":
-        lod = np.zeros(len(coords), F32)
-    got = sample_nd(st, f, state, coords, lod, target=target, groups=fragment_groups(np.arange(len(coords))),
-                    offsets=None if offsets is None else offsets[:d])
-    return compare(case_id, ref, got)
+    """texture / textureLod (+Offset) on an integer texture, both sides (the case:
+    :func:`conformance.sampler_suite.integer_case`). texture(): one level, as the implicit LOD
+    is not this test's business (integer textures sample as NEAREST_MIPMAP_NEAREST whatever
+    the GL min filter)."""
+    case = suite.integer_case(case_id, "", target, ienum, dims, layers, state, offsets, lod_expr, rng=rng)
+    return compare(case_id, suite.probe_feature(case), case.soft["llvmpipe"]())
 
 
 @pytest.mark.parametrize("target,dims,layers", INT_TARGETS,
@@ -605,11 +474,9 @@ def test_integer_sampling(mesa_clean, target, dims, layers):
                 state = dict(min_filter=mn, mag_filter="NEAREST", wrap_s=wrap, wrap_t=wrap, wrap_r=wrap, **border)
                 for offsets in ([None, (-8, 7, 3)] if target != "CUBE" else [None]):
                     rng = np.random.default_rng(_seed("int", target, dims, ienum, mn, wrap, offsets))
-                    r = run_integer(f"{ienum:x}-{target}{dims}-{mn}-{wrap}-off{offsets}", target, ienum, dims,
-                                    layers, state, rng, offsets)
-                    if r:
-                        fails.append(r)
-    assert not fails, "\n".join(fails)
+                    fails.append(run_integer(f"{ienum:x}-{target}{dims}-{mn}-{wrap}-off{offsets}", target, ienum, dims,
+                                             layers, state, rng, offsets))
+    assert_exact(fails)
 
 
 def test_integer_incomplete_filters(mesa_clean):
@@ -621,11 +488,9 @@ def test_integer_incomplete_filters(mesa_clean):
             for lod_expr in [True, False]:
                 rng = np.random.default_rng(_seed("intinc", mn, mg, ienum, lod_expr))
                 state = dict(min_filter=mn, mag_filter=mg)
-                r = run_integer(f"{ienum:x}-{mn}-{mg}-{'lod' if lod_expr else 'texture'}", "2D", ienum, (8, 4),
-                                None, state, rng, lod_expr=lod_expr)
-                if r:
-                    fails.append(r)
-    assert not fails, "\n".join(fails)
+                fails.append(run_integer(f"{ienum:x}-{mn}-{mg}-{'lod' if lod_expr else 'texture'}", "2D", ienum, (8, 4),
+                                         None, state, rng, lod_expr=lod_expr))
+    assert_exact(fails)
 
 
 def test_integer_texture_implicit(mesa_clean):
@@ -636,11 +501,9 @@ def test_integer_texture_implicit(mesa_clean):
             for offsets in [None, (1, -1)]:
                 rng = np.random.default_rng(_seed("intimp", ienum, wrap, offsets))
                 state = dict(NEAREST, wrap_s=wrap, wrap_t=wrap, border_color_i=(1, 2, 3, 4))
-                r = run_integer(f"{ienum:x}-texture-{wrap}-off{offsets}", "2D", ienum, (8, 4), None, state, rng,
-                                offsets, lod_expr=False)
-                if r:
-                    fails.append(r)
-    assert not fails, "\n".join(fails)
+                fails.append(run_integer(f"{ienum:x}-texture-{wrap}-off{offsets}", "2D", ienum, (8, 4), None, state,
+                                         rng, offsets, lod_expr=False))
+    assert_exact(fails)
 
 
 @pytest.mark.parametrize("name", ["RGBA8", "RGBA32F"])
@@ -654,11 +517,9 @@ def test_texture_offset_implicit(mesa_clean, name):
                 rng = np.random.default_rng(_seed("offi", name, target, dims, flt, wrap))
                 state = dict(min_filter=flt, mag_filter=flt, wrap_s=wrap, wrap_t=wrap, wrap_r=wrap,
                              border_color=BORDER)
-                r = run_offset(f"{name}-{target}{dims}-textureOffset-{flt}-{wrap}", target, name, dims, layers,
-                               state, OFFSET_SETS[0], rng, implicit=True)
-                if r:
-                    fails.append(r)
-    assert not fails, "\n".join(fails)
+                fails.append(run_offset(f"{name}-{target}{dims}-textureOffset-{flt}-{wrap}", target, name, dims, layers,
+                                         state, OFFSET_SETS[0], rng, implicit=True))
+    assert_exact(fails)
 
 
 def huge_coords(rng, sizes, n=384):
@@ -680,11 +541,9 @@ def test_offset_huge_coords(mesa_clean, name, monkeypatch):
             mn = ["LINEAR", "NEAREST"][wi % 2]
             rng = np.random.default_rng(_seed("offh", name, dims, wrap))
             state = dict(min_filter=mn, mag_filter=mn, wrap_s=wrap, wrap_t=wrap, border_color=BORDER)
-            r = run_offset(f"{name}-{dims}-huge-{mn}-{wrap}", "2D", name, dims, None, state,
-                           OFFSET_SETS[wi % len(OFFSET_SETS)], rng)
-            if r:
-                fails.append(r)
-    assert not fails, "\n".join(fails)
+            fails.append(run_offset(f"{name}-{dims}-huge-{mn}-{wrap}", "2D", name, dims, None, state,
+                                    OFFSET_SETS[wi % len(OFFSET_SETS)], rng))
+    assert_exact(fails)
 
 
 def test_fetch_bad_base_level(mesa_clean):
@@ -714,27 +573,21 @@ def test_fetch_bad_base_level(mesa_clean):
             got = texel_fetch(st, f, inp[:, :2].astype(np.int64), inp[:, 3].astype(np.int64),
                               base_level=state["base_level"], max_level=state.get("max_level", 1000),
                               swizzle=state.get("swizzle"))
-            r = compare(f"badbase-{name}-{i}", ref, got)
-            if r:
-                fails.append(r)
+            fails.append(compare(f"badbase-{name}-{i}", ref, got))
             ref = probe_glsl(cl, state, [inp], SIZE_EXPR["2D"], sampler_type=stype, internalformat=ifmt,
                              format=spec[0], type=spec[1], out="ivec4")
             got = np.zeros((512, 4), np.int32)
             got[:, :2] = texture_size(st, inp[:, 3].astype(np.int64), base_level=state["base_level"],
                                       max_level=state.get("max_level", 1000), groups=groups)
-            r = compare(f"badbase-size-{name}-{i}", ref, got)
-            if r:
-                fails.append(r)
+            fails.append(compare(f"badbase-size-{name}-{i}", ref, got))
         # mipmapped: incomplete, the caller passes no levels -> the fallback
         state = dict(min_filter="NEAREST_MIPMAP_NEAREST", mag_filter="NEAREST", base_level=2, max_level=1)
         ref = probe_glsl(cl, state, [inp], "texelFetch(tex, ivec2(c.xy), int(c.w))",
                          sampler_type=_PREFIX[out] + "sampler2D", internalformat=ifmt, format=spec[0], type=spec[1],
                          out=out)
         got = texel_fetch([], f, inp[:, :2].astype(np.int64), inp[:, 3].astype(np.int64))
-        r = compare(f"badbase-mip-{name}", ref, got)
-        if r:
-            fails.append(r)
-    assert not fails, "\n".join(fails)
+        fails.append(compare(f"badbase-mip-{name}", ref, got))
+    assert_exact(fails)
 
 
 def test_fetch_offset_incomplete(mesa_clean):

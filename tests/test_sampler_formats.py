@@ -16,7 +16,9 @@ import numpy as np
 import pytest
 
 from conformance.probe import probe_tex
-from conformance.sampler_suite import (BORDER, FILTERS, FORMATS, WRAPS, client_levels, make_coords,
+from conformance.sampler_data import GL_ALPHA, GL_BLUE, GL_GREEN, GL_ONE, GL_RED, GL_RGBA, GL_UNSIGNED_BYTE, GL_ZERO
+from conformance.sampler_data import figures, report
+from conformance.sampler_suite import (BORDER, FILTERS, FORMATS, WRAPS, client_levels, make_coords, nd_case,
                                        stored_levels)
 from conformance.sampler_suite import LODS_ND as LODS
 from conformance.sampler_suite import cube_dirs, rect_coords as _rect_coords
@@ -28,50 +30,30 @@ from pygl_soft.soft.sampler.sample_nd import sample_nd
 pytestmark = pytest.mark.mesa
 F32 = np.float32
 
-GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT = 0x1401, 0x1400, 0x1403, 0x1406
-GL_RGB, GL_RGBA = 0x1907, 0x1908
-US_565, US_4444, US_5551 = 0x8363, 0x8033, 0x8034
-GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE = 0x1903, 0x1904, 0x1905, 0x1906, 0, 1
-
 #: case id -> (exact share, largest absolute difference, reason)
 EXPECTED_FAILURES: dict[str, tuple[float, float, str]] = {}
 
 
-def figures(ref, got):
-    """(samples, share of bitwise-exact samples, largest absolute difference)."""
-    exact = (ref.view(np.uint32) == got.view(np.uint32)).all(axis=1)
-    with np.errstate(invalid="ignore"):
-        d = np.abs(ref.astype(np.float64) - got)
-        diff = float(np.nanmax(np.where(exact[:, None], 0, d))) if ref.size else 0.0
-    return len(ref), float(exact.mean()), diff
-
-
 def check(case_id, n, share, diff):
-    print(f"{case_id}: {n} samples, {share * 100:.2f}% exact")
+    line = report(case_id, n, share, diff)
     if case_id in EXPECTED_FAILURES:
         e_share, e_diff, reason = EXPECTED_FAILURES[case_id]
         assert share < 1.0, f"{case_id} is exact now: remove it from EXPECTED_FAILURES"
         assert share >= e_share - 1e-4 and diff <= e_diff + 1e-6, \
             f"{case_id} got worse: {share:.4f} exact, max {diff:.3g} (recorded {e_share}, {e_diff}; {reason})"
         return None
-    return None if share == 1.0 else f"{case_id}: {share:.4f} exact of {n}, max diff {diff:.3g}"
+    return line
 
 
 def run_case(name, target, dims, state, rng, layers=None, special=False, lods=LODS):
-    """Upload, sample on both sides, return figures."""
+    """Upload, sample on both sides, return figures (the case: :func:`conformance.sampler_suite.nd_case`)."""
     ifmt, fmt, typ, _ = FORMATS[name]
-    cl = client_levels(rng, name, dims, special)
-    if layers is not None:  # arrays: every level keeps the layer count
-        cl = [np.stack([client_levels(rng, name, lv.shape[-2::-1] if FORMATS[name][3] else lv.shape[::-1],
-                                      special)[0] for _ in range(layers)]) for lv in cl]
-    f, st = stored_levels(name, cl)
-    coords = make_coords(rng, dims)
-    if layers is not None:
-        lay = rng.choice(np.array([-1, -0.5, 0, 0.4999, 0.5, 1.5, 2.5, 3, 10], F32), len(coords))
-        coords = np.concatenate([coords, lay[:, None]], 1)
-    lod = rng.choice(lods, len(coords)).astype(F32)
-    ref = probe_tex(cl, state, coords, lod, target=target, internalformat=ifmt, format=fmt, type=typ)
-    got = sample_nd(st, f, state, coords, lod, target=target, groups=fragment_groups(np.arange(len(coords))))
+    case = nd_case("", "", name, target, dims, state, layers, special, lods, rng=rng)
+    f, st = stored_levels(name, case.client)
+    ref = probe_tex(case.client, state, case.coords, case.lod, target=target, internalformat=ifmt, format=fmt,
+                    type=typ)
+    got = sample_nd(st, f, state, case.coords, case.lod, target=target,
+                    groups=fragment_groups(np.arange(case.samples)))
     return figures(ref, got)
 
 

@@ -12,7 +12,10 @@ import numpy as np
 import pytest
 
 import test_sampler_formats as TF
+from conformance import sampler_suite as suite
 from conformance.probe import probe_glsl
+from conformance.sampler_data import pad4 as _pad4
+from conformance.sampler_data import report
 from pygl_soft.soft.sampler.derivs import compute_rho, select_lod, sample_nd_implicit, unit_bias_total
 from pygl_soft.soft.sampler.lod import select_levels
 from pygl_soft.soft.sampler.state import SamplerParams
@@ -27,13 +30,6 @@ SWZ = {"1D": ("c.x", "x", 1), "2D": ("c.xy", "xy", 2), "3D": ("c.xyz", "xyz", 3)
 SIZES = {"1D": ((16,), None), "2D": ((8, 4), None), "3D": ((8, 4, 4), None),
          "1D_ARRAY": ((16,), 3), "2D_ARRAY": ((8, 4), 3)}
 SPECIALS = np.array([0, -0.0, np.inf, -np.inf, np.nan, 1e30, 1e20, 1e-30, 1e-40, 3e38, 1e-3], F32)
-
-
-def _pad4(a):
-    a = np.asarray(a, F32).reshape(len(a), -1)
-    p = np.zeros((len(a), 4), F32)
-    p[:, :a.shape[1]] = a
-    return p
 
 
 def quad_coords(rng, k, d, rows=4, lo=-10.0, hi=2.0):
@@ -66,47 +62,21 @@ def make_levels(rng, name, target):
 
 
 def run(name, target, state, mode, rng, *, unit_bias=0.0, special=False):
-    """Sample on both sides; returns (figures, llvmpipe's result)."""
-    ifmt, fmt, typ, _ = TF.FORMATS[name]
-    cl, f, st = make_levels(rng, name, target)
-    cs, gs, d = SWZ[target]
-    k = d + (SIZES[target][1] is not None)
-    c = quad_coords(rng, k, d)
-    n = len(c)
-    both = np.concatenate([SPECIALS, -SPECIALS])
-    kw, extra = {}, []
-    if mode == "implicit":
-        if special:  # NaN / Inf / huge coordinates make the quad's derivatives special
-            m = rng.random(c.shape) < 0.03
-            c[m] = rng.choice(SPECIALS, int(m.sum()))
-        expr = f"texture(tex, {cs})"
-    elif mode in ("bias", "lod"):
-        v = rng.uniform(-20, 20, n).astype(F32) if mode == "bias" else rng.uniform(-3, 12, n).astype(F32)
-        if special:
-            m = rng.random(n) < 0.2
-            v[m] = rng.choice(both, int(m.sum()))
-        expr = f"texture(tex, {cs}, c1.x)" if mode == "bias" else f"textureLod(tex, {cs}, c1.x)"
-        extra, kw = [v], {mode: v}
-    else:
-        sc = (2.0 ** rng.uniform(-12, 6, (n, 1))).astype(F32)
-        g1 = (rng.uniform(-1, 1, (n, d)) * sc).astype(F32)
-        g2 = (rng.uniform(-1, 1, (n, d)) * sc).astype(F32)
-        if special:
-            for g in (g1, g2):
-                m = rng.random(g.shape) < 0.1
-                g[m] = rng.choice(both, int(m.sum()))
-        expr = f"textureGrad(tex, {cs}, c1.{gs}, c2.{gs})"
-        extra, kw = [g1, g2], {"grads": (g1, g2)}
-    ref = probe_glsl(cl, state, [_pad4(c)] + [_pad4(e) for e in extra], expr, target=target,
-                     internalformat=ifmt, format=fmt, type=typ, unit_lod_bias=unit_bias)
-    got = sample_nd_implicit(st, f, state, c, target=target, unit_bias=unit_bias, **kw)
+    """Sample on both sides (the case: :func:`conformance.sampler_suite.lod_case`); returns (figures, ref, got).
+
+    ``mode``: 'implicit' texture(), 'bias' texture(.., bias), 'grad' textureGrad,
+    'lod' textureLod; ``special`` mixes NaN / Inf / huge values into the
+    coordinates (implicit: they make the quad's derivatives special), biases,
+    LODs or gradients.
+    """
+    case = suite.lod_case("", "", name, target, state, mode, unit_bias, special, rng=rng)
+    ref = suite.probe_feature(case)
+    got = case.soft["llvmpipe"]()
     return TF.figures(ref, got), ref, got
 
 
 def _report(case_id, figs):
-    n, share, diff = figs
-    print(f"{case_id}: {n} samples, {share * 100:.2f}% exact")
-    return None if share == 1.0 else f"{case_id}: {share:.4f} exact of {n}, max diff {diff:.3g}"
+    return report(case_id, *figs)
 
 
 FILTERS = [("LINEAR_MIPMAP_LINEAR", "LINEAR"), ("NEAREST_MIPMAP_NEAREST", "LINEAR"),
@@ -348,14 +318,7 @@ def test_anisotropic(mesa_clean, name, target, size):
     """MAX_ANISOTROPY 2..16: the EWA filter under texture(), bias, textureGrad (gradients ignored), textureLod."""
     ifmt, fmt, typ, _ = TF.FORMATS[name]
     rng = np.random.default_rng(TF._seed("aniso", name, target))
-    layers = 3 if target == "2D_ARRAY" else None
-    cl = TF.client_levels(rng, name, size)
-    if layers:
-        cl = [np.stack([TF.client_levels(rng, name, lv.shape[-2::-1])[0] for _ in range(layers)]) for lv in cl]
-    f, st = TF.stored_levels(name, cl)
-    k = 3 if target in ("2D_ARRAY", "3D") else 2
-    cs, gs = ("c.xyz", "xyz" if target == "3D" else "xy") if k == 3 else ("c.xy", "xy")
-    c = aniso_quads(rng, k)
+    cl, f, st, c, cs, gs = suite.aniso_texture(rng, name, target, size)
     n = len(c)
     failures = []
     for i, (mn, mg) in enumerate([("LINEAR_MIPMAP_LINEAR", "LINEAR"), ("NEAREST_MIPMAP_NEAREST", "NEAREST"),

@@ -247,8 +247,8 @@ def _special_case(fmt, tg, mn, mg, wrap):
     target = tg.replace("-npot", "")
     dims, layers = _TARGETS[tg]
     name = f"nan-sweep-{fmt}-{tg}-{mn}-{mg}-{wrap}"
-    case = S._nd_case(name, "nan-sweep", fmt, target if target != "CUBE" else "2D", dims,
-                      S._state(mn, mg, wrap, wrap, **({} if target == "RECT" else {"wrap_r": wrap})), layers=layers)
+    case = S.nd_case(name, "nan-sweep", fmt, target if target != "CUBE" else "2D", dims,
+                     S._state(mn, mg, wrap, wrap, **({} if target == "RECT" else {"wrap_r": wrap})), layers=layers)
     case.target = target
     rng = np.random.default_rng(S.seed_of(name) + 1)
     if target == "RECT":

@@ -15,16 +15,18 @@ from __future__ import annotations
 
 import itertools
 import os
-import zlib
 
 import numpy as np
 import pytest
 
+from conformance import sampler_suite as suite
 from conformance.probe import probe_glsl
-from pygl_soft.formats import client, convert, internal
+from conformance.sampler_data import GL_ALPHA, GL_BLUE, GL_GREEN, GL_ONE, GL_RED, GL_ZERO, figures, mip_sizes, report
+from conformance.sampler_data import seed_of as _seed
+from conformance.sampler_data import stored_texels
+from pygl_soft.formats import internal
 from pygl_soft.soft.sampler import fragment_groups
 from pygl_soft.soft.sampler import shadow
-from pygl_soft.soft.sampler.implicit import expand_quads
 from pygl_soft.soft.sampler.sample_nd import sample_nd
 
 pytestmark = pytest.mark.mesa
@@ -33,7 +35,6 @@ LONG = os.environ.get("PYGL_LONG") == "1"
 
 GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL = 0x1902, 0x84F9
 GL_UNSIGNED_INT, GL_FLOAT, GL_UNSIGNED_INT_24_8, GL_FLOAT_32_UNSIGNED_INT_24_8_REV = 0x1405, 0x1406, 0x84FA, 0x8DAD
-GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE = 0x1903, 0x1904, 0x1905, 0x1906, 0, 1
 
 #: name -> (internalformat, client format, client type, client words per texel)
 FORMATS = {
@@ -65,10 +66,6 @@ TARGETS = {
 #: level-0 size (x first) and layers per target
 SIZES = {"1D": ((16,), None), "2D": ((8, 4), None), "RECT": ((7, 5), None), "CUBE": ((8, 8), 6),
          "1D_ARRAY": ((16,), 3), "2D_ARRAY": ((8, 4), 3)}
-
-
-def _seed(*parts) -> int:
-    return zlib.crc32(repr(parts).encode())
 
 
 def _pyopengl_types():
@@ -109,28 +106,19 @@ def _client_image(rng, name, shape):
 def client_levels(rng, name, dims, layers=None, levels=True):
     """Per-level client arrays: (W, k) 1D, (H, W, k) 2D / RECT / 1D_ARRAY, (L, H, W, k) arrays / cube."""
     out = []
-    sizes = list(dims)
-    while True:
+    for sizes in (mip_sizes(dims) if levels else [dims]):
         shape = tuple(reversed(sizes))
         if layers is not None:
             shape = (layers,) + shape
         out.append(_client_image(rng, name, shape))
-        if not levels or all(s == 1 for s in sizes):
-            return out
-        sizes = [max(1, s // 2) for s in sizes]
+    return out
 
 
 def stored_levels(name, levels):
     """pygl_soft's stored texels for the same client data."""
     ifmt, fmt, typ, words = FORMATS[name]
     f = internal.lookup(ifmt, fmt, typ)
-    out = []
-    for lv in levels:
-        shape = lv.shape[:-1]
-        count = int(np.prod(shape))
-        raw = client.decode(np.ascontiguousarray(lv).tobytes(), fmt, typ, count)
-        out.append(convert.to_storage(f, raw, fmt, typ).reshape(shape + (f.channels,)))
-    return f, out
+    return f, stored_texels(f, levels, fmt, typ, words)
 
 
 def make_refs(rng, f, stored, n):
@@ -180,139 +168,34 @@ def make_coords(rng, target, n):
     return np.stack(cols, 1).astype(F32)
 
 
-def figures(ref, got):
-    """(samples, share of bitwise-exact samples, largest absolute difference)."""
-    exact = (ref.view(np.uint32) == got.view(np.uint32)).all(axis=1)
-    with np.errstate(invalid="ignore"):
-        d = np.abs(ref.astype(np.float64) - got)
-        diff = float(np.nanmax(np.where(exact[:, None], 0, d))) if ref.size else 0.0
-    return len(ref), float(exact.mean()), diff
-
-
-def report(case_id, n, share, diff):
-    print(f"{case_id}: {n} samples, {share * 100:.2f}% exact")
-    return None if share == 1.0 else f"{case_id}: {share:.4f} exact of {n}, max diff {diff:.3g}"
-
-
 # ---------------------------------------------------------------- one case
 def run_case(name, target, state, rng, *, func=None, form="lod", n=512, swizzle=None, depth_mode=None,
              mip=True, seamless=False):
     """Sample ``name`` on ``target`` on both sides; returns (ref, got) (N, 4) float32.
 
-    ``func`` None samples the depth as a colour (plain sampler, the whole
-    vec4 compared); otherwise COMPARE_REF_TO_TEXTURE with that function
-    through the shadow sampler (its float result in all four channels).
-    ``form`` 'lod' is textureLod (where GLSL has it), 'implicit' is
-    texture() with coordinates constant over each 2x2 quad (zero
-    derivatives: the base level, magnified).
+    The case is :func:`conformance.sampler_suite.shadow_case`: ``func`` None
+    samples the depth as a colour (plain sampler, the whole vec4 compared);
+    otherwise COMPARE_REF_TO_TEXTURE with that function through the shadow
+    sampler (its float result in all four channels). ``form`` 'lod' is
+    textureLod (where GLSL has it), 'implicit' is texture() with coordinates
+    constant over each 2x2 quad (zero derivatives: the base level, magnified).
     """
-    _pyopengl_types()
-    d, layered, stype, cexpr, has_lod = TARGETS[target]
-    dims, layers = SIZES[target]
-    if target == "RECT":
-        mip, form = False, "implicit"
-    if not has_lod and func is not None:
-        form = "implicit"
-    cl = client_levels(rng, name, dims, layers, levels=mip)
-    f, st = stored_levels(name, cl)
-    ifmt, fmt, typ, _ = FORMATS[name]
-    if form == "implicit":
-        q = make_coords(rng, target, n // 4)
-        rows = n // 256
-        coords = np.stack([expand_quads(q[:, k].reshape(rows // 2, 128)) for k in range(q.shape[1])], 1)
-        refq = make_refs(rng, f, st, n // 4)
-        refs = expand_quads(refq.reshape(rows // 2, 128)).astype(F32)
-        lod = np.full(n, F32(-1))  # zero derivatives: lambda far below 0
-    else:
-        coords = make_coords(rng, target, n)
-        refs = make_refs(rng, f, st, n)
-        lod = rng.choice(LODS, n).astype(F32)
-    inp = np.zeros((n, 4), F32)
-    inp[:, :coords.shape[1]] = coords
-    inp[:, 3] = refs
-    lodin = np.zeros((n, 4), F32)
-    lodin[:, 0] = lod
-    mst = dict(state)
-    if swizzle is not None:
-        mst["swizzle"] = [int(v) for v in swizzle]
-    if depth_mode is not None:
-        mst["depth_mode"] = depth_mode
-    if func is None:
-        ckey = {"1D": "c.x", "RECT": "c.xy", "CUBE": "c.xyz", "2D_ARRAY": "c.xyz"}.get(target, "c.xy")
-        expr = f"texture(tex, {ckey})" if form == "implicit" else f"textureLod(tex, {ckey}, c1.x)"
-        stype = None
-    else:
-        mst.update(compare_mode="COMPARE_REF_TO_TEXTURE", compare_func=func)
-        expr = (f"vec4(texture(tex, {cexpr}))" if form == "implicit"
-                else f"vec4(textureLod(tex, {cexpr}, c1.x))")
-    ref = probe_glsl(cl, mst, [inp, lodin], expr, target=target, sampler_type=stype, internalformat=ifmt,
-                     format=fmt, type=typ, seamless=seamless)
-    params = {k: v for k, v in state.items() if k in ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r",
-                                                        "border_color", "min_lod", "max_lod", "lod_bias",
-                                                        "base_level", "max_level")}
-    if swizzle is not None:
-        params["swizzle"] = [int(v) for v in swizzle]
-    cmp = None if func is None else (shadow.COMPARE_FUNCS[func], refs)
-    got = sample_nd(st, f, params, coords, lod, target=target, groups=fragment_groups(np.arange(n)),
-                    compare=cmp, depth_mode=depth_mode, seamless=seamless)
-    if func is not None:
-        got = np.repeat(got[:, :1], 4, axis=1)  # the shadow lookup's float is channel R
-    return ref, got
+    case = suite.shadow_case("", "", name, target, state, rng, func=func, form=form, n=n, swizzle=swizzle,
+                             depth_mode=depth_mode, mip=mip, seamless=seamless)
+    return suite.probe_feature(case), case.soft["llvmpipe"]()
 
 
 def implicit_case(name, target, state, rng, func, n=512):
     """texture() on a shadow sampler with real per-quad derivatives (1D, 2D, 1D / 2D arrays, cube).
 
+    The case is :func:`conformance.sampler_suite.shadow_implicit_case`:
     pygl_soft's side takes the LOD from :mod:`pygl_soft.soft.sampler.derivs`
     (``quad_derivatives``, ``compute_rho``, ``select_lod``; cube maps:
     ``cube.implicit_selection``) and filters with ``sample_nd(sel=...,
     compare=...)``.
     """
-    from pygl_soft.soft.sampler import cube, derivs
-    from pygl_soft.soft.sampler.state import SamplerParams
-
-    _pyopengl_types()
-    d, layered, stype, cexpr, _ = TARGETS[target]
-    dims, layers = SIZES[target]
-    cl = client_levels(rng, name, dims, layers)
-    f, st = stored_levels(name, cl)
-    ifmt, fmt, typ, _ = FORMATS[name]
-    # per quad: a base coordinate and random derivatives from 1/16 texel to 16 texels
-    rows = n // 256
-    base = make_coords(rng, target, n // 4)
-    if target == "CUBE":
-        d = 3  # the direction is differentiated
-    scale = (2.0 ** rng.uniform(-4, 4, (n // 4, d)) / np.array(dims[:1] * d if target == "CUBE" else dims, F32)
-             * rng.choice([-1, 1], (n // 4, d)))
-    dx = np.where(rng.random((n // 4, 1)) < 0.5, scale, scale * rng.uniform(-1, 1, (n // 4, d))).astype(F32)
-    dy = (scale[:, ::-1] if d >= 2 else scale * F32(0.5)).astype(F32)
-    g = np.zeros((rows, 256, base.shape[1]), F32)
-    bq = base.reshape(rows // 2, 128, -1)
-    for oy in (0, 1):
-        for ox in (0, 1):
-            v = bq.copy()
-            v[..., :d] = (bq[..., :d] + (ox * dx + oy * dy).reshape(rows // 2, 128, d)).astype(F32)
-            g[oy::2, ox::2] = v
-    coords = g.reshape(n, -1)
-    refs = make_refs(rng, f, st, n)
-    inp = np.zeros((n, 4), F32)
-    inp[:, :coords.shape[1]] = coords
-    inp[:, 3] = refs
-    mst = dict(state, compare_mode="COMPARE_REF_TO_TEXTURE", compare_func=func)
-    ref = probe_glsl(cl, mst, [inp], f"vec4(texture(tex, {cexpr}))", target=target, sampler_type=stype,
-                     internalformat=ifmt, format=fmt, type=typ)
-    p = SamplerParams.from_dict({k: v for k, v in state.items() if k not in ("wrap_r",)})
-    if target == "CUBE":
-        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
-            sel = cube.implicit_selection(coords, p, len(st), st[0].shape[1], 256, None, None, None)
-    else:
-        ddx, ddy = derivs.quad_derivatives(coords[:, :d])
-        size = [max(1, s >> p.base_level) for s in dims]
-        rho, squared = derivs.compute_rho(ddx, ddy, size, d, explicit=False)
-        sel = derivs.select_lod(rho, squared, p, len(st))
-    got = sample_nd(st, f, state, coords, 0.0, target=target, groups=fragment_groups(np.arange(n)),
-                    compare=(shadow.COMPARE_FUNCS[func], refs), sel=sel, cube_derivs=target == "CUBE")
-    return ref, np.repeat(got[:, :1], 4, axis=1)
+    case = suite.shadow_implicit_case("", "", name, target, state, rng, func, n)
+    return suite.probe_feature(case), case.soft["llvmpipe"]()
 
 
 def _state(mn, mg, wrap, border):
