@@ -5,12 +5,16 @@ REPEAT), coordinates of a plane seen in perspective, so that the LOD varies
 over the image. llvmpipe draws a full-screen quad into a 512x512 RGBA8
 framebuffer with ``texture()`` (render + glFinish timed, best of 5, after a
 warm-up); pygl_soft evaluates the same per-pixel coordinates with
-:func:`pygl_soft.soft.sampler.plan.plan_for`'s plan. Also times a
+:func:`pygl_soft.soft.sampler.plan.plan_for`'s plan (best of 5 too, after a
+warm-up). Also times a
 nearest-filtered magnification (a plan with no LOD stage) against the
 trilinear minification, to show that a scene pays only for the filtering it
 uses.
 
-Run: ``.venv/bin/python -m conformance.bench_sampler``.
+Run: ``.venv/bin/python -m conformance.bench_sampler [--repeat N]``. With
+``--repeat N`` the llvmpipe / pygl_soft pair is timed N times, alternately,
+and the ratio reported is the median of the N same-run ratios (each run's
+times are best-of as above); the machine's noise then moves it less.
 """
 from __future__ import annotations
 
@@ -109,11 +113,20 @@ def time_soft(levels, coords, params) -> float:
 
     plan = plan_for("2D", lookup(E.GL_RGBA8), params)
     plan.sample(levels, coords, width=SIZE)  # warm
-    return best_of(lambda: plan.sample(levels, coords, width=SIZE), repeats=3)
+    # best of 5, as llvmpipe's time
+    return best_of(lambda: plan.sample(levels, coords, width=SIZE), repeats=5)
 
 
-def main() -> dict:
-    """Run the benchmark and print (and return) the figures."""
+def main(repeat: int = 1) -> dict:
+    """Run the benchmark and print (and return) the figures.
+
+    Parameters
+    ----------
+    repeat : int
+        Number of alternating llvmpipe / pygl_soft timing pairs; the
+        trilinear times and ratio reported are the medians over the pairs
+        (``ratios`` lists each pair's ratio).
+    """
     from pygl_soft.soft.sampler.state import SamplerParams
 
     rng = np.random.default_rng(1)
@@ -123,8 +136,12 @@ def main() -> dict:
                                          "wrap_s": "REPEAT", "wrap_t": "REPEAT"})
     nearest = SamplerParams.from_dict({"min_filter": "NEAREST", "mag_filter": "NEAREST",
                                        "wrap_s": "REPEAT", "wrap_t": "REPEAT"})
-    mesa = time_mesa(levels)
-    soft = time_soft(levels, coords, trilinear)
+    pairs = []
+    for _ in range(max(1, int(repeat))):
+        pairs.append((time_mesa(levels), time_soft(levels, coords, trilinear)))
+    ratios = sorted(s / m for m, s in pairs)
+    mesa = float(np.median([m for m, _ in pairs]))
+    soft = float(np.median([s for _, s in pairs]))
     magnified = (coords * np.float32(1 / 64)).astype(np.float32)  # every quad magnifies
     soft_nearest = time_soft(levels, magnified, nearest)
     soft_tri_mag = time_soft(levels, magnified, trilinear)
@@ -133,7 +150,7 @@ def main() -> dict:
         "samples": samples,
         "mesa_trilinear_ms": 1e3 * mesa,
         "soft_trilinear_ms": 1e3 * soft,
-        "ratio_soft_over_mesa": soft / mesa,
+        "ratio_soft_over_mesa": float(np.median(ratios)),
         "soft_ms_per_million": 1e3 * soft / samples * 1e6,
         "mesa_ms_per_million": 1e3 * mesa / samples * 1e6,
         "soft_nearest_magnification_ms": 1e3 * soft_nearest,
@@ -141,8 +158,15 @@ def main() -> dict:
     }
     for key, value in figures.items():
         print(f"{key:36s} {value:12.2f}")
+    if len(ratios) > 1:
+        print(f"{'ratios (sorted)':36s} " + " ".join(f"{r:.2f}" for r in ratios))
+    figures["ratios"] = ratios
     return figures
 
 
 if __name__ == "__main__":
-    main()
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=1, help="alternating timing pairs (median ratio reported)")
+    main(ap.parse_args().repeat)

@@ -20,8 +20,10 @@ Results are integer texels 0..255 (converted to float by the caller).
 
 :func:`sample_packed` is the fast form of :func:`sample_level` (samples on
 any mix of levels in one pass, channels packed four to a uint64), used by
-:mod:`.sample2d`; :func:`sample_level` and the tap functions stay the
-reference (and serve :mod:`.sample_nd`).
+:mod:`.sample2d`, and :func:`filter_quads` a faster one still for LINEAR
+REPEAT on power-of-two levels with one LOD per 2x2 quad (``texture()``);
+:func:`sample_level` and the tap functions stay the reference (and serve
+:mod:`.sample_nd`).
 """
 from __future__ import annotations
 
@@ -33,7 +35,8 @@ F32 = np.float32
 _ONE_MINUS = F32(1.0) - F32(2.0 ** -24)
 
 __all__ = ["nearest_taps", "linear_taps", "offset_normalised", "lerp8", "sample_level", "cvt_i32",
-           "PackedLevels", "lerp8_packed", "lerp_into", "sample_packed", "unpack"]
+           "PackedLevels", "lerp8_packed", "lerp_into", "sample_packed", "unpack", "PaddedLevels",
+           "filter_quads", "lerp16_into"]
 
 _I32_MIN = -(2 ** 31)
 
@@ -43,8 +46,13 @@ def cvt_i32(x: np.ndarray) -> np.ndarray:
     outside the int32 range (and NaN) give the "integer indefinite" INT32_MIN.
     ``x`` must already be integral; returns int64."""
     with np.errstate(invalid="ignore"):
-        ok = np.abs(x) < F32(2.0 ** 31)
-        return np.where(ok, np.where(ok, x, 0).astype(np.int64), _I32_MIN)
+        bad = ~(np.abs(x) < F32(2.0 ** 31))
+        # (np.copyto with a mask: np.where with a scalar costs ~4 ns a sample)
+        y = np.array(x)
+        np.copyto(y, 0, where=bad)
+        out = y.astype(np.int64)
+        np.copyto(out, _I32_MIN, where=bad)
+        return out
 
 
 def _wrap_i32(v: np.ndarray) -> np.ndarray:
@@ -333,3 +341,225 @@ def sample_packed(packed: PackedLevels, s, t, level, img_filter: int, wrap_s: in
 def unpack(v: np.ndarray) -> np.ndarray:
     """(N,) packed texels -> (N, 4) uint16 channel values."""
     return np.ascontiguousarray(v).view(np.uint16).reshape(-1, 4)
+
+
+# ---------------------------------------------------------------------------
+# Quad-plane path: LINEAR, REPEAT on power-of-two levels, LOD per 2x2 quad
+# ---------------------------------------------------------------------------
+#
+# :func:`filter_quads` computes :func:`sample_packed`'s LINEAR integers for
+# samples laid out as 2x2 quads that share their levels (``texture()``'s
+# per-quad LOD), with less work per sample:
+#
+# * the samples are seen as four *planes* (the quads' top-left, top-right,
+#   bottom-left and bottom-right samples), so a per-quad value (the level's
+#   scale, mask, row start) is an operand broadcast over the planes instead
+#   of a per-sample gather or an expanded copy; both levels of a mip blend
+#   go through each operation together (a leading axis of two);
+# * every level is stored with one extra column and one extra row that repeat
+#   its first column and row (REPEAT's wrap, :class:`PaddedLevels`), all
+#   levels with one common row pitch: the taps ``(x0+1) & (W-1)`` and
+#   ``(y0+1) & (H-1)`` are then element ``+1`` and ``+pitch`` of the first
+#   tap, read through offset views of the texel array (no second wrap, no
+#   second index);
+# * ``rint(u * S*256) - 128`` comes from the bits of ``fl(x + 1.5*2^23 - 128)``
+#   when every ``|x| < 2^21`` in a block (checked per block), see
+#   :func:`_repeat_axis`; otherwise (huge, NaN or infinite coordinates) the
+#   block takes :func:`_cvt_i32_fast`'s x86 conversion, the formula of
+#   :func:`_linear_axis`;
+# * the lerps run on uint16 views of the packed texels, one lane per
+#   element, with the weights copied into the four lanes
+#   (:func:`lerp16_into`): no mask, and SIMD-friendly 16-bit arithmetic.
+#
+# Measured on the benchmark (conformance/bench_sampler.py, 2 cores, numpy
+# 2.4): blocks of 8192 samples (sample2d.QUAD_BLOCK) beat 4096, 16384 and
+# 24576 (by a few per cent; larger blocks leave the L2 cache); a second table
+# of ``256a + 128`` / ``b - a`` for a 3-operation horizontal lerp was slower
+# (twice the table for the gathers to miss in cache); a tighter layout of
+# the levels (the smaller ones side by side: 0.81 MB instead of 1.07 MB for
+# 256x256) made no measurable difference.
+
+_MAGIC_RNE_128 = F32(1.5 * 2.0 ** 23 - 128)
+_FAST_LIMIT = F32(2.0 ** 21)
+
+
+class PaddedLevels:
+    """Power-of-two mip levels ``lo..hi`` laid out for :func:`filter_quads`.
+
+    Level ``L`` occupies rows ``row0[L] .. row0[L] + H`` of a (rows, pitch)
+    uint64 array (channels in 16-bit lanes, as :class:`PackedLevels`):
+    its texels, then its first column again at column ``W`` and its first
+    row again at row ``H``. ``pitch`` is the widest level's width plus one.
+
+    Attributes
+    ----------
+    texels : numpy.ndarray
+        (rows * pitch,) uint64.
+    taps : tuple of 4 numpy.ndarray
+        Views of ``texels`` starting at 0, 1, ``pitch``, ``pitch + 1``: the
+        four taps of a bilinear footprint at one flat index.
+    row0 : numpy.ndarray
+        (n_levels,) int32 first row of each level, by absolute level number.
+    masks : numpy.ndarray
+        (2, n_levels) int32 ``H - 1`` and ``W - 1``.
+    scales : numpy.ndarray
+        (2, n_levels) float32 ``fl(H * 256)`` and ``fl(W * 256)``.
+    small : bool
+        Every side at most 2^14 (what :func:`_repeat_axis`'s fast form needs).
+    """
+
+    def __init__(self, levels, lo: int, hi: int):
+        n = len(levels)
+        sizes = [np.asarray(levels[L]).shape[:2] for L in range(lo, hi + 1)]
+        self.pitch = pitch = max(w for _, w in sizes) + 1
+        rows = sum(h + 1 for h, _ in sizes)
+        grid = np.zeros((rows, pitch), np.uint64)
+        self.row0 = np.zeros(n, np.int32)
+        self.masks = np.zeros((2, n), np.int32)
+        self.scales = np.zeros((2, n), F32)
+        r = 0
+        for L, (h, w) in zip(range(lo, hi + 1), sizes):
+            tex = np.ascontiguousarray(np.asarray(levels[L]).reshape(h, w, 4), np.uint16)
+            grid[r:r + h, :w] = tex.view(np.uint64).reshape(h, w)
+            grid[r:r + h, w] = grid[r:r + h, 0]
+            grid[r + h, :w + 1] = grid[r, :w + 1]
+            self.row0[L] = r
+            self.masks[:, L] = h - 1, w - 1
+            self.scales[:, L] = h * 256, w * 256
+            r += h + 1
+        self.texels = grid.reshape(-1)
+        self.taps = (self.texels, self.texels[1:], self.texels[pitch:], self.texels[pitch + 1:])
+        # masks below 2^14: filter_quads's magic-number rounding applies
+        self.small = max(max(h, w) for h, w in sizes) <= 2 ** 14
+
+    @staticmethod
+    def supports(levels, lo: int, hi: int) -> bool:
+        """True when every level ``lo..hi`` has power-of-two sides (the masks wrap exactly), at most 2^14."""
+        for L in range(lo, hi + 1):
+            h, w = np.asarray(levels[L]).shape[:2]
+            if w & (w - 1) or h & (h - 1) or max(w, h) > 2 ** 14:
+                return False
+        return True
+
+
+_REP4 = np.uint64(0x0001_0001_0001_0001)     # a weight copied into the four 16-bit lanes
+_REP4_256 = np.uint64(256 * 0x0001_0001_0001_0001)
+_U16_128, _U16_8 = np.uint16(128), np.uint16(8)
+
+
+def lerp16_into(a, b, w, iw):
+    """:func:`lerp_into` on uint16 lane views: ``a <- (a*iw + b*w + 128) >> 8`` per lane.
+
+    ``a``, ``b``: uint16 views of packed texels (overwritten, ``a`` holds the
+    result); ``w``, ``iw``: uint16 views of weights copied into every lane
+    (``w * 0x0001000100010001``). Each lane is its own uint16 element, and
+    ``a*iw + b*w + 128 <= 255*256 + 128 < 2^16``: nothing wraps, and with no
+    neighbouring lane to spill into no mask is needed.
+    """
+    a *= iw
+    b *= w
+    a += b
+    a += _U16_128
+    a >>= _U16_8
+    return a
+
+
+def _repeat_axis(f, mask, fast, w32, w, iw):
+    """``(c >> 8) & mask`` (int32) of a POT REPEAT LINEAR axis; its weight ``c & 255`` into ``w``, ``iw``.
+
+    ``f`` holds the products ``fl(u * S*256)`` (overwritten), ``c = rint(f) -
+    128`` as in :func:`_linear_axis`, int32 wrap-around included. ``fast``
+    (every ``|f| < 2^21``, every mask below ``2^14``): ``fl(f + 1.5*2^23 - 128)``
+    rounds half-to-even to the integer ``2^23 + 2^22 + c`` (the float spacing
+    is 1 there), whose bits are ``0x4B400000 + c``: the same low byte, and
+    above it ``0x4B4000 + (c >> 8)``, whose ``0x4B4000`` (lowest bit 2^14)
+    the mask removes. ``w``, ``iw`` (uint64) get the weight and ``256 -``
+    weight in all four 16-bit lanes, for :func:`lerp16_into`.
+    """
+    if fast:
+        f += _MAGIC_RNE_128
+        c = f.view(np.int32)
+    else:
+        c = _cvt_i32_fast(np.rint(f, out=f))
+        c -= 128
+    np.bitwise_and(c, 255, out=w32)
+    np.multiply(w32, _REP4, out=w, dtype=np.uint64, casting="unsafe")
+    np.subtract(_REP4_256, w, out=iw)
+    c >>= 8
+    c &= mask
+    return c
+
+
+def filter_quads(padded: PaddedLevels, s, t, levels, bound=None, scratch=None) -> np.ndarray:
+    """:func:`sample_packed` (LINEAR, REPEAT, power-of-two levels) for samples grouped in quads.
+
+    Parameters
+    ----------
+    padded : PaddedLevels
+        Holds every level in ``levels``.
+    s, t : numpy.ndarray
+        float32 coordinates of the samples, e.g. (2, 2, rows, cols) planes of
+        quad corners (contiguous planes are fastest); the per-quad shape
+        (``levels.shape[1:]``) must match their trailing axes.
+    levels : numpy.ndarray
+        (K, ...) int: ``K`` absolute levels per quad (two for a mip blend),
+        each filtered at every sample of its quad.
+    bound : float, optional
+        An upper bound of ``|s|`` and ``|t|`` (NaN when a coordinate is NaN);
+        computed when not given.
+    scratch : dict, optional
+        Reused buffers (keyed by shape and role), so that repeated calls on
+        blocks of one size allocate nothing.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(K,) + s.shape`` uint64 filtered texels in 16-bit lanes, equal to
+        :func:`sample_packed`'s (and :func:`sample_level`'s) for each sample
+        on each of its levels. A view of a ``scratch`` buffer when
+        ``scratch`` is given.
+    """
+    levels = np.asarray(levels, np.intp)
+    k = levels.shape[0]
+    # per-quad operands broadcast over the sample axes that precede the quad axes
+    lq = levels.reshape((k,) + (1,) * (s.ndim - levels.ndim + 1) + levels.shape[1:])
+    shape = (k,) + s.shape
+    scratch = {} if scratch is None else scratch
+
+    def buf(role, dtype, lead=()):
+        key = (role, shape)
+        b = scratch.get(key)
+        if b is None:
+            b = scratch[key] = np.empty(lead + shape, dtype)
+        return b
+
+    # per-quad table entries (np.take of 1-D tables: contiguous results)
+    hs, ws = padded.scales[0].take(lq), padded.scales[1].take(lq)
+    if bound is None:
+        bound = max(float(np.max(np.abs(s))), float(np.max(np.abs(t))))
+    # every |fl(u * S*256)| < 2^21 (False for NaN): the magic-number rounding is exact
+    fast = padded.small and bound * max(float(hs.max()), float(ws.max())) < _FAST_LIMIT
+    w32 = buf("w32", np.int32)
+    wy, iwy = buf("wy", np.uint64), buf("iwy", np.uint64)
+    wx, iwx = buf("wx", np.uint64), buf("iwx", np.uint64)
+    y = _repeat_axis(np.multiply(t, hs, out=buf("fy", F32)), padded.masks[0].take(lq), fast, w32, wy, iwy)
+    x = _repeat_axis(np.multiply(s, ws, out=buf("fx", F32)), padded.masks[1].take(lq), fast, w32, wx, iwx)
+    # flat index of the first tap: (row0 + y) * pitch + x (int32, far below
+    # 2^31), widened once for the gathers
+    y += padded.row0.take(lq)
+    y *= np.int32(padded.pitch)
+    y += x
+    idx = buf("idx", np.int64)
+    np.copyto(idx, y)
+    t00, t01, t10, t11 = padded.taps
+    left, right = buf("left", np.uint64, (2,)), buf("right", np.uint64, (2,))
+    # (the indices are in range: mode="wrap" changes nothing, and is the fastest)
+    t00.take(idx, out=left[0], mode="wrap")
+    t10.take(idx, out=left[1], mode="wrap")
+    t01.take(idx, out=right[0], mode="wrap")
+    t11.take(idx, out=right[1], mode="wrap")
+    u16 = np.uint16
+    # top and bottom rows with weight wx, then the two with weight wy
+    rows = lerp16_into(left.view(u16), right.view(u16), wx.view(u16), iwx.view(u16))
+    lerp16_into(rows[0], rows[1], wy.view(u16), iwy.view(u16))
+    return left[0]

@@ -29,26 +29,68 @@ from .state import LINEAR, NEAREST, SamplerParams, mip_filter
 
 F32 = np.float32
 
-__all__ = ["quad_rho2", "quad_rho2_grid", "expand_quads", "implicit_levels", "fast_log2"]
+__all__ = ["quad_rho2", "quad_rho2_grid", "expand_quads", "implicit_levels", "fast_log2", "ftz"]
 
 
-def quad_rho2_grid(coords: np.ndarray, width: int, size) -> np.ndarray:
-    """(rows / 2, width / 2) float32 rho^2, one per 2x2 quad; N a multiple of 2 * width."""
+_TINY = F32(2.0 ** -126)  # the smallest normal float32
+
+
+def _has_denormal(x: np.ndarray) -> bool:
+    """True when the float32 array ``x`` holds a (nonzero) denormal."""
+    if x.size == 0:
+        return False
+    bits = np.abs(x).view(np.uint32)
+    # |x| bits minus one: zeros wrap to 0xFFFFFFFF, denormals become
+    # 0 .. 0x7FFFFE, normals, infinities and NaN stay at 0x7FFFFF and above
+    bits -= np.uint32(1)
+    return bool(bits.min() < np.uint32(0x7FFFFF))
+
+
+def ftz(x: np.ndarray, inplace: bool = False) -> np.ndarray:
+    """:func:`flush_denormals`'s values: denormal float32 become zeros of their sign.
+
+    Returns ``x`` itself when it holds no denormal (three passes, one of
+    them a reduction, instead of a copy and three passes); otherwise a
+    flushed copy, or ``x`` flushed in place with ``inplace``.
+    """
+    x = np.asarray(x, F32)
+    if not _has_denormal(x):
+        return x
+    if not inplace:
+        x = x.copy()
+    # a denormal times zero is the zero of its sign (and a zero stays itself)
+    np.multiply(x, F32(0), out=x, where=np.abs(x) < _TINY)
+    return x
+
+
+def quad_rho2_grid(coords: np.ndarray, width: int, size, flushed: bool = False) -> np.ndarray:
+    """(rows / 2, width / 2) float32 rho^2, one per 2x2 quad; N a multiple of 2 * width.
+
+    ``flushed``: the caller has already flushed denormal coordinates (DAZ).
+    """
     W, H = size
-    c = flush_denormals(np.asarray(coords, F32)).reshape(-1, width, 2)
-    tl = c[0::2, 0::2]
-    ddx = flush_denormals((c[0::2, 1::2] - tl).astype(F32))
-    ddy = flush_denormals((c[1::2, 0::2] - tl).astype(F32))
-    dim = np.array([W, H], F32)
+    c = np.asarray(coords, F32).reshape(-1, width, 2)
+    if not flushed:
+        c = ftz(c)
+    # s and t apart: (rows / 2, width / 2) views with long inner loops
+    s, t = c[..., 0], c[..., 1]
 
-    def sq(d):
-        # each result flushed to zero when denormal (the JIT's FTZ)
-        v = flush_denormals((d * dim).astype(F32))
-        v = flush_denormals((v * v).astype(F32))
-        return flush_denormals((v[..., 0] + v[..., 1]).astype(F32))
+    def sq(d0, d1):
+        # fl(W*ds)^2 + fl(H*dt)^2 with the JIT's FTZ after each operation;
+        # only the differences and the squares can be denormal: a normal or
+        # zero d times an integer size >= 1 is not, nor a sum of two
+        # non-negative normal or zero values
+        v0 = np.multiply(ftz(d0, True), F32(W), out=d0)
+        v1 = np.multiply(ftz(d1, True), F32(H), out=d1)
+        v0 = ftz(np.multiply(v0, v0, out=v0), True)
+        v1 = ftz(np.multiply(v1, v1, out=v1), True)
+        return np.add(v0, v1, out=v0)
 
+    s_tl, t_tl = s[0::2, 0::2], t[0::2, 0::2]
+    # ddx = TR - TL, ddy = BL - TL
+    a = sq(s[0::2, 1::2] - s_tl, t[0::2, 1::2] - t_tl)
+    b = sq(s[1::2, 0::2] - s_tl, t[1::2, 0::2] - t_tl)
     # x86 maxps: a NaN rho_x gives rho_y (measured)
-    a, b = sq(ddx), sq(ddy)
     return np.where(a > b, a, b).astype(F32)
 
 
@@ -103,7 +145,11 @@ def implicit_levels(rho2: np.ndarray, params: SamplerParams, n_levels: int):
     ip = np.floor(lam)
     frac = (lam - ip).astype(F32)
     l0 = first + cvt_i32(ip)
-    low, high = l0 < first, l0 >= last
-    l0 = np.where(low, first, np.where(high, last, l0))
-    l1 = np.where(low | high, l0, l0 + 1)
-    return is_min, l0, l1, np.where(low | high, F32(0), frac).astype(F32)
+    # below the first level: first, frac 0; at or past the last: last, frac 0
+    # (np.clip and masked np.copyto rather than np.where with scalars)
+    edge = (l0 < first) | (l0 >= last)
+    l0 = np.clip(l0, first, last)
+    l1 = l0 + 1
+    np.copyto(l1, l0, where=edge)
+    np.copyto(frac, F32(0), where=edge)
+    return is_min, l0, l1, frac

@@ -170,11 +170,15 @@ class SamplerPlan:
         if self.lod == "none" and not self.aniso:
             # one level, one filter: no LOD is computed
             lod, bias, grads, unit_bias = np.zeros(n, F32), None, None, 0.0
+        compare = self._compare(refs, n)
+        implicit = lod is None
+        simple = offsets is None and compare is None and not self.aniso and unit_bias == 0.0
+        if self.fast_2d and simple and bias is None and grads is None and implicit:
+            from .sample2d import sample_2d_implicit
+            return sample_2d_implicit(levels, self.params, coords, width=width)
         if groups is None:
             from .sample2d import fragment_groups
             groups = fragment_groups(np.arange(n), width)
-        compare = self._compare(refs, n)
-        implicit = lod is None
         if self.path == "integer":
             from .fetch import sample_integer
             if implicit:
@@ -187,11 +191,8 @@ class SamplerPlan:
             return sample_cube_implicit(levels, self.fmt, self._dict(), coords, width=width, seamless=self.seamless,
                                         groups=groups, ddx=ddx, ddy=ddy, bias=bias, compare=compare,
                                         depth_mode=self.depth_mode)
-        simple = offsets is None and compare is None and not self.aniso and unit_bias == 0.0
         if self.fast_2d and simple and bias is None and grads is None:
-            from .sample2d import sample_2d, sample_2d_implicit
-            if implicit:
-                return sample_2d_implicit(levels, self.params, coords, width=width)
+            from .sample2d import sample_2d
             return sample_2d(levels, self.params, coords, lod, groups=groups)
         if self.target not in ("CUBE", "RECT") and (implicit or bias is not None or unit_bias or self.aniso):
             if offsets is not None:

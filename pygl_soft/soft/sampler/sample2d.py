@@ -15,7 +15,9 @@ nearest filter. So a sample's bits can depend on its neighbours: pass
 
 :func:`sample_2d_implicit` is the ``texture()`` variant (LOD per 2x2 quad,
 :mod:`.implicit`); a per-quad LOD lets the 8-bit path serve different min
-and mag filters too, deciding per quad.
+and mag filters too, deciding per quad. With LINEAR min and mag filters,
+REPEAT and power-of-two levels it filters whole quads at a time
+(:func:`_filter_aos_quads`, :func:`.filter8.filter_quads`; the same bits).
 """
 from __future__ import annotations
 
@@ -57,6 +59,9 @@ def linear_groups(minf: int, magf: int, is_min: np.ndarray, groups=None):
     return any_lin[inv], ~needs_linear
 
 
+_GROUP_CHUNK = 65536
+
+
 def fragment_groups(index: np.ndarray, width: int = 256) -> np.ndarray:
     """SIMD-vector id of each fragment of a ``width``-wide framebuffer, in row-major order.
 
@@ -65,8 +70,28 @@ def fragment_groups(index: np.ndarray, width: int = 256) -> np.ndarray:
     (x // 4, y // 2).
     """
     index = np.asarray(index, np.int64)
+    per_row = (width + 3) // 4
+    if width > 0 and width & (width - 1) == 0:
+        # a power-of-two width: floor division and modulo are exactly an
+        # arithmetic shift and a mask (negative indices included); in chunks,
+        # so that the one temporary stays in cache (measured 3x faster on
+        # 512x512 than whole-array temporaries)
+        k = int(width).bit_length() - 1
+        flat = index.reshape(-1)
+        g = np.empty(index.shape, np.int64)
+        out = g.reshape(-1)
+        tmp = np.empty(min(flat.size, _GROUP_CHUNK), np.int64)
+        for a in range(0, flat.size, _GROUP_CHUNK):
+            b = min(a + _GROUP_CHUNK, flat.size)
+            ga, ta = out[a:b], tmp[:b - a]
+            np.right_shift(flat[a:b], k + 1, out=ga)
+            ga *= per_row
+            np.bitwise_and(flat[a:b], width - 1, out=ta)
+            ta >>= 2
+            ga += ta
+        return g
     x, y = index % width, index // width
-    return (y // 2) * ((width + 3) // 4) + x // 4
+    return (y // 2) * per_row + x // 4
 
 
 def _per_level(levels, lv, fn, n, dtype):
@@ -134,10 +159,16 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> 
     different min and mag filters, chosen per quad (it samples one quad at
     a time).
     """
-    from .implicit import expand_quads, implicit_levels, quad_rho2_grid
+    from .implicit import expand_quads, ftz, implicit_levels, quad_rho2_grid
 
     with np.errstate(invalid="ignore", over="ignore"):
-        levels, params, coords = _prepare(levels, params, coords)
+        if isinstance(params, dict):
+            params = SamplerParams.from_dict(params)
+        if isinstance(levels, np.ndarray):
+            levels = [levels]
+        # DAZ as _prepare, without a copy when there is no denormal (nothing
+        # below writes to the coordinates)
+        coords = ftz(np.ascontiguousarray(np.asarray(coords, F32).reshape(-1, 2)))
         n = coords.shape[0]
         if n % (2 * width):
             raise ValueError("sample_2d_implicit: coords must fill whole rows of quads")
@@ -147,24 +178,27 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> 
         # the level selection is elementwise: run it once per quad, then
         # give each quad's four samples its result
         # (an array returned twice, such as level0 == level1, is expanded once)
-        rho2 = quad_rho2_grid(coords, width, (wb, hb))
+        rho2 = quad_rho2_grid(coords, width, (wb, hb), flushed=True)
+        per_quad = implicit_levels(rho2.reshape(-1), params, len(levels))
+        if _quads_path(levels, params, per_quad):
+            return _filter_aos_quads(levels, params, coords, width, per_quad)
         expanded = {}
         sel = []
-        for v in implicit_levels(rho2.reshape(-1), params, len(levels)):
+        for v in per_quad:
             if id(v) not in expanded:
                 expanded[id(v)] = expand_quads(np.asarray(v).reshape(rho2.shape))
             sel.append(expanded[id(v)])
         simple = (REPEAT, CLAMP_TO_EDGE)
         aos = params.wrap_s in simple and params.wrap_t in simple
-        i = np.arange(n)
         if aos:
             # the 8-bit path needs each sample's quad top-left (and only
             # when min and mag filters differ); the float path its vector
             quad_tl = None
             if image_filter(params.min_filter) != image_filter(params.mag_filter):
+                i = np.arange(n)
                 quad_tl = (i // width // 2 * 2) * width + (i % width) // 2 * 2
             return _filter(levels, params, coords, sel, None, True, quad_tl)
-        return _filter(levels, params, coords, sel, fragment_groups(i, width), False, None)
+        return _filter(levels, params, coords, sel, fragment_groups(np.arange(n), width), False, None)
 
 
 #: samples per block on the 8-bit path: its temporaries (a few dozen
@@ -226,6 +260,80 @@ def _filter_aos(levels, params, s, t, sel, quad_tl, pot):
             # c is this block's scratch: lerp its l0 half in place with its l1 half
             c = filter8.lerp_into(c[:b - a], c[b - a:], w8[a:b], iw8[a:b])
         filterf.to_float(filter8.unpack(c), out=out[a:b])
+    return out
+
+
+#: samples per block on the quad-plane path (:func:`.filter8.filter_quads`)
+QUAD_BLOCK = 8192
+
+
+def _quads_path(levels, params, per_quad) -> bool:
+    """True when :func:`_filter_aos_quads` serves ``texture()`` with this state.
+
+    LINEAR min and mag image filters (any mip filter), REPEAT on both axes and
+    power-of-two levels (level 0 decides llvmpipe's REPEAT formula, every
+    sampled level must also be one for the padded layout's wrap).
+    """
+    if not (params.wrap_s == REPEAT and params.wrap_t == REPEAT
+            and image_filter(params.min_filter) == LINEAR and image_filter(params.mag_filter) == LINEAR):
+        return False
+    _, l0, l1, _ = per_quad
+    if l0.size == 0:
+        return False
+    blend = mip_filter(params.min_filter) == LINEAR
+    lo, hi = int(l0.min()), int((l1 if blend else l0).max())
+    return filter8.PaddedLevels.supports(levels, 0, 0) and filter8.PaddedLevels.supports(levels, lo, hi)
+
+
+def _filter_aos_quads(levels, params, coords, width, per_quad):
+    """The AoS 8-bit path for ``texture()`` with LINEAR filters and POT REPEAT, a quad at a time.
+
+    The integers of :func:`_filter_aos` (per-sample levels expanded from the
+    quads): each block of quad rows is filtered as four planes of quad
+    corners sharing per-quad level data (:func:`.filter8.filter_quads`),
+    the mip blend ``lerp(c0, c1, trunc(frac * 256))`` (``lp_build_sample_mipmap``)
+    weighted per quad, and the result put back in row-major order.
+    """
+    _, l0, l1, frac = per_quad
+    n = coords.shape[0]
+    h2, w2 = n // width // 2, width // 2
+    blend = mip_filter(params.min_filter) == LINEAR
+    l0 = l0.reshape(h2, w2)
+    lo, hi = int(l0.min()), int((l1 if blend else l0).max())
+    padded = filter8.PaddedLevels(levels, lo, hi)
+    if blend:
+        l1 = l1.reshape(h2, w2)
+        # lp_build_sample_mipmap (AoS): weight trunc(frac * 256), clamped at 0
+        w8 = np.maximum(np.trunc((frac * F32(256)).astype(F32)).astype(np.int64), 0)
+        # in all four 16-bit lanes, for filter8.lerp16_into (on uint16 views)
+        w8 = (w8.astype(np.uint64) * np.uint64(0x0001_0001_0001_0001)).reshape(h2, w2)
+        iw8 = (np.uint64(256 * 0x0001_0001_0001_0001) - w8).view(np.uint16)
+        w8 = w8.view(np.uint16)
+    # planes: s[a, b, i, j] is the sample at pixel (2j + b, 2i + a)
+    s = np.ascontiguousarray(coords[:, 0].reshape(h2, 2, w2, 2).transpose(1, 3, 0, 2))
+    t = np.ascontiguousarray(coords[:, 1].reshape(h2, 2, w2, 2).transpose(1, 3, 0, 2))
+    out = np.empty((n, 4), F32)
+    rb = max(1, QUAD_BLOCK // (4 * w2))
+    # each block's largest |coordinate| (NaN if one is NaN), for the
+    # magic-number rounding's range check (filter8.filter_quads)
+    starts = np.arange(0, n * 2, 4 * width * rb)
+    flat = coords.reshape(-1)
+    bounds = np.maximum(np.maximum.reduceat(flat, starts), -np.minimum.reduceat(flat, starts)).tolist()
+    rows = np.empty((rb, 2, w2, 2), np.uint64)
+    scratch = {}
+    lv = np.stack([l0, l1]) if blend else l0[None]
+    for r0 in range(0, h2, rb):
+        r1 = min(r0 + rb, h2)
+        sb, tb = s[:, :, r0:r1], t[:, :, r0:r1]
+        c = filter8.filter_quads(padded, sb, tb, lv[:, r0:r1], bounds[r0 // rb], scratch)
+        if blend:
+            filter8.lerp16_into(c[0].view(np.uint16), c[1].view(np.uint16), w8[r0:r1], iw8[r0:r1])
+        c = c[0]
+        blk = rows[:r1 - r0]
+        for a in (0, 1):            # back to row-major order (four copies with
+            for b in (0, 1):        # long inner loops beat one transposed copy)
+                blk[:, a, :, b] = c[a, b]
+        filterf.to_float(filter8.unpack(blk.reshape(-1)), out=out[2 * width * r0:2 * width * r1])
     return out
 
 
