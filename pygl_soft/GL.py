@@ -15,11 +15,20 @@ from .core import framebuffer as _framebuffer
 from .core import matrix_calls as _matrix_calls
 from .core import immediate_calls as _immediate_calls
 from .core import state_calls as _state_calls
+from .core import array_calls as _array_calls
+from .core import buffer_calls as _buffer_calls
+from .core import list_calls as _list_calls
+from .core import texgen_calls as _texgen_calls
+from .core import fog_calls as _fog_calls
+from .core import blend_calls as _blend_calls
+from .core import secondary_calls as _secondary_calls
 
 _MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer,
-            _matrix_calls, _immediate_calls, _state_calls)
+            _matrix_calls, _immediate_calls, _state_calls, _texgen_calls, _fog_calls, _blend_calls,
+            _array_calls, _buffer_calls, _list_calls, _secondary_calls)
 for _module in _MODULES:
     for _name in _module.__all__:
-        # between glBegin and glEnd most entry points are GL_INVALID_OPERATION
-        globals()[_name] = _immediate_calls.guard(getattr(_module, _name))
+        # between glBegin and glEnd most entry points are GL_INVALID_OPERATION; between
+        # glNewList and glEndList the compiled ones go into the list (core/list_calls.py)
+        globals()[_name] = _list_calls.compiling(_immediate_calls.guard(getattr(_module, _name)))
 del _module, _name

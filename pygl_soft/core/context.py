@@ -66,6 +66,17 @@ class Context:
         #: Fixed-function drawing state (matrices, viewport, current attributes,
         #: glBegin/glEnd, texture enables and environments): pygl_soft.pipeline.
         self.ff = PipelineState(self.width, self.height)
+        from ..pipeline.arrays import ClientArrays
+
+        #: Buffer objects (core/buffer_calls.py) and the buffer bound to each target (None: 0).
+        self.buffers = NameTable()
+        self.buffer_bindings: dict = {}
+        #: The conventional vertex arrays of the default vertex array object (core/array_calls.py).
+        self.arrays = ClientArrays()
+        from .list_calls import ListState
+
+        #: Display lists (core/list_calls.py): names, the list being compiled, glListBase.
+        self.lists = ListState()
 
     def record_error(self, code: int, message: str) -> None:
         """Record a GL error; only the first one stays until glGetError."""

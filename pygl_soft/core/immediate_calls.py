@@ -1,4 +1,4 @@
-"""Immediate mode: glBegin/glEnd, glVertex, glTexCoord, glMultiTexCoord, glColor in all variants.
+"""Immediate mode: glBegin/glEnd, glVertex, glTexCoord, glMultiTexCoord, glColor, glNormal in all variants.
 
 Conversions follow Mesa's vbo module (``src/mesa/vbo/vbo_attrib_tmp.h``)
 and ``main/macros.h``, in float32 as the C code computes them:
@@ -28,6 +28,7 @@ import numpy as np
 from . import enums as E
 from .entry import current_context, entry, _snapshot
 from .errors import invalid_enum, invalid_operation
+from ..pipeline.normals import current_normal
 
 F32 = np.float32
 
@@ -94,6 +95,8 @@ def _vertex(ctx, values):
     imm.positions.append(_pad(values, (0, 0, 0, 1)))
     imm.colors.append(ctx.ff.color.copy())
     imm.texcoords.append(ctx.ff.texcoord.copy())
+    imm.normals = getattr(imm, "normals", [])
+    imm.normals.append(current_normal(ctx).copy())
 
 
 def _make(name, n_args, t, vector, action, leading=0):
@@ -141,6 +144,10 @@ def _build():
             for vec in (False, True):
                 name = f"glColor{n}{t}{'v' if vec else ''}"
                 _define(name, _make(name, n, t, vec, lambda ctx, vals, t=t: _set_color(ctx, vals, t)))
+    for t in ("b", "d", "f", "i", "s"):
+        for vec in (False, True):
+            name = f"glNormal3{t}{'v' if vec else ''}"
+            _define(name, _make(name, 3, t, vec, lambda ctx, vals, t=t: _set_normal(ctx, vals, t)))
 
 
 def _multi_texcoord(ctx, target, values):
@@ -152,6 +159,13 @@ def _multi_texcoord(ctx, target, values):
 def _set_color(ctx, values, t):
     vals = [_color_float(v, t) for v in values]
     ctx.ff.color = _pad(vals, (0, 0, 0, 1))
+
+
+def _set_normal(ctx, values, t):
+    # vbo_attrib_tmp.h: glNormal3b/s/i use the signed normalised conversions of the colours
+    # (BYTE_TO_FLOAT etc.; measured bit for bit: 5 -> 11/255, 32767 -> 1, -2147483648 -> -1)
+    with np.errstate(all="ignore"):  # glNormal3d: a double past the float range becomes +-Inf
+        ctx.ff.normal = np.array([_color_float(v, t) for v in values], F32)
 
 
 _build()
@@ -172,6 +186,7 @@ def glBegin(ctx, mode):
     imm = ctx.ff.immediate
     imm.mode = mode
     imm.positions, imm.colors, imm.texcoords = [], [], []
+    imm.normals = []
 
 
 @entry()
@@ -181,13 +196,16 @@ def glEnd(ctx):
     if imm.mode is None:
         raise invalid_operation("glEnd")
     mode, pos, col, tc = imm.mode, imm.positions, imm.colors, imm.texcoords
+    normals = getattr(imm, "normals", [])
     imm.mode = None
     imm.positions, imm.colors, imm.texcoords = [], [], []
+    imm.normals = []
     if not pos:
         return
     from ..pipeline.draw import draw_arrays
 
-    draw_arrays(ctx, mode, np.array(pos, F32), np.array(col, F32), np.array(tc, F32))
+    draw_arrays(ctx, mode, np.array(pos, F32), np.array(col, F32), np.array(tc, F32),
+                normals=np.array(normals, F32).reshape(-1, 3))
 
 
 # --------------------------------------------------------------------------
@@ -242,3 +260,13 @@ def guard(fn):
 
     guarded.gl_name = name
     return guarded
+
+
+def _register_queries():
+    from . import queries
+
+    # get.c: CURRENT_NORMAL is TYPE_FLOATN_3 (glGetIntegerv would scale it; not modelled)
+    queries.register(E.GL_CURRENT_NORMAL, lambda ctx: [float(v) for v in current_normal(ctx)])
+
+
+_register_queries()

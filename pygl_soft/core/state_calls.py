@@ -25,7 +25,9 @@ import numpy as np
 
 from . import enums as E
 from .entry import entry
-from .errors import invalid_enum, invalid_value
+from .combine_calls import COMBINE_PNAMES as _COMBINE_PNAMES, get_combine, set_combine
+from .errors import invalid_enum, invalid_operation, invalid_value
+from ..pipeline.fragstate import fragment_state
 from ..pipeline.state import MAX_TEXTURE_COORDS
 
 F32 = np.float32
@@ -60,7 +62,7 @@ OTHER_CAPS = {getattr(E, n) for n in (
 #: enabled by default (GL 4.6 compatibility state tables)
 DEFAULT_ON = {E.GL_DITHER, E.GL_MULTISAMPLE}
 
-_ENV_MODES = {E.GL_MODULATE, E.GL_BLEND, E.GL_DECAL, E.GL_REPLACE, E.GL_ADD, E.GL_COMBINE}
+_ENV_MODES = {E.GL_MODULATE, E.GL_BLEND, E.GL_DECAL, E.GL_REPLACE, E.GL_ADD, E.GL_COMBINE, 0x8503}  # + COMBINE4_NV
 GL_REPLACE_EXT = 0x8062
 
 
@@ -88,7 +90,15 @@ def _check_cap(cap):
     return cap
 
 
+_TEXGEN_CAPS = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
+
+
 def _set_cap(ctx, cap, state):
+    if cap in _TEXGEN_CAPS:  # per coordinate unit (pipeline/texgen.py)
+        from ..pipeline import texgen
+
+        texgen.set_enabled(ctx, cap, state)
+        return
     if cap in TEXTURE_TARGET_CAPS:
         if ctx.active_unit >= MAX_TEXTURE_COORDS:
             return
@@ -117,6 +127,10 @@ def glDisable(ctx, cap):
 def glIsEnabled(ctx, cap):
     """Whether a capability is enabled (GL_TRUE / GL_FALSE)."""
     cap = _check_cap(cap)
+    if cap in _TEXGEN_CAPS:
+        from ..pipeline import texgen
+
+        return np.uint8(texgen.is_enabled(ctx, cap))
     if cap in TEXTURE_TARGET_CAPS:
         if ctx.active_unit >= MAX_TEXTURE_COORDS:
             return np.uint8(0)
@@ -127,6 +141,7 @@ def glIsEnabled(ctx, cap):
 
 
 def _texenv(ctx, target, pname, values):
+    # texenv.c (_mesa_texenvfv_indexed): every parameter arrives as floats, enums as (GLint) param[0]
     target, pname = int(target), int(pname)
     if target == E.GL_TEXTURE_FILTER_CONTROL:
         # texenv.c: the unit's LOD bias, for any texture image unit
@@ -134,24 +149,45 @@ def _texenv(ctx, target, pname, values):
             raise invalid_enum(f"glTexEnv(pname=0x{pname:04X})")
         ctx.ff.unit_lod_bias[ctx.active_unit] = float(F32(values[0]))
         return
+    if target == E.GL_POINT_SPRITE:
+        if ctx.active_unit >= MAX_TEXTURE_COORDS:
+            raise invalid_operation(f"glTexEnv(texunit={ctx.active_unit})")
+        if pname != E.GL_COORD_REPLACE:
+            raise invalid_enum(f"glTexEnv(pname=0x{pname:04X})")
+        flag = _as_enum(values[0])
+        if flag not in (0, 1):
+            raise invalid_value(f"glTexEnv(param=0x{flag:x})")
+        fs = fragment_state(ctx)
+        bit = 1 << ctx.active_unit
+        fs.coord_replace = (fs.coord_replace | bit) if flag else (fs.coord_replace & ~bit)
+        return
     if target != E.GL_TEXTURE_ENV:
         raise invalid_enum(f"glTexEnv(target=0x{target:04X})")
     if ctx.active_unit >= MAX_TEXTURE_COORDS:
         return  # texenv.c: calls for non-fixed-function units are ignored
     env = ctx.ff.texenv[ctx.active_unit]
     if pname == E.GL_TEXTURE_ENV_MODE:
-        mode = int(values[0])
+        mode = _as_enum(values[0])
         if mode == GL_REPLACE_EXT:
             mode = E.GL_REPLACE
         if mode not in _ENV_MODES:
             raise invalid_enum(f"glTexEnv(param=0x{mode:04X})")
         env.mode = mode
     elif pname == E.GL_TEXTURE_ENV_COLOR:
-        if len(values) < 4:
-            raise ValueError("glTexEnv(GL_TEXTURE_ENV_COLOR) needs 4 values")
-        env.color = tuple(float(min(max(F32(v), F32(0)), F32(1))) for v in values[:4])
+        vals = (list(values) + [0.0] * 4)[:4]  # glTexEnvf/i: the other three are 0
+        env.color = tuple(float(min(max(F32(v), F32(0)), F32(1))) for v in vals)
+    elif pname in _COMBINE_PNAMES:
+        set_combine(fragment_state(ctx).combine[ctx.active_unit], pname, F32(values[0]))
     else:
         raise invalid_enum(f"glTexEnv(pname=0x{pname:04X})")
+
+
+def _as_enum(v) -> int:
+    """(GLint) of the float parameter, as texenv.c converts it."""
+    f = float(F32(v))
+    if f != f or abs(f) >= 2.0 ** 31:
+        return -2 ** 31  # x86 cvttss2si's "integer indefinite"
+    return int(f)
 
 
 @entry()
@@ -183,22 +219,30 @@ def glTexEnvfv(ctx, target, pname, params):
 
 
 def _get_texenv(ctx, target, pname):
+    # texenv.c (get_texenvi): a bad pname records GL_INVALID_ENUM and writes nothing
     target, pname = int(target), int(pname)
     if target == E.GL_TEXTURE_FILTER_CONTROL:
         if pname != E.GL_TEXTURE_LOD_BIAS:
             raise invalid_enum(f"glGetTexEnv(pname=0x{pname:04X})")
         return [ctx.ff.unit_lod_bias.get(ctx.active_unit, 0.0)]
+    if target == E.GL_POINT_SPRITE:
+        if pname == E.GL_COORD_REPLACE and ctx.active_unit >= MAX_TEXTURE_COORDS:
+            raise invalid_operation(f"glGetTexEnv(texunit={ctx.active_unit})")
+        if pname != E.GL_COORD_REPLACE:
+            raise invalid_enum(f"glGetTexEnv(pname=0x{pname:04X})")
+        return [int(bool(fragment_state(ctx).coord_replace >> ctx.active_unit & 1))]
     if target != E.GL_TEXTURE_ENV:
         raise invalid_enum(f"glGetTexEnv(target=0x{target:04X})")
     if ctx.active_unit >= MAX_TEXTURE_COORDS:
         # texenv.c: no fixed-function unit, nothing written (PyOpenGL's zeroed output; measured 0)
-        if pname in (E.GL_TEXTURE_ENV_MODE, E.GL_TEXTURE_ENV_COLOR):
-            return [0] * (4 if pname == E.GL_TEXTURE_ENV_COLOR else 1)
-    env = ctx.ff.texenv[min(ctx.active_unit, MAX_TEXTURE_COORDS - 1)]
+        return [0] * (4 if pname == E.GL_TEXTURE_ENV_COLOR else 1)
+    env = ctx.ff.texenv[ctx.active_unit]
     if pname == E.GL_TEXTURE_ENV_MODE:
         return [env.mode]
     if pname == E.GL_TEXTURE_ENV_COLOR:
         return list(env.color)
+    if pname in _COMBINE_PNAMES:
+        return [get_combine(fragment_state(ctx).combine[ctx.active_unit], pname)]
     raise invalid_enum(f"glGetTexEnv(pname=0x{pname:04X})")
 
 

@@ -7,6 +7,8 @@
 * Texture coordinates reach the sampler divided by q: ``c * fl(1/q)``
   (``tex->projector``, lowered to a reciprocal and a multiply; an exact
   no-op when q is 1).
+* Cube maps sample the direction (s, t, r) / q; shadow samplers compare
+  with the next coordinate / q (:func:`sample_unit`).
 * Sampling goes through the sampler's plan
   (:func:`pygl_soft.soft.sampler.plan_for`): ``texture()`` with the LOD of
   each 2x2 quad, the unit's GL_TEXTURE_LOD_BIAS added.
@@ -24,13 +26,15 @@ from ..soft.sampler import SamplerParams, plan_for
 
 F32 = np.float32
 
-__all__ = ["unit_texture", "sampler_inputs", "sample_unit", "to_unorm8", "TARGET_NAMES"]
+__all__ = ["unit_texture", "sampler_inputs", "sample_unit", "apply_units", "to_unorm8", "TARGET_NAMES",
+           "vertex_extras", "interpolate_extras", "color_ops", "alpha_passes", "write_colors", "FRAGMENT_CAPS",
+           "FLAT_EXTRAS"]
 
 _PRECEDENCE = (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D, E.GL_TEXTURE_RECTANGLE, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D)
 
 #: GL target -> (sampler target name, coordinates used)
 TARGET_NAMES = {E.GL_TEXTURE_1D: ("1D", 1), E.GL_TEXTURE_2D: ("2D", 2), E.GL_TEXTURE_3D: ("3D", 3),
-                E.GL_TEXTURE_RECTANGLE: ("RECT", 2)}
+                E.GL_TEXTURE_RECTANGLE: ("RECT", 2), E.GL_TEXTURE_CUBE_MAP: ("CUBE", 3)}
 
 
 def unit_texture(ctx, unit: int):
@@ -47,7 +51,10 @@ def unit_texture(ctx, unit: int):
     return None
 
 
-def _level_data(img, target):
+def _level_data(img, target, tex=None):
+    if target == E.GL_TEXTURE_CUBE_MAP:
+        # the sampler takes the six faces stacked: (6, size, size, channels), +X -X +Y -Y +Z -Z
+        return np.ascontiguousarray(np.stack([tex.images[f][img.level].data[0] for f in range(6)]))
     data = img.data  # (depth, height, width, channels)
     if target == E.GL_TEXTURE_1D:
         return np.ascontiguousarray(data[0, 0])
@@ -65,7 +72,7 @@ def sampler_inputs(target, tex, state, verdict):
         if img is None:
             # below the base level nothing is sampled; keep the list indexable with the base's layout
             img = base
-        levels.append(_level_data(img, target))
+        levels.append(_level_data(img, target, tex))
     params = SamplerParams(min_filter=state.min_filter, mag_filter=state.mag_filter, wrap_s=state.wrap_s,
                            wrap_t=state.wrap_t, border_color=tuple(float(v) for v in state.border_color),
                            min_lod=float(state.min_lod), max_lod=float(state.max_lod),
@@ -74,23 +81,40 @@ def sampler_inputs(target, tex, state, verdict):
     return levels, params
 
 
-def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, unit_bias: float = 0.0):
+def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, unit_bias: float = 0.0,
+                seamless: bool = False):
     """(N, 4) float32 texels for fragments laid out in rows of ``width`` (whole 2x2 quads).
 
-    ``coords`` are the projected (s, t, r); the target keeps the ones it uses.
+    ``coords`` are the projected (s, t, r[, q]); the target keeps the ones
+    it uses (a cube map the direction (s, t, r) / q). ``seamless``: the context's
+    GL_TEXTURE_CUBE_MAP_SEAMLESS (OR the texture's own flag).
+
+    Shadow (``ff_fragment_shader.cpp`` ``load_texture``): with COMPARE_MODE
+    COMPARE_REF_TO_TEXTURE on a depth texture the unit uses a shadow
+    sampler whose reference is the coordinate after the ones the target
+    uses, projected like them: ``t/q`` for 1D, ``r/q`` for 2D and RECT,
+    ``q * (1/q)`` for a cube map (``nir_lower_tex`` ``project_src``
+    multiplies it by ``1/q`` too); the
+    result follows DEPTH_TEXTURE_MODE (GLSL 1.20 shadow functions).
     """
     if target not in TARGET_NAMES:
         raise NotImplementedError(f"fixed-function texturing of target 0x{target:04X} is not implemented yet")
-    if state.compare_mode == E.GL_COMPARE_REF_TO_TEXTURE:
-        raise NotImplementedError("fixed-function shadow comparison is not implemented yet")
     name, dims = TARGET_NAMES[target]
     fmt = tex.images[0][verdict.base_level].fmt
+    shadow = state.compare_mode == E.GL_COMPARE_REF_TO_TEXTURE and fmt.is_depth
+    if shadow and coords.shape[1] <= dims:
+        raise ValueError("sample_unit: a shadow lookup needs the reference coordinate (s, t, r, q) / q")
+    if target == E.GL_TEXTURE_CUBE_MAP and unit_bias:
+        raise NotImplementedError("GL_TEXTURE_LOD_BIAS on a cube map unit is not implemented yet")
     levels, params = sampler_inputs(target, tex, state, verdict)
     depth_mode = tex.depth_texture_mode if fmt.is_depth else None
     plan = plan_for(name, fmt, params, wrap_r=state.wrap_r, swizzle=tex.swizzle, depth_mode=depth_mode,
-                    max_anisotropy=float(state.max_anisotropy))
+                    max_anisotropy=float(state.max_anisotropy),
+                    compare_func=int(state.compare_func) if shadow else None,
+                    seamless=bool(seamless or state.cube_map_seamless))
+    refs = np.ascontiguousarray(coords[:, dims], F32) if shadow else None
     out = plan.sample(levels, np.ascontiguousarray(coords[:, :dims], F32), width=width,
-                      unit_bias=float(unit_bias))
+                      unit_bias=float(unit_bias), refs=refs)
     if out.dtype != F32:
         raise NotImplementedError("fixed-function texturing of integer textures is undefined")
     return out
@@ -102,3 +126,140 @@ def to_unorm8(c: np.ndarray) -> np.ndarray:
         c = np.nan_to_num(np.asarray(c, F32), nan=0.0)
         c = np.clip(c, F32(0), F32(1)).astype(F32)
         return np.rint((c * F32(255)).astype(F32)).astype(np.uint8)
+
+
+GL_COMBINE, GL_COMBINE4_NV = 0x8570, 0x8503
+GL_LIGHTING = 0x0B50
+
+
+def apply_units(ctx, units, texels: dict, primary: np.ndarray) -> np.ndarray:
+    """The colour after every enabled unit's texture environment, in unit order.
+
+    ``units`` lists (unit, (target, tex, state, verdict)) of the units with a
+    complete texture, ``texels`` their sampled (N, 4) texels; a legacy mode
+    goes through :func:`.texenv.apply_env` with the texture's base format,
+    GL_COMBINE through :func:`.texenv.apply_combine`.
+    """
+    from .fragstate import fragment_state
+    from .texenv import Value, apply_combine, apply_env
+
+    out = Value(primary)
+    for unit, (target, tex, state, verdict) in units:
+        env = ctx.ff.texenv[unit]
+        if env.mode in (GL_COMBINE, GL_COMBINE4_NV):
+            comb = fragment_state(ctx).combine[unit]
+            out = apply_combine(comb, unit, texels, out, primary, env.color, env.mode, first=unit == units[0][0])
+        else:
+            fmt = tex.images[0][verdict.base_level].fmt
+            base = tex.depth_texture_mode if fmt.is_depth else fmt.base_format
+            out = Value(apply_env(env.mode, texels[unit], out.v, env.color, base),
+                        *_legacy_kinds(env.mode, base, out))
+    return out.v
+
+
+def _legacy_kinds(mode, base, prev):
+    """Expression kinds (:mod:`.texenv`) of a legacy environment's rgb and alpha results.
+
+    What a later unit's constant folding sees: ``t*p`` is an fmul, a channel
+    passed through keeps the previous unit's kind, anything else is plain.
+    """
+    from .texenv import (GL_ADD, GL_ALPHA, GL_BLEND, GL_DECAL, GL_INTENSITY, GL_MODULATE, GL_RED, GL_REPLACE, GL_RG,
+                         GL_RGB, GL_RGBA, LEAF, MUL, _RGB_LIKE)
+
+    alpha_tex, rgb_like = base == GL_ALPHA, base in _RGB_LIKE
+    if alpha_tex or (mode == GL_DECAL and base not in (GL_RGBA, GL_RGB, GL_RG, GL_RED)):
+        k_rgb = prev.k_rgb  # the previous rgb passes (every mode for ALPHA; DECAL of L, LA, I)
+    else:
+        k_rgb = MUL if mode == GL_MODULATE else LEAF
+    if rgb_like or mode == GL_DECAL:  # the previous alpha passes
+        k_a = prev.k_a
+    elif mode == GL_MODULATE or (mode in (GL_BLEND, GL_ADD) and base != GL_INTENSITY):
+        k_a = MUL  # ta * pa (INTENSITY in BLEND / ADD: an interpolation / a clamped sum)
+    else:
+        k_a = LEAF
+    assert mode in (GL_MODULATE, GL_BLEND, GL_ADD, GL_DECAL, GL_REPLACE)
+    return k_rgb, k_a
+
+
+# ----------------------------------------------------------------------------------------------
+# Per-fragment operations after texturing: fog, alpha test, blending, colour mask
+
+GL_FOG, GL_ALPHA_TEST, GL_BLEND, GL_COLOR_SUM = 0x0B60, 0x0BC0, 0x0BE2, 0x8458
+
+#: capabilities the fragment operations below model (for the draw's capability check)
+FRAGMENT_CAPS = frozenset((GL_FOG, GL_ALPHA_TEST, GL_BLEND, GL_COLOR_SUM))
+#: extra varyings that flat shading takes from the provoking vertex
+FLAT_EXTRAS = ("secondary",)
+
+
+def vertex_extras(ctx, positions: np.ndarray) -> dict:
+    """Extra per-vertex varyings (name -> (N, 4) float32) the fragment operations need.
+
+    ``"fog"``: the fog coordinate (:func:`.fog.vertex_fog`) in x, when GL_FOG
+    is enabled; ``"secondary"``: the secondary colour, clamped to [0, 1], when
+    GL_COLOR_SUM is. Consumes the per-vertex glFogCoord / glSecondaryColor
+    values of the primitive.
+    """
+    from ..core.fog_calls import vertex_values
+    from .fog import vertex_fog
+    from .fragstate import fragment_state
+
+    fs = fragment_state(ctx)
+    n = positions.shape[0]
+    coords = vertex_values(ctx, "fog", n, fs.fog.coord)
+    secondary = vertex_values(ctx, "secondary", n, fs.secondary)
+    out = {}
+    if GL_COLOR_SUM in ctx.ff.enables and GL_LIGHTING not in ctx.ff.enables:
+        out["secondary"] = np.clip(np.nan_to_num(secondary.astype(F32), nan=0.0), F32(0), F32(1)).astype(F32)
+    if GL_FOG in ctx.ff.enables:
+        fc = vertex_fog(fs.fog, positions, ctx.ff.matrices.modelview.top.m, coords)
+        v = np.zeros((n, 4), F32)
+        v[:, 0], v[:, 3] = fc, 1
+        out["fog"] = v
+    return out
+
+
+def color_ops(ctx, color: np.ndarray, extras: dict) -> np.ndarray:
+    """The colour after the colour sum and fog (``emit_instructions``' tail)."""
+    from .fog import apply_fog
+    from .fragstate import fragment_state
+
+    if "secondary" in extras:
+        color = np.array(color, F32)
+        with np.errstate(all="ignore"):
+            color[:, :3] = (color[:, :3] + extras["secondary"][:, :3]).astype(F32)
+    if "fog" in extras:
+        color = apply_fog(fragment_state(ctx).fog, color, extras["fog"][:, 0])
+    return color
+
+
+def interpolate_extras(extras: dict, order, terms, oow, r, xs, ys, flat: bool) -> dict:
+    """The extra varyings at the fragments: perspective-correct planes, or the provoking vertex's when flat."""
+    from . import interp
+
+    out = {}
+    for k, v in extras.items():
+        if flat and k in FLAT_EXTRAS:
+            out[k] = np.broadcast_to(v[order[2]], (xs.size, 4))
+        else:
+            out[k] = (interp.evaluate(interp.planes(terms, (v[order] * oow).astype(F32)), xs, ys) * r).astype(F32)
+    return out
+
+
+def alpha_passes(ctx, color: np.ndarray):
+    """(N,) bool of fragments passing the alpha test, or None with GL_ALPHA_TEST off."""
+    from .blend import alpha_test
+    from .fragstate import fragment_state
+
+    if GL_ALPHA_TEST not in ctx.ff.enables:
+        return None
+    b = fragment_state(ctx).blend
+    return alpha_test(b.alpha_func, b.alpha_ref, np.asarray(color, F32)[:, 3])
+
+
+def write_colors(ctx, color: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """(N, 4) uint8 to store: the colour as unorm8, blended with ``dst`` and masked."""
+    from .blend import blend_colors
+    from .fragstate import fragment_state
+
+    return blend_colors(fragment_state(ctx).blend, to_unorm8(color), dst, GL_BLEND in ctx.ff.enables)

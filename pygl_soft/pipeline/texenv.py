@@ -22,6 +22,28 @@ ADD        sat(t + p)  (ALPHA: p)       ta*pa (L, RGB-like: pa;
 
 "RGB-like" is RGB, RG, RED and LUMINANCE; "others" in DECAL are ALPHA,
 LUMINANCE, LUMINANCE_ALPHA and INTENSITY.
+
+GL_COMBINE (:func:`apply_combine`) follows ``emit_texenv`` /
+``emit_combine`` of ``ff_fragment_shader.cpp``: every source is a vec4
+(TEXTUREn of a unit without a complete texture is 0, PREVIOUS of unit 0 the
+primary colour, CONSTANT this unit's GL_TEXTURE_ENV_COLOR); operands
+``1 - x`` and ``x.a``; the RGB and the alpha combination each computed in
+float32 with every operation rounded:
+
+=====================  =================================================
+REPLACE                s0
+MODULATE               s0*s1
+ADD                    sat(s0 + s1)
+ADD_SIGNED             sat(s1 + (s0 - 0.5))  (reassociated by the compiler)
+INTERPOLATE            s0*s2 + s1*(1 - s2)
+SUBTRACT               sat(s0 - s1)
+DOT3_RGB(A)            sat((pz + py) + px), p = (2*s0 - 1)*(2*s1 - 1)
+=====================  =================================================
+
+With GL_RGB_SCALE or GL_ALPHA_SCALE above 1 nothing is clamped before the
+scale and all four channels are ``sat(v * scale)`` after it. DOT3_RGBA puts
+the dot product into alpha too; the _EXT variants ignore the scales
+(DOT3_RGB_EXT keeps ALPHA_SCALE for the separate alpha).
 """
 from __future__ import annotations
 
@@ -29,7 +51,7 @@ import numpy as np
 
 F32 = np.float32
 
-__all__ = ["apply_env"]
+__all__ = ["apply_env", "apply_combine", "texture_sources", "Value"]
 
 GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD = 0x2100, 0x2101, 0x0BE2, 0x1E01, 0x0104
 GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA = 0x1906, 0x1907, 0x1908, 0x1909, 0x190A
@@ -84,3 +106,274 @@ def apply_env(mode: int, t: np.ndarray, p: np.ndarray, env_color=(0.0, 0.0, 0.0,
         else:
             raise NotImplementedError(f"texture environment mode 0x{mode:04X} (GL_COMBINE) is not implemented yet")
     return out
+
+
+# ----------------------------------------------------------------------------------------------
+# GL_COMBINE
+
+GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS = 0x1702, 0x8576, 0x8577, 0x8578
+GL_TEXTURE0, GL_ZERO, GL_ONE = 0x84C0, 0x0000, 0x0001
+GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA = 0x0300, 0x0301, 0x0302, 0x0303
+GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT = 0x8574, 0x8575, 0x84E7
+GL_DOT3_RGB, GL_DOT3_RGBA, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT = 0x86AE, 0x86AF, 0x8740, 0x8741
+GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI, GL_MODULATE_SUBTRACT_ATI = 0x8744, 0x8745, 0x8746
+GL_COMBINE4_NV = 0x8503
+_DOT3 = (GL_DOT3_RGB, GL_DOT3_RGBA, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT)
+#: modes whose result is clamped when no scale applies (``need_saturate``)
+_SATURATED = {GL_ADD, GL_ADD_SIGNED, GL_SUBTRACT, GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI,
+              GL_MODULATE_SUBTRACT_ATI} | set(_DOT3)
+#: texstate.c: sources read per mode (COMBINE4_NV turns ADD and ADD_SIGNED into four-term sums)
+_NUM_ARGS = {GL_REPLACE: 1, GL_MODULATE: 2, GL_ADD: 2, GL_ADD_SIGNED: 2, GL_SUBTRACT: 2, GL_INTERPOLATE: 3,
+             GL_MODULATE_ADD_ATI: 3, GL_MODULATE_SIGNED_ADD_ATI: 3, GL_MODULATE_SUBTRACT_ATI: 3,
+             **{m: 2 for m in _DOT3}}
+
+
+def _sat(x):
+    return np.clip(x, F32(0), F32(1)).astype(F32)
+
+
+def texture_sources(comb, unit: int) -> set:
+    """Units whose texels the combiner of ``unit`` reads (TEXTURE and TEXTUREn sources)."""
+    used = set()
+    for srcs, mode in ((comb.source_rgb, comb.mode_rgb), (comb.source_a, comb.mode_a)):
+        for src in srcs[:_NUM_ARGS.get(mode, 4)]:
+            if src == GL_TEXTURE:
+                used.add(unit)
+            elif GL_TEXTURE0 <= src < GL_TEXTURE0 + 8:
+                used.add(src - GL_TEXTURE0)
+    return used
+
+
+#: what NIR sees of a value (per channel group): a plain value (None), an fmul ("mul"), or
+#: ``1 - x`` (("om", x), x the (N, 4) inner value); its constant folding depends on it
+LEAF, MUL = None, "mul"
+
+
+class Value:
+    """A vec4 with the expression kinds of its rgb and alpha parts (see :data:`LEAF`)."""
+
+    __slots__ = ("v", "k_rgb", "k_a")
+
+    def __init__(self, v, k_rgb=LEAF, k_a=LEAF):
+        self.v, self.k_rgb, self.k_a = v, k_rgb, k_a
+
+
+def _source(src, unit, n, texels, prev: Value, primary, env_color) -> Value:
+    if src == GL_TEXTURE:
+        return Value(texels[unit])
+    if GL_TEXTURE0 <= src < GL_TEXTURE0 + 8:
+        t = texels.get(src - GL_TEXTURE0)
+        # load_texture writes only .x of a unit without a texture: the rest is undefined (measured:
+        # 0 read directly, (1, 0, 0) through ONE_MINUS_SRC_COLOR); modelled as 0
+        return Value(np.zeros((n, 4), F32) if t is None else t)
+    if src == GL_CONSTANT:
+        return Value(np.broadcast_to(np.asarray(env_color, F32), (n, 4)))
+    if src == GL_PRIMARY_COLOR:
+        return Value(primary)
+    if src == GL_PREVIOUS:
+        return prev
+    return Value(np.full((n, 4), F32(1 if src == GL_ONE else 0)))
+
+
+class _Arg:
+    """An operand: its value, its expression kind and an identity ``key`` (same key: same SSA value)."""
+
+    __slots__ = ("v", "kind", "key")
+
+    def __init__(self, v, kind=LEAF, key=None):
+        self.v, self.kind, self.key = v, kind, key
+
+    @property
+    def x(self):
+        return self.kind[1] if isinstance(self.kind, tuple) else None
+
+
+def _operand(val: Value, op) -> _Arg:
+    """``emit_combine_source``: the operand; ``1 - (1 - x)`` folds to ``x`` exactly (nir_opt_algebraic)."""
+    v = val.v
+    if op in (GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR):
+        kind = val.k_rgb
+    else:
+        v = np.repeat(v[:, 3:4], 4, axis=1)
+        kind = val.k_a
+        if isinstance(kind, tuple):
+            kind = ("om", np.repeat(kind[1][:, 3:4], 4, axis=1))
+    if op in (GL_SRC_COLOR, GL_SRC_ALPHA):
+        return _Arg(v, kind)
+    if isinstance(kind, tuple):
+        return _Arg(kind[1])
+    return _Arg((F32(1) - v).astype(F32), ("om", v))
+
+
+#: the operand ``1 - x`` is to ``x`` (for identity keys)
+_TOGGLE = {GL_SRC_COLOR: GL_ONE_MINUS_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR: GL_SRC_COLOR,
+           GL_SRC_ALPHA: GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA: GL_SRC_ALPHA}
+
+
+def _source_id(src, unit, first: bool):
+    """Which shader value a source is: TEXTURE is TEXTUREn of its own unit, PREVIOUS of the first unit gl_Color."""
+    if src == GL_TEXTURE:
+        return ("tex", unit)
+    if GL_TEXTURE0 <= src < GL_TEXTURE0 + 8:
+        return ("tex", src - GL_TEXTURE0)
+    if src == GL_PREVIOUS:
+        return "primary" if first else ("prev", unit)
+    if src == GL_PRIMARY_COLOR:
+        return "primary"
+    if src == GL_CONSTANT:
+        return ("const", unit)
+    return src
+
+
+def _interpolate(args):
+    """``s0*s2 + s1*(1 - s2)``; with a factor common to both products, NIR's ``a*b + a*c -> a*(b + c)``."""
+    s0, s1, s2 = args
+    om = _one_minus(s2)
+    om_key = None if s2.key is None else (s2.key[0], _TOGGLE[s2.key[1]])
+    if s0.key is not None and s0.key == s1.key:
+        return (s0.v * (s2.v + om).astype(F32)).astype(F32)
+    if s2.key is not None and s2.key == s1.key:
+        return (s2.v * (s0.v + om).astype(F32)).astype(F32)
+    if s0.key is not None and s0.key == om_key:
+        return (om * (s2.v + s1.v).astype(F32)).astype(F32)
+    return ((s0.v * s2.v).astype(F32) + (s1.v * om).astype(F32)).astype(F32)
+
+
+def _minus_half(a: _Arg):
+    """``a + -0.5`` as NIR leaves it: ``(1 - x) + -0.5`` folds to ``0.5 - x``."""
+    if a.x is not None:
+        return (F32(0.5) - a.x).astype(F32)
+    return (a.v - F32(0.5)).astype(F32)
+
+
+def _signed_sum(a: _Arg, b: _Arg):
+    """``(a + b) + -0.5`` after nir_opt_algebraic.
+
+    ``(x + y) + #c`` becomes ``(x + #c) + y`` where y is preferably an fmul
+    (the rule for fmuls comes first, and commutative operands are tried in
+    order): the constant joins ``a`` unless only ``a`` is an fmul.
+    """
+    if a.kind == MUL and b.kind != MUL:
+        a, b = b, a
+    return (_minus_half(a) + b.v).astype(F32)
+
+
+def _one_minus(a: _Arg):
+    """``1 - a``; ``1 - (1 - x)`` folds to ``x`` exactly."""
+    return a.x if a.x is not None else (F32(1) - a.v).astype(F32)
+
+
+def _combine(mode, args, env_mode):
+    """One combiner function over the operands ``args``: (float32 values, each operation rounded, kind).
+
+    Constant folding as NIR does it on the generated shader (llvmpipe runs
+    nir_opt_algebraic, no fused multiply-add): see :func:`_signed_sum`; in
+    INTERPOLATE ``1 - s2`` of a ``1 - x`` operand is ``x``.
+    """
+    s = [a.v for a in args]
+    if mode == GL_REPLACE:
+        return s[0], args[0].kind
+    if env_mode == GL_COMBINE4_NV and mode in (GL_ADD, GL_ADD_SIGNED):
+        # NV_texture_env_combine4: s0*s1 + s2*s3 (- 0.5); NIR moves the constant next to the first
+        # product: (s0*s1 + -0.5) + s2*s3 (nir_opt_algebraic's fmul-chain reassociation)
+        p01, p23 = (s[0] * s[1]).astype(F32), (s[2] * s[3]).astype(F32)
+        if mode == GL_ADD_SIGNED:
+            return ((p01 - F32(0.5)).astype(F32) + p23).astype(F32), LEAF
+        # a factor common to both products: a*b + a*c -> a*(b + c)
+        for i, j in ((0, 2), (0, 3), (1, 2), (1, 3)):
+            if args[i].key is not None and args[i].key == args[j].key:
+                return (s[i] * (s[1 - i] + s[5 - j]).astype(F32)).astype(F32), LEAF
+        return (p01 + p23).astype(F32), LEAF
+    if mode == GL_MODULATE:
+        return (s[0] * s[1]).astype(F32), MUL
+    if mode == GL_ADD:
+        return (s[0] + s[1]).astype(F32), LEAF
+    if mode == GL_ADD_SIGNED:
+        return _signed_sum(args[0], args[1]), LEAF
+    if mode == GL_INTERPOLATE:
+        return _interpolate(args), LEAF
+    if mode == GL_SUBTRACT:
+        return (s[0] - s[1]).astype(F32), LEAF
+    if mode in _DOT3:
+        a = ((s[0] * F32(2)).astype(F32) - F32(1)).astype(F32)
+        b = ((s[1] * F32(2)).astype(F32) - F32(1)).astype(F32)
+        p = (a[:, :3] * b[:, :3]).astype(F32)
+        d = ((p[:, 2] + p[:, 1]).astype(F32) + p[:, 0]).astype(F32)
+        return np.repeat(d[:, None], 4, axis=1), LEAF
+    prod = _Arg((s[0] * s[2]).astype(F32), MUL)
+    if mode == GL_MODULATE_ADD_ATI:
+        return (prod.v + s[1]).astype(F32), LEAF
+    if mode == GL_MODULATE_SIGNED_ADD_ATI:
+        return _signed_sum(prod, args[1]), LEAF
+    if mode == GL_MODULATE_SUBTRACT_ATI:
+        return (prod.v - s[1]).astype(F32), LEAF
+    raise NotImplementedError(f"combine mode 0x{mode:04X}")
+
+
+def apply_combine(comb, unit: int, texels: dict, prev, primary: np.ndarray,
+                  env_color=(0.0, 0.0, 0.0, 0.0), env_mode: int = 0x8570, first: bool = False) -> Value:
+    """Unit ``unit``'s GL_COMBINE environment: a :class:`Value` ((N, 4) float32 in ``.v``).
+
+    Parameters
+    ----------
+    comb : pygl_soft.pipeline.fragstate.Combine
+        The unit's combiner state.
+    texels : dict
+        unit -> (N, 4) float32 texels of every unit with a complete texture.
+    prev : Value or ndarray
+        The previous unit's colour (the primary colour for the first unit).
+    primary : ndarray
+        The primary colour, (N, 4) float32.
+    first : bool
+        Whether this is the first unit with a texture (its PREVIOUS is the primary colour itself).
+    """
+    if not isinstance(prev, Value):
+        prev = Value(np.asarray(prev, F32))
+    n = prev.v.shape[0]
+    mode_rgb, mode_a = comb.mode_rgb, comb.mode_a
+    shift_rgb, shift_a = comb.shift_rgb, comb.shift_a
+    if mode_rgb == GL_DOT3_RGB_EXT:
+        shift_rgb = 0
+    elif mode_rgb == GL_DOT3_RGBA_EXT:
+        shift_rgb = shift_a = 0
+
+    def args(sources, operands, mode):
+        k = _NUM_ARGS[mode] if not (env_mode == GL_COMBINE4_NV and mode in (GL_ADD, GL_ADD_SIGNED)) else 4
+        out = []
+        for i in range(k):
+            a = _operand(_source(sources[i], unit, n, texels, prev, primary, env_color), operands[i])
+            if not isinstance(prev.k_rgb, tuple) and not isinstance(prev.k_a, tuple):
+                a.key = (_source_id(sources[i], unit, first), operands[i])
+            out.append(a)
+        return out
+
+    with np.errstate(all="ignore"):
+        rgb, k_rgb = _combine(mode_rgb, args(comb.source_rgb, comb.operand_rgb, mode_rgb), env_mode)
+        if mode_rgb in (GL_DOT3_RGBA, GL_DOT3_RGBA_EXT):
+            alpha, k_a = rgb[:, 3], LEAF
+            mode_a_eff = mode_rgb
+        else:
+            a4, k_a = _combine(mode_a, args(comb.source_a, comb.operand_a, mode_a), env_mode)
+            alpha = a4[:, 3]
+            mode_a_eff = mode_a
+        out = np.empty((n, 4), F32)
+        out[:, :3] = rgb[:, :3]
+        out[:, 3] = alpha
+        if shift_rgb or shift_a:
+            scale = np.array([1 << shift_rgb] * 3 + [1 << shift_a], F32)
+            return Value(_sat((out * scale).astype(F32)))
+        if mode_rgb in _SATURATED:
+            out[:, :3] = _sat(out[:, :3])
+            k_rgb = LEAF
+        if mode_a_eff in _SATURATED:
+            out[:, 3] = _sat(out[:, 3])
+            k_a = LEAF
+    if isinstance(k_rgb, tuple) or isinstance(k_a, tuple):
+        # keep the inner values of "1 - x" parts as one (N, 4) array per group
+        k_rgb = ("om", _full(k_rgb[1])) if isinstance(k_rgb, tuple) else k_rgb
+        k_a = ("om", _full(k_a[1])) if isinstance(k_a, tuple) else k_a
+    return Value(out, k_rgb, k_a)
+
+
+def _full(x):
+    return np.ascontiguousarray(x, F32)
