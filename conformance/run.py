@@ -111,34 +111,44 @@ def run_sampler(n_cases: int | None, seed: int = 1):
     return result, [f.row() for f in figs]
 
 
-def run_gl_quads(long: bool) -> FamilyResult:
-    """Textured quads drawn through the GL API (conformance/scenes_quads.py): every pixel compared.
+def run_scenes(family: str, module, cases: list, long: bool) -> FamilyResult:
+    """Scenes drawn through the GL API and replayed on Mesa (conformance/scenes_*.py): every pixel compared.
 
-    The path users take: glTexImage / glTexParameter / glTexEnv, immediate
-    mode quads (full-screen affine quads whose interpolation is exact, and
-    the lecture's perspective rectangle), glReadPixels; the same call stream
-    replayed on Mesa.
+    Each case is one GL call stream: pygl_soft draws it, the same calls run on
+    Mesa, both read back with glReadPixels. A case is inexact when a pixel or
+    the GL error differs; one listed in the module's ``EXPECTED_FAILURES`` is
+    reported as such, with its figures.
     """
-    from . import scenes_quads as Q
-
-    cases = Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long)
-    result = FamilyResult("gl-api-textured-quads", notes="long sweep" if long else "default slice")
-    progress = Progress("gl quads", len(cases))
+    expected = getattr(module, "EXPECTED_FAILURES", {})
+    result = FamilyResult(family, notes="long sweep" if long else "default slice")
+    progress = Progress(family, len(cases))
     worst = 0
     for i, case in enumerate(cases):
-        fig = Q.run_case(case)
+        fig = module.run_case(case)
         result.cases += 1
         result.compared += fig.pixels
         result.agreed += fig.exact
         result.soft_seconds += fig.soft_seconds
         result.mesa_seconds += fig.mesa_seconds
         if fig.exact != fig.pixels or fig.errors[0] != fig.errors[1]:
-            result.mismatches.append((case.id, str(fig), "NEW"))
+            known = case.id in expected
+            result.mismatches.append((case.id, str(fig), ("expected failure: " + expected[case.id]) if known
+                                      else "NEW"))
             worst = max(worst, fig.max_diff)
         progress.update(i + 1, f"cases, {result.compared} pixels, {len(result.mismatches)} inexact")
     result.notes += (f"; largest difference {worst} (8-bit steps); times are draw + glReadPixels on each "
                      "device (Mesa's include PyOpenGL's per-call overhead)")
     return result
+
+
+def run_gl_scenes(long: bool) -> list:
+    """Every scene family: textured quads (issue 3's GL-API path), fragment stages, texgen, vertex arrays."""
+    from . import scenes_arrays as A, scenes_fragment as F, scenes_quads as Q, scenes_texgen as T
+
+    return [run_scenes("gl-api-textured-quads", Q, Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long), long),
+            run_scenes("gl-fragment-stages", F, F.all_cases(long), long),
+            run_scenes("gl-texgen-cube-shadow", T, T.all_cases(), long),
+            run_scenes("gl-vertex-arrays-lists", A, A.path_cases() + A.type_cases(), long)]
 
 
 def main(argv=None) -> int:
@@ -160,7 +170,7 @@ def main(argv=None) -> int:
     results = [sampler_result]
     if not args.sampler_only:
         results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
-                   run_mipmaps(not args.quick), sampler_result, run_gl_quads(not args.quick)]
+                   run_mipmaps(not args.quick), sampler_result, *run_gl_scenes(not args.quick)]
     print(table(results))
     print(sampler_table(sampler_rows))
     from pygl_soft.reference import open_mesa
