@@ -1373,11 +1373,24 @@ def _lod_nd_cases():
                                              _aniso_case(cn, name, t, size, st, mode))
 
 
+def _mirror_clamp_cases():
+    """GL_MIRROR_CLAMP_TO_EDGE on every axis (float path), 1D / 2D / 3D / 2D_ARRAY, four formats."""
+    wrap = "MIRROR_CLAMP_TO_EDGE"
+    for fmt, (mn, mg), (target, dims, layers) in itertools.product(
+            ["RGBA8", "RGB565", "SRGB8_ALPHA8", "RGBA32F"], FILTERS,
+            [("1D", (16,), None), ("2D", (8, 5), None), ("3D", (4, 4, 8), None), ("2D_ARRAY", (8, 4), 3)]):
+        name = f"{fmt}-{target}-{mn}-{mg}-{wrap}"
+        yield name, "wrap-mirror-clamp-to-edge", (
+            lambda name=name, fmt=fmt, target=target, dims=dims, layers=layers, mn=mn, mg=mg:
+            nd_case(name, "wrap-mirror-clamp-to-edge", fmt, target, dims, _state(mn, mg, wrap, wrap, wrap_r=wrap),
+                    layers=layers))
+
+
 def registry() -> list:
     """Every case of the suite as ``(name, family, builder)``; ``builder()`` returns the :class:`Case`."""
     out = []
     for gen in (_grid_cases, _mip_cases, _lod_param_cases, _implicit_cases, _format_cases, _target_cases,
-                _stiff_cases, _depth_cases, _cube_cases, _fetch_cases, _lod_nd_cases):
+                _stiff_cases, _depth_cases, _cube_cases, _fetch_cases, _lod_nd_cases, _mirror_clamp_cases):
         out.extend(gen())
     names = [n for n, _, _ in out]
     assert len(names) == len(set(names)), "duplicate sampler case names"

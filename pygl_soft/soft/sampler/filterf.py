@@ -35,7 +35,7 @@ import numpy as np
 
 from ..linearf import fma_f32
 from .filter8 import _wrap_i32, cvt_i32, offset_normalised
-from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, MIRRORED_REPEAT, REPEAT
+from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, MIRROR_CLAMP_TO_EDGE, MIRRORED_REPEAT, REPEAT
 
 F32 = np.float32
 _HALF = F32(0.5)
@@ -123,9 +123,31 @@ def nearest_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None):
         i = np.clip(i, 0, size - 1)
     elif wrap == MIRRORED_REPEAT:
         i = np.minimum(cvt_i32(np.trunc((_mirror(u) * S).astype(F32))), size - 1)
+    elif wrap == MIRROR_CLAMP_TO_EDGE:
+        i = mirror_clamp_nearest(_add_offset_f((u * S).astype(F32), offset), size)
     else:
         raise ValueError(f"unsupported wrap mode 0x{wrap:04X}")
     return i, inside
+
+
+def mirror_clamp_nearest(us: np.ndarray, size: int) -> np.ndarray:
+    """MIRROR_CLAMP_TO_EDGE, NEAREST, from the texel-space coordinate ``us`` (``lp_build_sample_wrap_nearest``).
+
+    ``itrunc(|us|)`` then an *unsigned* min with ``S - 1``: NaN / +-Inf /
+    huge coordinates convert to INT32_MIN, which as unsigned exceeds
+    ``S - 1``, so they take the last texel.
+    """
+    i = cvt_i32(np.trunc(np.abs(us)))
+    return np.where((i < 0) | (i > size - 1), size - 1, i)
+
+
+def mirror_clamp_linear(us: np.ndarray, size: int):
+    """MIRROR_CLAMP_TO_EDGE, LINEAR: ``x = max(minps(|us|, S) - 0.5, 0)`` (``lp_build_sample_wrap_linear``).
+
+    A NaN coordinate takes ``S`` (minps returns its second operand); the
+    taps are ``floor(x)`` and ``min(floor(x) + 1, S - 1)``, weight ``x - floor(x)``.
+    """
+    return maxps((minps(np.abs(us), F32(size)) - _HALF).astype(F32), F32(0))
 
 
 def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None):
@@ -159,6 +181,8 @@ def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None):
         x = _add_offset_f(((u * S).astype(F32) - _HALF).astype(F32), offset)
     elif wrap == CLAMP_TO_BORDER:
         x = (_add_offset_f((u * S).astype(F32), offset) - _HALF).astype(F32)
+    elif wrap == MIRROR_CLAMP_TO_EDGE:
+        x = mirror_clamp_linear(_add_offset_f((u * S).astype(F32), offset), size)
     else:
         raise ValueError(f"unsupported wrap mode 0x{wrap:04X}")
     fl = np.floor(x)
@@ -176,7 +200,7 @@ def linear_taps(u: np.ndarray, size: int, wrap: int, pot: bool, offset=None):
             # (NaN / +-Inf coordinates); i1 = i0 + 1, or 0 where i0 = S-1
             i0 = np.where(~(x >= 0), size - 1, i0)
             i1 = np.where(i0 == size - 1, 0, i0 + 1)
-    elif wrap in (CLAMP_TO_EDGE, MIRRORED_REPEAT):
+    elif wrap in (CLAMP_TO_EDGE, MIRRORED_REPEAT, MIRROR_CLAMP_TO_EDGE):
         i0, i1 = np.clip(i0, 0, size - 1), np.clip(i1, 0, size - 1)
     else:  # CLAMP, CLAMP_TO_BORDER: texels outside take the border colour
         in0, in1 = (i0 >= 0) & (i0 < size), (i1 >= 0) & (i1 < size)
