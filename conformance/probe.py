@@ -282,7 +282,16 @@ def _program(ctx, stype, expr, otype):
     return _state[key]
 
 
+#: packed client types PyOpenGL's image wrappers lack (KeyError in glTexImage*):
+#: their data are 32-bit words, uploaded as GL_UNSIGNED_INT arrays
+_PACKED_UINT_TYPES = (0x84FA, 0x8DAD, 0x8C3B, 0x8C3E)  # 24_8, 32F_24_8_REV, 10F_11F_11F_REV, 5_9_9_9_REV
+
+
 def _upload(gl, T, target, levels, internalformat, format, type):
+    import OpenGL.images as images
+
+    for t in _PACKED_UINT_TYPES:
+        images.TYPE_TO_ARRAYTYPE.setdefault(t, 0x1405)
     for i, lv in enumerate(levels):
         lv = np.ascontiguousarray(lv)
         if target == "1D":

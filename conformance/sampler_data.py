@@ -25,6 +25,7 @@ GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402,
 GL_INT, GL_UNSIGNED_INT, GL_FLOAT = 0x1404, 0x1405, 0x1406
 GL_RGB, GL_RGBA, GL_RGBA_INTEGER = 0x1907, 0x1908, 0x8D99
 US_565, US_4444, US_5551 = 0x8363, 0x8033, 0x8034
+UI_10F_11F_11F, UI_5_9_9_9 = 0x8C3B, 0x8C3E  # packed float client types
 GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE = 0x1903, 0x1904, 0x1905, 0x1906, 0, 1
 
 #: the suite's colour formats (order: the suite's case order):
@@ -46,6 +47,8 @@ FORMATS = {
     "RGBA16F": (0x881A, GL_RGBA, GL_FLOAT, 4),
     "RGBA32F": (0x8814, GL_RGBA, GL_FLOAT, 4),
     "RGBA8_SNORM": (0x8F97, GL_RGBA, GL_BYTE, 4),
+    "R11F_G11F_B10F": (0x8C3A, GL_RGB, UI_10F_11F_11F, 0),
+    "RGB9_E5": (0x8C3D, GL_RGB, UI_5_9_9_9, 0),
 }
 #: every colour format a sampler test uploads: :data:`FORMATS` and the texelFetch-only ones
 #: (tests pick their own subsets, in their own order, by name)
@@ -57,7 +60,7 @@ COLOUR_FORMATS = dict(FORMATS, **{
 #: client type -> numpy dtype of one client word (packed types: the whole texel)
 DTYPE = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_SHORT: np.int16,
          GL_FLOAT: np.float32, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32, US_565: np.uint16,
-         US_4444: np.uint16, US_5551: np.uint16}
+         US_4444: np.uint16, US_5551: np.uint16, UI_10F_11F_11F: np.uint32, UI_5_9_9_9: np.uint32}
 
 
 def seed_of(*parts) -> int:

@@ -1477,7 +1477,8 @@ def compare(ref: np.ndarray, got: np.ndarray) -> dict:
     ref = np.asarray(ref, F32)
     got = np.asarray(got, F32)
     exact = (ref.view(np.uint32) == got.view(np.uint32)).all(axis=1)
-    r, g = ref.astype(np.float64), got.astype(np.float64)
+    with np.errstate(invalid="ignore"):  # signalling NaNs (R11G11B10 NaN codes) raise "invalid" when widened
+        r, g = ref.astype(np.float64), got.astype(np.float64)
     fin = np.isfinite(r) & np.isfinite(g)
     same_class = (np.isnan(r) & np.isnan(g)) | (np.isinf(r) & (r == g))
     d = np.abs(np.where(fin, r, 0.0) - np.where(fin, g, 0.0)) * 255.0

@@ -184,3 +184,27 @@ def test_cube(mesa_clean, name):
             if r:
                 failures.append(r)
     assert not failures, "\n".join(failures)
+
+
+@pytest.mark.parametrize("internal,typ", [(0x8C3A, 0x8C3B), (0x8C3D, 0x8C3E)],
+                         ids=["R11F_G11F_B10F", "RGB9_E5"])
+@pytest.mark.parametrize("minf,magf", [("NEAREST", "NEAREST"), ("LINEAR", "LINEAR"), ("LINEAR_MIPMAP_LINEAR", "LINEAR")])
+@pytest.mark.parametrize("wrap", ["REPEAT", "CLAMP_TO_BORDER"])
+def test_packed_float_formats(mesa_clean, internal, typ, minf, magf, wrap):
+    """R11F_G11F_B10F and RGB9_E5 decode exactly (every field value, Inf/NaN codes of R11G11B10 included)."""
+    from pygl_soft.formats import client as C, convert, internal as I
+    from pygl_soft.soft.sampler.plan import plan_for
+
+    rng = np.random.default_rng(internal + len(minf) + len(wrap))
+    client = [rng.integers(0, 2 ** 32, (8 >> k, 8 >> k), dtype=np.uint32) for k in range(4)]
+    fmt = I.lookup(internal, 0x1907, typ)
+    levels = [convert.to_storage(fmt, C.decode(lv.tobytes(), 0x1907, typ, lv.size), 0x1907, typ).reshape(lv.shape + (1,))
+              for lv in client]
+    state = {"min_filter": minf, "mag_filter": magf, "wrap_s": wrap, "wrap_t": wrap,
+             "border_color": (-0.5, 2.0, 70000.0, 0.25)}
+    coords = (rng.random((1024, 2), dtype=np.float32) * 3 - 1).astype(np.float32)
+    lod = (rng.random(1024, dtype=np.float32) * 4 - 0.5).astype(np.float32)
+    ref = probe_tex(client, state, coords, lod, internalformat=internal, format=0x1907, type=typ)
+    got = plan_for("2D", fmt, state).sample(levels, coords, lod)
+    same = (got.view(np.uint32) == ref.view(np.uint32)).all(1)
+    assert same.all(), f"{int((~same).sum())} of 1024 differ: {got[~same][:2]} vs {ref[~same][:2]}"

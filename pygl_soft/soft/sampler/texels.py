@@ -125,6 +125,8 @@ def texels_float(fmt, stored: np.ndarray) -> np.ndarray:
         from .shadow import depth_texels
         return depth_texels(fmt, stored)
     v = np.asarray(stored)
+    if fmt.kind in ("packed_float", "shared_exp"):
+        return _packed_rgb(fmt, v)
     out = np.empty(v.shape, F32)
     names = fmt.channel_names
     for k, b in enumerate(fmt.bits):
@@ -143,6 +145,35 @@ def texels_float(fmt, stored: np.ndarray) -> np.ndarray:
     return _rebase(out, fmt, F32(0), F32(1), F32)
 
 
+def _packed_rgb(fmt, v) -> np.ndarray:
+    """R11G11B10_FLOAT / R9G9B9E5_FLOAT words -> (..., 4) float32 (R, G, B, 1).
+
+    Both decode exactly to float32 (small floats; mantissas times a power of
+    two), so llvmpipe's ``lp_build_r11g11b10_to_float`` /
+    ``lp_build_rgb9e5_to_float`` and the CPU unpackers agree (measured:
+    tests/test_sampler_formats.py::test_packed_float_formats).
+    """
+    from ...formats.numeric import r11g11b10f_to_float3, rgb9e5_to_float3
+
+    w = v[..., 0]
+    out = np.ones(w.shape + (4,), F32)
+    if fmt.kind == "shared_exp":
+        out[..., :3] = rgb9e5_to_float3(w)
+        return out
+    out[..., :3] = r11g11b10f_to_float3(w)
+    # NaN codes: llvmpipe moves the small float's mantissa into the top of
+    # float32's (exponent field all ones), a NaN with another payload than
+    # the CPU unpacker's (measured, every code)
+    bits = out.view(np.uint32)
+    w = np.asarray(w).astype(np.uint32)
+    for k, (shift, mbits) in enumerate(((0, 6), (11, 6), (22, 5))):
+        field = (w >> np.uint32(shift)) & np.uint32((1 << (mbits + 5)) - 1)
+        mant = field & np.uint32((1 << mbits) - 1)
+        nan = ((field >> np.uint32(mbits)) == 31) & (mant != 0)
+        bits[..., k] = np.where(nan, np.uint32(0x7F800000) | (mant << np.uint32(23 - mbits)), bits[..., k])
+    return out
+
+
 def border_value(fmt, border) -> np.ndarray:
     """(4,) float32 border colour as sampled: clamped by kind, then rebased.
 
@@ -155,6 +186,12 @@ def border_value(fmt, border) -> np.ndarray:
         from .shadow import depth_border
         return depth_border(fmt, border)
     b = np.asarray(border, F32).reshape(4)
+    if fmt.kind in ("packed_float", "shared_exp"):
+        # unsigned floats: negative border channels clamp to 0; RGB9_E5 also
+        # to its largest value 511/512 * 2^16 (measured: -0.5 -> 0; 70000 ->
+        # 65408 for RGB9_E5, kept for R11F_G11F_B10F)
+        top = F32(65408) if fmt.kind == "shared_exp" else F32(np.inf)
+        return np.array([*np.clip(b[:3], F32(0), top), 1], F32)
     if fmt.kind in ("unorm", "srgb"):
         b = np.clip(b, F32(0), F32(1))
     elif fmt.kind == "snorm":

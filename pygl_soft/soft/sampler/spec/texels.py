@@ -55,6 +55,14 @@ def decode(fmt, stored: np.ndarray) -> np.ndarray:
     v = np.asarray(stored)
     if is_depth(fmt):
         return np.repeat(depth_decode(fmt, v)[..., None], 4, axis=-1)
+    if fmt.kind in ("packed_float", "shared_exp"):
+        # EXT_packed_float / EXT_texture_shared_exponent: the unsigned
+        # floats' exact values (every one is a float32), alpha 1
+        from ....formats.numeric import r11g11b10f_to_float3, rgb9e5_to_float3
+        unpack = r11g11b10f_to_float3 if fmt.kind == "packed_float" else rgb9e5_to_float3
+        out = np.ones(v.shape[:-1] + (4,), F64)
+        out[..., :3] = unpack(v[..., 0])
+        return out
     out = np.empty(v.shape, F64)
     for k, b in enumerate(fmt.bits):
         c = v[..., k]
@@ -74,6 +82,8 @@ def decode(fmt, stored: np.ndarray) -> np.ndarray:
 def border_value(fmt, border) -> np.ndarray:
     """(4,) float64 border colour: clamped by kind, then rebased as a texel."""
     b = np.asarray(border, F64).reshape(4)
+    if fmt.kind in ("packed_float", "shared_exp"):
+        return np.array([*np.maximum(b[:3], 0.0), 1.0], F64)  # unsigned floats
     if fmt.kind in ("unorm", "srgb"):
         b = np.clip(b, 0.0, 1.0)
     elif fmt.kind == "snorm":
