@@ -10,7 +10,7 @@ and stencil formats have their own tests (fetch, shadow).
 import numpy as np
 import pytest
 
-from conformance.probe import probe_tex
+from conformance.probe import probe_glsl, probe_tex
 from pygl_soft.formats import client as C, convert, internal as I
 from pygl_soft.soft.sampler.fetch import fetch_dtype
 from pygl_soft.soft.sampler.plan import plan_for
@@ -55,3 +55,27 @@ def test_every_colour_format(mesa_clean, pipe, enum, wrap):
     got = plan_for("2D", fmt, state).sample(levels, coords, lod)
     same = (got.view(np.uint32) == ref.view(np.uint32)).all(1)
     assert same.all(), f"{pipe}: {int((~same).sum())} of 512 differ, e.g. {got[~same][:1]} vs {ref[~same][:1]}"
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("wrap", ["REPEAT", "CLAMP_TO_EDGE", "CLAMP_TO_BORDER"])
+def test_stencil_index8(mesa_clean, wrap):
+    """STENCIL_INDEX8 through a usampler2D: texelFetch and textureLod give (S, S, S, 1); out of range (0, 0, 0, 1)."""
+    from pygl_soft.core import enums as E
+
+    rng = np.random.default_rng(8)
+    client = [rng.integers(0, 256, (4, 8), dtype=np.uint8)]
+    fmt = I.lookup(E.GL_STENCIL_INDEX8, E.GL_STENCIL_INDEX, E.GL_UNSIGNED_BYTE)
+    levels = [convert.to_storage(fmt, C.decode(client[0].tobytes(), E.GL_STENCIL_INDEX, E.GL_UNSIGNED_BYTE, 32),
+                                 E.GL_STENCIL_INDEX, E.GL_UNSIGNED_BYTE).reshape(4, 8, 1)]
+    state = {"min_filter": "NEAREST", "mag_filter": "NEAREST", "wrap_s": wrap, "wrap_t": wrap, "max_level": 0}
+    texel = rng.integers(-2, 10, (512, 2)).astype(np.float32)
+    st = (rng.uniform(-1, 2, (512, 2))).astype(np.float32)
+    inp = np.concatenate([texel, st], 1)
+    kw = dict(sampler_type="usampler2D", internalformat=E.GL_STENCIL_INDEX8, format=E.GL_STENCIL_INDEX,
+              type=E.GL_UNSIGNED_BYTE, out="uvec4")
+    plan = plan_for("2D", fmt, state)
+    ref = probe_glsl(client, state, [inp], "texelFetch(tex, ivec2(c.xy), 0)", **kw)
+    assert (plan.fetch(levels, texel.astype(np.int32), 0) == ref).all()
+    ref = probe_glsl(client, state, [inp], "textureLod(tex, c.zw, 0.0)", **kw)
+    assert (plan.sample(levels, st, np.zeros(512, np.float32)) == ref).all()

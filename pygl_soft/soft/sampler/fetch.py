@@ -64,7 +64,7 @@ def fetch_dtype(fmt) -> np.dtype:
     """The GLSL result type of a fetch: int32 (``isampler``), uint32 (``usampler``) or float32."""
     if fmt is not None and fmt.kind == "int":
         return np.dtype(np.int32)
-    if fmt is not None and fmt.kind == "uint":
+    if fmt is not None and fmt.kind in ("uint", "stencil"):
         return np.dtype(np.uint32)
     return np.dtype(F32)
 
@@ -274,11 +274,11 @@ def integer_border(fmt, border_color=None, border_color_i=None) -> np.ndarray:
     else:
         b = np.asarray(border_color if border_color is not None else (0, 0, 0, 0), F32).reshape(4)
         words = b.view(np.uint32).astype(np.int64)
-    comp = {"R": 0, "G": 1, "B": 2, "A": 3, "L": 0, "I": 0}
+    comp = {"R": 0, "G": 1, "B": 2, "A": 3, "L": 0, "I": 0, "S": 0}
     stored = []
     for name, bits in zip(fmt.channel_names, fmt.bits):
         u = int(words[comp[name]])
-        if fmt.kind == "uint":
+        if fmt.kind in ("uint", "stencil"):
             v = u if bits >= 32 else min(u, (1 << bits) - 1)
         else:
             s = u - (1 << 32) if u >= 1 << 31 else u

@@ -230,7 +230,13 @@ def texels_int(fmt, stored: np.ndarray) -> np.ndarray:
     alpha 1). The caller views the result as int32 / uint32 (the GLSL
     ``isampler`` / ``usampler`` result).
     """
+    v = np.asarray(stored).astype(np.int64)
+    if fmt.kind == "stencil":
+        # STENCIL_INDEX8 through a usampler: (S, S, S, 1), the depth mode's
+        # default LUMINANCE rebase (measured: texelFetch and textureLod)
+        out = np.repeat(v[..., :1], 4, axis=-1)
+        out[..., 3] = 1
+        return out
     if fmt.kind not in ("int", "uint"):
         raise ValueError(f"texels_int: {fmt.pipe} is not a pure-integer format")
-    v = np.asarray(stored).astype(np.int64)
     return _rebase(v, fmt, 0, 1, np.int64)
