@@ -262,12 +262,13 @@ _IPARAMS = {"min_filter": 0x2801, "mag_filter": 0x2800, "wrap_s": 0x2802, "wrap_
             "wrap_r": 0x8072, "base_level": 0x813C, "max_level": 0x813D,
             "compare_mode": 0x884C, "compare_func": 0x884D, "depth_mode": 0x884B,
             "depth_stencil_mode": 0x90EA,
-            "cube_map_seamless": 0x884F}  # per texture (AMD/ARB_seamless_cubemap_per_texture)
+            "cube_map_seamless": 0x884F, "srgb_decode": 0x8A48}  # per texture (AMD/ARB_seamless_cubemap_per_texture)
 _FPARAMS = {"min_lod": 0x813A, "max_lod": 0x813B, "lod_bias": 0x8501, "max_anisotropy": 0x84FE}
 _GL_ENUMS_MORE = {"COMPARE_REF_TO_TEXTURE": 0x884E, "NONE": 0, "LEQUAL": 0x0203, "GEQUAL": 0x0206,
                   "LESS": 0x0201, "GREATER": 0x0204, "EQUAL": 0x0202, "NOTEQUAL": 0x0205,
                   "ALWAYS": 0x0207, "NEVER": 0x0200, "LUMINANCE": 0x1909, "INTENSITY": 0x8049,
-                  "ALPHA": 0x1906, "RED": 0x1903, "MIRROR_CLAMP_TO_EDGE": 0x8743}
+                  "ALPHA": 0x1906, "RED": 0x1903, "MIRROR_CLAMP_TO_EDGE": 0x8743,
+                  "DECODE_EXT": 0x8A49, "SKIP_DECODE_EXT": 0x8A4A}
 GL_ENUMS.update(_GL_ENUMS_MORE)
 
 

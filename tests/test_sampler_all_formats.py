@@ -79,3 +79,25 @@ def test_stencil_index8(mesa_clean, wrap):
     assert (plan.fetch(levels, texel.astype(np.int32), 0) == ref).all()
     ref = probe_glsl(client, state, [inp], "textureLod(tex, c.zw, 0.0)", **kw)
     assert (plan.sample(levels, st, np.zeros(512, np.float32)) == ref).all()
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("enum", [0x8C43, 0x8C41, 0x8FBD, 0x8C45], ids=["SRGB8_ALPHA8", "SRGB8", "SR8", "SLUMINANCE8_ALPHA8"])
+@pytest.mark.parametrize("minf,magf", [("NEAREST", "NEAREST"), ("LINEAR_MIPMAP_LINEAR", "LINEAR"),
+                                       ("LINEAR", "NEAREST")])
+def test_srgb_skip_decode(mesa_clean, enum, minf, magf):
+    """GL_TEXTURE_SRGB_DECODE_EXT = GL_SKIP_DECODE_EXT: the codes sampled as the linear twin format."""
+    rng = np.random.default_rng(enum + len(minf))
+    client = [rng.integers(0, 256, (8 >> k, 8 >> k, 4), dtype=np.uint8) for k in range(2)]
+    fmt = I.lookup(enum, GL_RGBA, 0x1401)
+    levels = [convert.to_storage(fmt, C.decode(lv.tobytes(), GL_RGBA, 0x1401, lv.size // 4), GL_RGBA, 0x1401)
+              .reshape(lv.shape[:2] + (-1,)) for lv in client]
+    state = {"min_filter": minf, "mag_filter": magf}
+    coords = rng.uniform(-1, 2, (512, 2)).astype(np.float32)
+    lod = rng.uniform(-1, 2, 512).astype(np.float32)
+    ref = probe_tex(client, dict(state, srgb_decode="SKIP_DECODE_EXT"), coords, lod, internalformat=enum,
+                    format=GL_RGBA, type=0x1401)
+    plan = plan_for("2D", fmt, state, srgb_decode=False)
+    got = plan.sample(levels, coords, lod)
+    same = (got.view(np.uint32) == ref.view(np.uint32)).all(1)
+    assert same.all(), f"{int((~same).sum())} of 512 differ"

@@ -111,7 +111,8 @@ def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, uni
     plan = plan_for(name, fmt, params, wrap_r=state.wrap_r, swizzle=tex.swizzle, depth_mode=depth_mode,
                     max_anisotropy=float(state.max_anisotropy),
                     compare_func=int(state.compare_func) if shadow else None,
-                    seamless=bool(seamless or state.cube_map_seamless))
+                    seamless=bool(seamless or state.cube_map_seamless),
+                    srgb_decode=int(state.srgb_decode) != E.GL_SKIP_DECODE_EXT)
     refs = np.ascontiguousarray(coords[:, dims], F32) if shadow else None
     out = plan.sample(levels, np.ascontiguousarray(coords[:, :dims], F32), width=width,
                       unit_bias=float(unit_bias), refs=refs)

@@ -38,7 +38,7 @@ from .state import CLAMP, CLAMP_TO_BORDER, LINEAR, REPEAT, SamplerParams, image_
 
 F32 = np.float32
 
-__all__ = ["SamplerPlan", "plan_for", "PROFILES"]
+__all__ = ["SamplerPlan", "plan_for", "linear_twin", "PROFILES"]
 
 PROFILES = ("llvmpipe", "spec")
 _IDENTITY_SWIZZLE = (0x1903, 0x1904, 0x1905, 0x1906)
@@ -250,9 +250,20 @@ def _plan(target, fmt, params, wrap_r, swizzle, compare_func, depth_mode, seamle
                        max_anisotropy, profile, "none" if no_lod else "per-sample", path, convert, border, fast)
 
 
+def linear_twin(fmt):
+    """The linear (unorm) twin of an sRGB format: what GL_SKIP_DECODE_EXT samples.
+
+    The sampler view then has the UNORM format (st_get_sampler_view_format),
+    so an 8-bit sRGB texture can take the 8-bit AoS path.
+    """
+    from dataclasses import replace
+
+    return replace(fmt, kind="unorm", pipe=fmt.pipe.replace("SRGB", "UNORM"))
+
+
 def plan_for(target: str, fmt, params, *, wrap_r: int = REPEAT, swizzle=None, compare_func=None,
              depth_mode=None, seamless: bool = False, max_anisotropy: float = 1.0,
-             profile: str = "llvmpipe") -> SamplerPlan:
+             profile: str = "llvmpipe", srgb_decode: bool = True) -> SamplerPlan:
     """The (cached) plan for sampling a ``target`` texture of ``fmt`` with ``params``.
 
     Parameters
@@ -271,7 +282,12 @@ def plan_for(target: str, fmt, params, *, wrap_r: int = REPEAT, swizzle=None, co
         GL_TEXTURE_CUBE_MAP_SEAMLESS (context) OR the texture's own flag.
     max_anisotropy : float
     profile : {'llvmpipe', 'spec'}
+    srgb_decode : bool
+        False for GL_TEXTURE_SRGB_DECODE_EXT = GL_SKIP_DECODE_EXT: sRGB
+        texels are sampled as their linear twin's (:func:`linear_twin`).
     """
+    if not srgb_decode and fmt.kind == "srgb":
+        fmt = linear_twin(fmt)
     if profile not in PROFILES:
         raise ValueError(f"plan_for: unknown profile {profile!r} (known: {', '.join(PROFILES)})")
     if isinstance(params, dict):
