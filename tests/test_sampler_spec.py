@@ -248,8 +248,10 @@ def test_profile_switch():
                           sample_nd_implicit(lv1, RGBA8, st, c[:, :1], target="1D"))
     assert np.array_equal(profiles.sample(lv1, RGBA8, st, c[:, :1], target="1D", profile="spec"),
                           sample_implicit(lv1, RGBA8, st, c[:, :1], 256, target="1D"))
+    # texture() with offsets needs a LOD stage to be unmodelled: with LINEAR / LINEAR
+    # (no LOD computed) it is textureLodOffset at the base level
     with pytest.raises(NotImplementedError):
-        profiles.sample(levels, RGBA8, st, c, target="2D", offsets=(1, 1))
+        profiles.sample(levels, RGBA8, dict(st, min_filter="LINEAR_MIPMAP_LINEAR"), c, target="2D", offsets=(1, 1))
 
 
 def test_profile_switch_features():

@@ -166,7 +166,14 @@ class SamplerPlan:
         n = len(coords)
         width = 256 if width is None else width
         if self.profile == "spec":
-            return self._sample_spec(levels, coords, lod, width)
+            return self._sample_spec(levels, coords, lod, width, bias, grads, refs, offsets, unit_bias)
+        if not levels:
+            # an incomplete texture samples (0, 0, 0, 1); through an
+            # isampler / usampler the same bits, (0, 0, 0, 0x3F800000) (measured)
+            from .fetch import fetch_dtype
+            from .sample_nd import incomplete_result
+            out = incomplete_result(n)
+            return out.view(fetch_dtype(self.fmt)) if self.path == "integer" else out
         if self.lod == "none" and not self.aniso:
             # one level, one filter: no LOD is computed
             lod, bias, grads, unit_bias = np.zeros(n, F32), None, None, 0.0
@@ -185,6 +192,8 @@ class SamplerPlan:
                 raise NotImplementedError("plan.sample: texture() on integer textures needs an explicit LOD so far")
             return sample_integer(levels, self.fmt, self._dict(), coords, lod, target=self.target, groups=groups,
                                   offsets=offsets)
+        if self.target == "CUBE" and not implicit and bias is None and unit_bias:
+            raise NotImplementedError("plan.sample: cube-map textureLod with a unit LOD bias is not modelled")
         if self.target == "CUBE" and (implicit or bias is not None):
             from .cube import sample_cube_implicit
             ddx, ddy = (None, None) if grads is None else grads
@@ -206,24 +215,45 @@ class SamplerPlan:
                          groups=groups, seamless=self.seamless, compare=compare, depth_mode=self.depth_mode,
                          offsets=offsets)
 
-    def _sample_spec(self, levels, coords, lod, width):
-        from . import spec
-        params = self._dict() if (self.wrap_r != REPEAT or self.swizzle) else self.params
+    def _sample_spec(self, levels, coords, lod, width, bias, grads, refs, offsets, unit_bias):
+        """The same lookup by the GL 4.6 formulas in float64 (:mod:`.spec`)."""
+        from .spec import entry as S
+
+        p = self._dict()
+        compare = self._compare(refs, len(coords))
+        extras = dict(offsets=offsets, compare=compare, depth_mode=self.depth_mode)
+        implicit = lod is None or bias is not None or grads is not None
+        if implicit and self.max_anisotropy > 1.0 and self.target != "CUBE":
+            if any(v is not None for v in extras.values()):
+                raise NotImplementedError("spec profile: anisotropy with offsets / compare / depth mode")
+            return S.sample_aniso(levels, self.fmt, p, coords, self.max_anisotropy, width=width, target=self.target,
+                                  grads=grads, bias=bias)
+        if grads is not None:
+            return S.sample_grad(levels, self.fmt, p, coords, grads[0], grads[1], self.target, offsets=offsets,
+                                 compare=compare, seamless=self.seamless, unit_bias=unit_bias)
         if lod is None:
-            return spec.sample_implicit(levels, self.fmt, params, coords, width=width, target=self.target)
-        return spec.sample(levels, self.fmt, params, coords, lod, target=self.target)
+            return S.sample_implicit(levels, self.fmt, p, coords, width, self.target, bias=bias,
+                                     seamless=self.seamless, unit_bias=unit_bias, **extras)
+        return S.sample(levels, self.fmt, p, coords, lod, self.target, seamless=self.seamless, unit_bias=unit_bias,
+                        **extras)
 
     def fetch(self, levels, coords, lod=0, *, offsets=None) -> np.ndarray:
-        """``texelFetch`` / ``texelFetchOffset`` (:func:`.fetch.texel_fetch`)."""
-        from .fetch import texel_fetch
+        """``texelFetch`` / ``texelFetchOffset`` (:func:`.fetch.texel_fetch`; :mod:`.spec` under ``spec``)."""
+        if self.profile == "spec":
+            from .spec.entry import texel_fetch
+        else:
+            from .fetch import texel_fetch
         return texel_fetch(levels, self.fmt, coords, lod, target=self.target, base_level=self.params.base_level,
                            max_level=self.params.max_level, offsets=offsets, swizzle=self.swizzle)
 
     def size(self, levels, lod=0, *, groups=None) -> np.ndarray:
-        """``textureSize`` (:func:`.fetch.texture_size`)."""
+        """``textureSize`` (:func:`.fetch.texture_size`; :mod:`.spec` under ``spec``)."""
+        kw = dict(target=self.target, base_level=self.params.base_level, max_level=self.params.max_level)
+        if self.profile == "spec":
+            from .spec.entry import texture_size
+            return texture_size(levels, lod, **kw)
         from .fetch import texture_size
-        return texture_size(levels, lod, target=self.target, base_level=self.params.base_level,
-                            max_level=self.params.max_level, groups=groups)
+        return texture_size(levels, lod, groups=groups, **kw)
 
 
 @lru_cache(maxsize=512)

@@ -81,56 +81,35 @@ def sample(levels, fmt, params, coords: np.ndarray, lod=None, *, target: str = "
 
     Notes
     -----
-    The llvmpipe profile models compare, depth mode and offsets with an
-    explicit LOD only, except on cube maps (compare and depth mode under
-    ``texture()`` too); NotImplementedError otherwise.
+    A thin front of :func:`.plan.plan_for`'s plan, which does the routing
+    for both profiles. Offsets are modelled with an explicit LOD only
+    (NotImplementedError otherwise).
     """
     _check(profile)
-    implicit = lod is None or bias is not None or grads is not None
-    extras = dict(offsets=offsets, compare=compare, depth_mode=depth_mode)
-    if profile == "spec":
-        from .spec import entry as E
+    plan, refs = _plan(fmt, params, target, profile, compare, depth_mode, seamless)
+    return plan.sample(levels, coords, lod, width=width, bias=bias, grads=grads, refs=refs, offsets=offsets,
+                       unit_bias=unit_bias, groups=groups)
 
-        p = {k: v for k, v in params.items() if k != "max_anisotropy"} if isinstance(params, dict) else params
-        if implicit and _aniso(params) > 1.0 and target != "CUBE":
-            if any(v is not None for v in extras.values()):
-                raise NotImplementedError("spec profile: anisotropy with offsets / compare / depth mode")
-            return E.sample_aniso(levels, fmt, p, coords, _aniso(params), width=width, target=target, grads=grads,
-                                  bias=bias)
-        if grads is not None:
-            return E.sample_grad(levels, fmt, p, coords, grads[0], grads[1], target, offsets=offsets,
-                                 compare=compare, seamless=seamless, unit_bias=unit_bias)
-        if lod is None:
-            return E.sample_implicit(levels, fmt, p, coords, width, target, bias=bias, seamless=seamless,
-                                     unit_bias=unit_bias, **extras)
-        return E.sample(levels, fmt, p, coords, lod, target, seamless=seamless, unit_bias=unit_bias, **extras)
-    from .sample2d import fragment_groups
 
-    if groups is None:
-        groups = fragment_groups(np.arange(len(coords)), width)
-    if implicit or unit_bias:
-        if target == "CUBE":
-            from .cube import sample_cube_implicit
+def _plan(fmt, params, target, profile, compare=None, depth_mode=None, seamless=False):
+    """The :func:`.plan.plan_for` plan of a params dict (which may carry wrap_r, swizzle, max_anisotropy)."""
+    from .plan import plan_for
+    from .state import REPEAT, SamplerParams
 
-            if lod is not None or unit_bias:
-                raise NotImplementedError("llvmpipe profile: cube textureLod with a unit bias")
-            ddx, ddy = (None, None) if grads is None else grads
-            return sample_cube_implicit(levels, fmt, params, coords, width=width, seamless=seamless, bias=bias,
-                                        ddx=ddx, ddy=ddy, compare=compare, depth_mode=depth_mode, groups=groups)
-        if any(v is not None for v in extras.values()):
-            raise NotImplementedError("llvmpipe profile: offsets / compare / depth mode need an explicit LOD")
-        if (lod is None and bias is None and grads is None and not unit_bias and target == "2D"
-                and getattr(fmt, "pipe", _RGBA8) == _RGBA8 and _aniso(params) <= 1.0):
-            from .sample2d import sample_2d_implicit
-
-            return sample_2d_implicit(levels, params, coords, width)
-        from .derivs import sample_nd_implicit
-
-        return sample_nd_implicit(levels, fmt, params, coords, target=target, bias=bias, grads=grads,
-                                  lod=None if implicit else lod, unit_bias=unit_bias, groups=groups, width=width)
-    from .sample_nd import sample_nd
-
-    return sample_nd(levels, fmt, params, coords, lod, target=target, groups=groups, seamless=seamless, **extras)
+    if isinstance(params, SamplerParams):
+        d = {k: getattr(params, k) for k in params.__dataclass_fields__}
+    else:
+        d = dict(params)
+    wrap_r = d.pop("wrap_r", REPEAT)
+    if isinstance(wrap_r, str):
+        from .state import ENUMS
+        wrap_r = ENUMS[wrap_r]
+    swizzle = d.pop("swizzle", None)
+    aniso = float(d.pop("max_anisotropy", 1.0))
+    plan = plan_for(target, fmt, d, wrap_r=wrap_r, swizzle=swizzle,
+                    compare_func=None if compare is None else compare[0], depth_mode=depth_mode,
+                    seamless=seamless, max_anisotropy=aniso, profile=profile)
+    return plan, None if compare is None else compare[1]
 
 
 def texel_fetch(levels, fmt, coords, lod=0, *, profile: str = "llvmpipe", **kw) -> np.ndarray:
