@@ -120,6 +120,7 @@ def run_scenes(family: str, module, cases: list, long: bool) -> FamilyResult:
     reported as such, with its figures.
     """
     expected = getattr(module, "EXPECTED_FAILURES", {})
+    case_id = (lambda c: c) if cases and isinstance(cases[0], str) else (lambda c: c.id)
     result = FamilyResult(family, notes="long sweep" if long else "default slice")
     progress = Progress(family, len(cases))
     worst = 0
@@ -131,8 +132,9 @@ def run_scenes(family: str, module, cases: list, long: bool) -> FamilyResult:
         result.soft_seconds += fig.soft_seconds
         result.mesa_seconds += fig.mesa_seconds
         if fig.exact != fig.pixels or fig.errors[0] != fig.errors[1]:
-            known = case.id in expected
-            result.mismatches.append((case.id, str(fig), ("expected failure: " + expected[case.id]) if known
+            name = case_id(case)
+            known = name in expected
+            result.mismatches.append((name, str(fig), ("expected failure: " + str(expected[name])) if known
                                       else "NEW"))
             worst = max(worst, fig.max_diff)
         progress.update(i + 1, f"cases, {result.compared} pixels, {len(result.mismatches)} inexact")
@@ -142,13 +144,17 @@ def run_scenes(family: str, module, cases: list, long: bool) -> FamilyResult:
 
 
 def run_gl_scenes(long: bool) -> list:
-    """Every scene family: textured quads (issue 3's GL-API path), fragment stages, texgen, vertex arrays."""
-    from . import scenes_arrays as A, scenes_fragment as F, scenes_quads as Q, scenes_texgen as T
+    """Every scene family: textured quads (issue 3's GL-API path), fragment stages, texgen, vertex arrays,
+    stiff geometry / culling / clip planes, points and lines."""
+    from . import (scenes_arrays as A, scenes_fragment as F, scenes_geometry as G, scenes_lines as L,
+                   scenes_quads as Q, scenes_texgen as T)
 
     return [run_scenes("gl-api-textured-quads", Q, Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long), long),
             run_scenes("gl-fragment-stages", F, F.all_cases(long), long),
             run_scenes("gl-texgen-cube-shadow", T, T.all_cases(), long),
-            run_scenes("gl-vertex-arrays-lists", A, A.path_cases() + A.type_cases(), long)]
+            run_scenes("gl-vertex-arrays-lists", A, A.path_cases() + A.type_cases(), long),
+            run_scenes("gl-geometry-stiff-culling-clipping", G, G.cases(), long),
+            run_scenes("gl-points-lines", L, sorted(L.cases()), long)]
 
 
 def main(argv=None) -> int:

@@ -129,3 +129,25 @@ def test_matrix_queries_are_4x4(soft):
                       E.GL_TRANSPOSE_MODELVIEW_MATRIX):
             a, b = getattr(soft, getter)(pname), getattr(gl, getter)(pname)
             assert a.shape == b.shape == (4, 4) and a.dtype == b.dtype and (a == b).all()
+
+
+@pytest.mark.parametrize("mask", [(1, 1, 1, 1), (1, 0, 1, 0), (0, 0, 0, 1)])
+@pytest.mark.parametrize("depth_mask", [1, 0])
+def test_clear_scissor_and_masks(soft, mask, depth_mask):
+    """glClear inside the scissor box, per colour channel of glColorMask, depth only with glDepthMask."""
+    steps = [("glClearColor", 0.25, 0.5, 0.75, 1.0), ("glClearDepth", 1.0),
+             ("glClear", E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT),
+             ("glEnable", E.GL_SCISSOR_TEST), ("glScissor", 2, 3, 5, 4),
+             ("glColorMask", *mask), ("glDepthMask", depth_mask),
+             ("glClearColor", 1.0, 0.0, 0.5, 0.0), ("glClearDepth", 0.25),
+             ("glClear", E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT),
+             ("glColorMask", 1, 1, 1, 1), ("glDisable", E.GL_SCISSOR_TEST),
+             ("glBindTexture", E.GL_TEXTURE_2D, 1),
+             ("glCopyTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 0, 0, 16, 16, 0),
+             ("glBindTexture", E.GL_TEXTURE_2D, 2),
+             ("glCopyTexImage2D", E.GL_TEXTURE_2D, 0, E.GL_DEPTH_COMPONENT24, 0, 0, 16, 16, 0)]
+    reads = [(E.GL_TEXTURE_2D, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE)]
+    out = both(soft, steps + [("glBindTexture", E.GL_TEXTURE_2D, 1)], reads)
+    assert out["soft"] == out["mesa"]
+    out = both(soft, steps, [(E.GL_TEXTURE_2D, 0, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT)])
+    assert out["soft"] == out["mesa"]

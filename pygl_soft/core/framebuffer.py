@@ -40,19 +40,35 @@ _CLEAR_BITS = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFE
 
 @entry()
 def glClear(ctx, mask):
-    """Clear the colour and/or depth buffer of the whole framebuffer."""
+    """Clear the colour and/or depth buffer (GL 4.6 section 17.4.3).
+
+    The clear is confined to the scissor box when GL_SCISSOR_TEST is
+    enabled, honours glColorMask per channel and glDepthMask.
+    """
     mask = int(mask)
     if mask & ~_CLEAR_BITS:
         raise invalid_value(f"glClear(0x{mask:x})")
+    ff = getattr(ctx, "ff", None)
+    region = (slice(None), slice(None))
+    if ff is not None and E.GL_SCISSOR_TEST in ff.enables:
+        from ..pipeline.geomstate import geom_state
+        x, y, w, h = geom_state(ctx).scissor
+        region = (slice(max(y, 0), max(y + h, 0)), slice(max(x, 0), max(x + w, 0)))
     if mask & E.GL_COLOR_BUFFER_BIT:
         rgba = np.clip(np.array(getattr(ctx, "clear_color", (0.0, 0.0, 0.0, 0.0)), dtype=np.float32), 0, 1)
         rgba = np.nan_to_num(rgba, nan=0.0)
-        ctx.color[...] = np.rint(rgba * np.float32(255)).astype(np.uint8)
-    if mask & E.GL_DEPTH_BUFFER_BIT:
+        value = np.rint(rgba * np.float32(255)).astype(np.uint8)
+        channels = [0, 1, 2, 3]
+        if ff is not None:
+            from ..pipeline.fragstate import fragment_state
+            channels = [k for k, on in enumerate(fragment_state(ctx).blend.color_mask) if on]
+        for k in channels:
+            ctx.color[region + (k,)] = value[k]
+    if mask & E.GL_DEPTH_BUFFER_BIT and (ff is None or ff.depth_mask):
         # util_pack_z for Z24: lrint(double(depth) * 0xffffff), in double
         # (measured: a float32 product differs on ~21% of random depths)
         depth = float(getattr(ctx, "clear_depth", 1.0))
-        ctx.depth[...] = np.uint32(np.rint(depth * 16777215.0))
+        ctx.depth[region] = np.uint32(np.rint(depth * 16777215.0))
 
 
 def _color_format():

@@ -34,6 +34,106 @@ F32 = np.float32
 
 __all__ = ["glBegin", "glEnd"]
 
+# --------------------------------------------------------------------------
+# The vbo exec buffer (src/mesa/vbo/vbo_exec_api.c, vbo_exec.c, Mesa 22.3)
+#
+# * The vertex format is the set of attributes given (glColor, glTexCoord, ...,
+#   glVertex) since the last reset, inside glBegin/glEnd or outside; an
+#   attribute that is new or grows (``vbo_exec_wrap_upgrade_vertex``) first
+#   draws what the buffer holds.
+# * glBegin resets the format when it holds attributes but no position (the
+#   "isolate attributes outside begin/end" heuristic of ``vbo_exec_Begin``):
+#   a colour given only before glBegin is then not carried by the vertices,
+#   and the fragment shader reads it as a constant (pipeline/draw.py).
+# * glEnd keeps the primitive in the buffer; ``try_vbo_merge`` joins it to the
+#   previous one when both have the same mode among POINTS, LINES, TRIANGLES,
+#   QUADS and the previous one is whole (3-vertex strips and fans count as
+#   TRIANGLES, 2-vertex line strips as LINES: ``vbo_try_prim_conversion``).
+# * Every state-changing command flushes first (FLUSH_VERTICES): the buffer is
+#   drawn and the format reset. Here :func:`guard` flushes before every entry
+#   point outside glBegin/glEnd except those in ``_NO_FLUSH``.
+
+
+def _upgrade(ctx, key, size):
+    """An attribute given: a new or larger one draws the buffer first (``vbo_exec_wrap_upgrade_vertex``)."""
+    imm = ctx.ff.immediate
+    fmt = _fmt(imm)
+    if fmt.get(key, 0) < size:
+        if getattr(imm, "pending", None) is not None:
+            _render_pending(ctx)
+        fmt[key] = size
+
+
+def _fmt(imm) -> dict:
+    fmt = getattr(imm, "fmt", None)
+    if fmt is None:
+        fmt = imm.fmt = {}
+    return fmt
+
+
+def _render_pending(ctx):
+    from ..pipeline.draw import render
+
+    imm = ctx.ff.immediate
+    d, imm.pending = imm.pending, None
+    render(ctx, d)
+
+
+def note_attribute(ctx, key, size: int) -> None:
+    """Record that an attribute was given (``"color"``, ``("tc", unit)``, ``"normal"``), as glColor etc. do.
+
+    For entry points elsewhere that set the current values themselves
+    (glArrayElement): the vertex format then carries the attribute.
+    """
+    _upgrade(ctx, key, int(size))
+
+
+def flush_vertices(ctx) -> None:
+    """``FLUSH_VERTICES``: draw the primitives glEnd held back and reset the vertex format.
+
+    Does nothing when nothing is held (Mesa's ``NeedFlush`` has no
+    FLUSH_STORED_VERTICES then, and the format stays).
+    """
+    imm = ctx.ff.immediate
+    if getattr(imm, "pending", None) is None or imm.mode is not None:
+        return
+    _render_pending(ctx)
+    imm.fmt = {}
+
+
+#: entry points that do not flush the vertex buffer (measured: glGetError between two
+#: glBegin/glEnd quads keeps them one draw)
+_NO_FLUSH = {"glGetError"}
+
+
+def _keeps_batch(ctx, name, args) -> bool:
+    """Whether the call leaves the held primitives alone: no flush, or a redundant state change.
+
+    Mesa returns before FLUSH_VERTICES when a call changes nothing:
+    ``_mesa_MatrixMode`` for the current mode (not GL_TEXTURE; measured: a
+    redundant glMatrixMode between two quads keeps them one draw),
+    ``_mesa_set_enable`` for a capability already in that state.
+    """
+    if name in _NO_FLUSH:
+        return True
+    try:
+        if name == "glMatrixMode":
+            mode = int(args[0])
+            return mode != E.GL_TEXTURE and mode == ctx.ff.matrices.mode
+        if name in ("glEnable", "glDisable") and len(args) == 1:
+            from . import state_calls as S
+
+            cap, on = int(args[0]), name == "glEnable"
+            if cap in S.TEXTURE_TARGET_CAPS:
+                return (cap in ctx.ff.texture_enables.get(ctx.active_unit, ())) == on
+            if cap in S.DEFAULT_ON:
+                return (cap not in ctx.ff.disabled_defaults) == on
+            if cap in S.OTHER_CAPS and not (0x0C60 <= cap <= 0x0C63):  # texgen: pipeline/texgen.py
+                return (cap in ctx.ff.enables) == on
+    except (TypeError, ValueError):
+        return False
+    return False
+
 #: the primitive modes glBegin accepts (GL_POINTS .. GL_POLYGON); others are INVALID_ENUM
 _PRIM_MODES = set(range(0, 10))
 
@@ -85,6 +185,7 @@ def _pad(values, defaults):
 
 
 def _set_texcoord(ctx, unit, values):
+    _upgrade(ctx, ("tc", unit), len(values))
     ctx.ff.texcoord[unit] = _pad(values, (0, 0, 0, 1))
 
 
@@ -92,6 +193,7 @@ def _vertex(ctx, values):
     imm = ctx.ff.immediate
     if imm.mode is None:
         return  # a vertex outside glBegin/glEnd is ignored
+    _upgrade(ctx, "pos", len(values))
     imm.positions.append(_pad(values, (0, 0, 0, 1)))
     imm.colors.append(ctx.ff.color.copy())
     imm.texcoords.append(ctx.ff.texcoord.copy())
@@ -158,12 +260,14 @@ def _multi_texcoord(ctx, target, values):
 
 def _set_color(ctx, values, t):
     vals = [_color_float(v, t) for v in values]
+    _upgrade(ctx, "color", len(vals))
     ctx.ff.color = _pad(vals, (0, 0, 0, 1))
 
 
 def _set_normal(ctx, values, t):
     # vbo_attrib_tmp.h: glNormal3b/s/i use the signed normalised conversions of the colours
     # (BYTE_TO_FLOAT etc.; measured bit for bit: 5 -> 11/255, 32767 -> 1, -2147483648 -> -1)
+    _upgrade(ctx, "normal", 3)
     with np.errstate(all="ignore"):  # glNormal3d: a double past the float range becomes +-Inf
         ctx.ff.normal = np.array([_color_float(v, t) for v in values], F32)
 
@@ -184,6 +288,10 @@ def glBegin(ctx, mode):
     if mode not in _PRIM_MODES:
         raise invalid_enum("glBegin(mode)")
     imm = ctx.ff.immediate
+    fmt = _fmt(imm)
+    if fmt and "pos" not in fmt:
+        # vbo_exec_Begin: attributes given outside glBegin/glEnd become current values
+        imm.fmt = {}
     imm.mode = mode
     imm.positions, imm.colors, imm.texcoords = [], [], []
     imm.normals = []
@@ -202,10 +310,40 @@ def glEnd(ctx):
     imm.normals = []
     if not pos:
         return
-    from ..pipeline.draw import draw_arrays
+    from ..pipeline.draw import merge, prepare
 
-    draw_arrays(ctx, mode, np.array(pos, F32), np.array(col, F32), np.array(tc, F32),
-                normals=np.array(normals, F32).reshape(-1, 3))
+    fmt = _fmt(imm)
+    colors, tcs = np.array(col, F32), np.array(tc, F32)
+    # an attribute whose values differ between vertices was given per vertex even when it
+    # did not pass through this module (glArrayElement sets the current values itself)
+    differ = lambda a: bool((a.view(np.uint32) != a[:1].view(np.uint32)).any())  # noqa: E731  (NaN-safe)
+    units = {k[1] for k in fmt if isinstance(k, tuple)}
+    units |= {u for u in range(tcs.shape[1]) if differ(tcs[:, u])}
+    varying = ("color" in fmt or differ(colors), units)
+    n = len(pos)
+    if (mode in (E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN) and n == 3):
+        mode = E.GL_TRIANGLES  # vbo_try_prim_conversion
+    elif mode == E.GL_LINE_STRIP and n == 2:
+        mode = E.GL_LINES
+    d = prepare(ctx, mode, np.array(pos, F32), colors, tcs,
+                normals=np.array(normals, F32).reshape(-1, 3), varying=varying)
+    lists = getattr(ctx, "lists", None)
+    if lists is not None and (lists.replaying or lists.current is not None):
+        # a display list's loopback draws at once (its state calls do not pass through guard)
+        if getattr(imm, "pending", None) is not None:
+            _render_pending(ctx)
+        from ..pipeline.draw import render
+
+        render(ctx, d)
+        return
+    held = getattr(imm, "pending", None)
+    joined = merge(held, d) if held is not None else None
+    if joined is not None:
+        imm.pending = joined
+        return
+    if held is not None:
+        _render_pending(ctx)
+    imm.pending = d
 
 
 # --------------------------------------------------------------------------
@@ -241,6 +379,15 @@ def guard(fn):
     unit (a texture-state event for :mod:`pygl_soft.pipeline.validate`).
     """
     name = getattr(fn, "gl_name", None)
+    if name in ("glCallList", "glCallLists"):
+        # the list's commands change state without passing here: draw what glEnd held first
+        @functools.wraps(fn)
+        def flushing(*args):
+            flush_vertices(current_context())
+            return fn(*args)
+
+        flushing.gl_name = name
+        return flushing
     if name is None or allowed_in_begin_end(name):
         return fn
 
@@ -251,6 +398,8 @@ def guard(fn):
             ctx.call_log.append((name, tuple(_snapshot(a) for a in args)))
             ctx.record_error(E.GL_INVALID_OPERATION, f"{name}: not allowed between glBegin and glEnd")
             return 0
+        if not _keeps_batch(ctx, name, args):
+            flush_vertices(ctx)
         unit = ctx.active_unit
         result = fn(*args)
         if ctx.active_unit != unit:

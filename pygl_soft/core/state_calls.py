@@ -4,7 +4,8 @@ Validation as ``src/mesa/main/viewport.c``, ``enable.c`` and ``texenv.c``
 (Mesa 22.3):
 
 * glViewport: negative width or height is GL_INVALID_VALUE; sizes are
-  clamped to GL_MAX_VIEWPORT_DIMS (16384) and stored as floats.
+  clamped to GL_MAX_VIEWPORT_DIMS (16384), x and y to
+  GL_VIEWPORT_BOUNDS_RANGE [-32768, 32767], and stored as floats.
 * glDepthRange: both values clamped to [0, 1].
 * glEnable(GL_TEXTURE_1D/2D/3D/CUBE_MAP/RECTANGLE) acts on the active unit's
   fixed-function enables; on a unit >= 8 (GL_MAX_TEXTURE_COORDS) it is
@@ -15,6 +16,18 @@ Validation as ``src/mesa/main/viewport.c``, ``enable.c`` and ``texenv.c``
 * glTexEnv(GL_TEXTURE_ENV, ...) on a unit >= 8 is silently ignored;
   GL_TEXTURE_ENV_MODE accepts MODULATE, BLEND, DECAL, REPLACE, ADD, COMBINE
   (else GL_INVALID_ENUM); GL_TEXTURE_ENV_COLOR is stored clamped to [0, 1].
+
+* glCullFace (FRONT, BACK, FRONT_AND_BACK), glFrontFace (CW, CCW),
+  glPolygonMode (face FRONT/BACK/FRONT_AND_BACK; mode POINT/LINE/FILL):
+  other enums GL_INVALID_ENUM; glPolygonOffset stores its floats (no
+  error); glScissor: negative width or height GL_INVALID_VALUE; the state
+  lives in ``ctx.ff.geom`` (pipeline/geomstate.py). The reference
+  context's stand-in window (an FBO) starts with GL_SCISSOR_BOX (0, 0, 0,
+  0) (measured); pygl_soft starts with the window's size, as for a real
+  window.
+* glClipPlane: ``GL_CLIP_PLANE0 + i``, i < 8, else GL_INVALID_ENUM; the
+  equation, cast to float, times the inverse modelview (analysed first);
+  glGetClipPlane returns it as doubles (measured bit for bit).
 
 Capabilities other than the texture targets are recorded only; a draw
 refuses (NotImplementedError) the ones whose stages do not exist yet.
@@ -28,13 +41,15 @@ from .entry import entry
 from .combine_calls import COMBINE_PNAMES as _COMBINE_PNAMES, get_combine, set_combine
 from .errors import invalid_enum, invalid_operation, invalid_value
 from ..pipeline.fragstate import fragment_state
+from ..pipeline.geomstate import MAX_CLIP_PLANES, geom_state
 from ..pipeline.state import MAX_TEXTURE_COORDS
 
 F32 = np.float32
 
 __all__ = ["glViewport", "glDepthRange", "glEnable", "glDisable", "glIsEnabled", "glTexEnvi", "glTexEnvf",
            "glTexEnviv", "glTexEnvfv", "glGetTexEnviv", "glGetTexEnvfv", "glShadeModel", "glDepthFunc",
-           "glDepthMask"]
+           "glDepthMask", "glCullFace", "glFrontFace", "glPolygonMode", "glPolygonOffset", "glScissor",
+           "glClipPlane", "glGetClipPlane"]
 
 _DEPTH_FUNCS = {E.GL_NEVER, E.GL_LESS, E.GL_EQUAL, E.GL_LEQUAL, E.GL_GREATER, E.GL_NOTEQUAL, E.GL_GEQUAL,
                 E.GL_ALWAYS}
@@ -48,7 +63,7 @@ TEXTURE_TARGET_CAPS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_T
 #: capabilities accepted and recorded (their stages are not all modelled yet)
 OTHER_CAPS = {getattr(E, n) for n in (
     "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_BLEND", "GL_CLIP_PLANE0", "GL_CLIP_PLANE1", "GL_CLIP_PLANE2",
-    "GL_CLIP_PLANE3", "GL_CLIP_PLANE4", "GL_CLIP_PLANE5", "GL_COLOR_LOGIC_OP", "GL_COLOR_MATERIAL",
+    "GL_CLIP_PLANE3", "GL_CLIP_PLANE4", "GL_CLIP_PLANE5", "GL_CLIP_DISTANCE6", "GL_CLIP_DISTANCE7", "GL_COLOR_LOGIC_OP", "GL_COLOR_MATERIAL",
     "GL_CULL_FACE", "GL_DEPTH_TEST", "GL_DITHER", "GL_FOG", "GL_LIGHTING", "GL_LIGHT0", "GL_LIGHT1",
     "GL_LIGHT2", "GL_LIGHT3", "GL_LIGHT4", "GL_LIGHT5", "GL_LIGHT6", "GL_LIGHT7", "GL_LINE_SMOOTH",
     "GL_LINE_STIPPLE", "GL_MULTISAMPLE", "GL_NORMALIZE", "GL_POINT_SMOOTH", "GL_POLYGON_OFFSET_FILL",
@@ -72,6 +87,8 @@ def glViewport(ctx, x, y, width, height):
     x, y, width, height = int(x), int(y), int(width), int(height)
     if width < 0 or height < 0:
         raise invalid_value(f"glViewport({x}, {y}, {width}, {height})")
+    # viewport.c clamp_viewport: x and y into GL_VIEWPORT_BOUNDS_RANGE [-32768, 32767] (measured)
+    x, y = min(max(x, -32768), 32767), min(max(y, -32768), 32767)
     ctx.ff.viewport = (float(x), float(y), float(min(width, _MAX_VIEWPORT)), float(min(height, _MAX_VIEWPORT)))
 
 
@@ -288,6 +305,93 @@ def glDepthMask(ctx, flag):
     ctx.ff.depth_mask = bool(flag)
 
 
+_FACES = (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK)
+
+
+@entry()
+def glCullFace(ctx, mode):
+    """Which faces GL_CULL_FACE removes: GL_FRONT, GL_BACK or GL_FRONT_AND_BACK (else GL_INVALID_ENUM)."""
+    mode = int(mode)
+    if mode not in _FACES:
+        raise invalid_enum("glCullFace(mode)")
+    geom_state(ctx).cull_face = mode
+
+
+@entry()
+def glFrontFace(ctx, mode):
+    """The winding of front faces: GL_CW or GL_CCW (else GL_INVALID_ENUM)."""
+    mode = int(mode)
+    if mode not in (E.GL_CW, E.GL_CCW):
+        raise invalid_enum("glFrontFace(mode)")
+    geom_state(ctx).front_face = mode
+
+
+@entry()
+def glPolygonMode(ctx, face, mode):
+    """GL_POINT, GL_LINE or GL_FILL for GL_FRONT, GL_BACK or GL_FRONT_AND_BACK (polygon.c).
+
+    A bad face or mode is GL_INVALID_ENUM. Drawing an unfilled polygon is
+    not modelled yet (pipeline/draw.py raises NotImplementedError).
+    """
+    face, mode = int(face), int(mode)
+    if mode not in (E.GL_POINT, E.GL_LINE, E.GL_FILL):
+        raise invalid_enum("glPolygonMode(mode)")
+    if face not in _FACES:
+        raise invalid_enum("glPolygonMode(face)")
+    pm = geom_state(ctx).polygon_mode
+    if face in (E.GL_FRONT, E.GL_FRONT_AND_BACK):
+        pm[0] = mode
+    if face in (E.GL_BACK, E.GL_FRONT_AND_BACK):
+        pm[1] = mode
+
+
+@entry()
+def glPolygonOffset(ctx, factor, units):
+    """glPolygonOffset's factor and units (stored as floats; polygon.c has no error)."""
+    g = geom_state(ctx)
+    g.offset_factor, g.offset_units = float(F32(factor)), float(F32(units))
+
+
+@entry()
+def glScissor(ctx, x, y, width, height):
+    """The scissor box; a negative width or height is GL_INVALID_VALUE (scissor.c)."""
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    if width < 0 or height < 0:
+        raise invalid_value(f"glScissor({x}, {y}, {width}, {height})")
+    geom_state(ctx).scissor = (x, y, width, height)
+
+
+def _clip_plane_index(plane, name):
+    p = int(plane) - E.GL_CLIP_PLANE0
+    if not 0 <= p < MAX_CLIP_PLANES:
+        raise invalid_enum(f"{name}(plane)")
+    return p
+
+
+@entry()
+def glClipPlane(ctx, plane, equation):
+    """Set user clip plane ``plane``: the equation (as floats) times the inverse modelview (clip.c).
+
+    ``GL_CLIP_PLANE0 + i`` with i >= 8 (GL_MAX_CLIP_PLANES) is GL_INVALID_ENUM.
+    The modelview is analysed first (its inverse), as for glTexGen's eye planes.
+    """
+    p = _clip_plane_index(plane, "glClipPlane")
+    eq = np.asarray(equation, np.float64).reshape(-1)
+    if eq.size < 4:
+        raise ValueError("glClipPlane: the equation needs 4 values")
+    from ..pipeline.texgen import eye_plane
+
+    with np.errstate(all="ignore"):
+        geom_state(ctx).eye_planes[p] = eye_plane(ctx, eq[:4].astype(F32))
+
+
+@entry(default=np.zeros(4, np.float64))
+def glGetClipPlane(ctx, plane):
+    """The eye-space equation of ``plane`` as doubles (PyOpenGL returns it as an array)."""
+    p = _clip_plane_index(plane, "glGetClipPlane")
+    return geom_state(ctx).eye_planes[p].astype(np.float64)
+
+
 def _register_queries():
     from . import queries
 
@@ -301,6 +405,14 @@ def _register_queries():
     reg(E.GL_MAX_VIEWPORT_DIMS, lambda ctx: [_MAX_VIEWPORT, _MAX_VIEWPORT])
     reg(E.GL_DEPTH_FUNC, lambda ctx: [ctx.ff.depth_func])
     reg(E.GL_DEPTH_WRITEMASK, lambda ctx: [int(ctx.ff.depth_mask)])
+    reg(E.GL_CULL_FACE_MODE, lambda ctx: [geom_state(ctx).cull_face])
+    reg(E.GL_FRONT_FACE, lambda ctx: [geom_state(ctx).front_face])
+    reg(E.GL_POLYGON_MODE, lambda ctx: list(geom_state(ctx).polygon_mode))
+    reg(E.GL_POLYGON_OFFSET_FACTOR, lambda ctx: [geom_state(ctx).offset_factor])
+    reg(E.GL_POLYGON_OFFSET_UNITS, lambda ctx: [geom_state(ctx).offset_units])
+    reg(E.GL_SCISSOR_BOX, lambda ctx: list(geom_state(ctx).scissor))
+    reg(E.GL_MAX_CLIP_PLANES, lambda ctx: [MAX_CLIP_PLANES])
+    reg(0x825D, lambda ctx: [-32768.0, 32767.0])  # GL_VIEWPORT_BOUNDS_RANGE (measured)
 
 
 _register_queries()

@@ -65,22 +65,35 @@ def _dot4(v, p):
     return F32(F32(F32(F32(v[0] * p[0]) + F32(v[1] * p[1])) + F32(v[2] * p[2])) + F32(v[3] * p[3]))
 
 
-def clip_masks(clip: np.ndarray) -> np.ndarray:
-    """(N,) int clip masks: bit k set when the vertex is outside plane k (NaN: inside, as the comparisons)."""
-    with np.errstate(invalid="ignore"):
+def clip_masks(clip: np.ndarray, user_planes=()) -> np.ndarray:
+    """(N,) int clip masks: bit k set when the vertex is outside plane k (NaN: inside, as the comparisons).
+
+    ``user_planes``: [(i, plane)] of the enabled user clip planes (clip
+    coordinates); bit 6 + i is set when ``0 > dot`` with ``dot = ((x*p0 +
+    y*p1) + z*p2) + w*p3`` (``draw_llvm.c`` ``generate_clipmask``).
+    """
+    with np.errstate(all="ignore"):
         x, y, z, w = clip.T
         outs = [x > w, -w > x, y > w, -w > y, -w > z, z > w]
-    mask = np.zeros(clip.shape[0], np.int64)
-    for k, o in enumerate(outs):
-        mask |= o.astype(np.int64) << k
+        mask = np.zeros(clip.shape[0], np.int64)
+        for k, o in enumerate(outs):
+            mask |= o.astype(np.int64) << k
+        c = clip.astype(F32)
+        for i, p in user_planes:
+            d = (c[:, 0] * p[0]).astype(F32)
+            for k in (1, 2, 3):
+                d = (d + (c[:, k] * p[k]).astype(F32)).astype(F32)
+            mask |= (F32(0) > d).astype(np.int64) << (6 + i)
     return mask
 
 
-def clip_triangle(tri, masks, verts: dict, scale, translate, flat_keys=()):
+def clip_triangle(tri, masks, verts: dict, scale, translate, flat_keys=(), user_planes=()):
     """Clip one triangle; returns a list of (i, j, k) triangles indexing ``verts`` (which may grow).
 
     ``verts`` maps 'clip' and 'win' and attribute names to lists of float32
-    (4,) arrays; new vertices are appended to every list.
+    (4,) arrays; new vertices are appended to every list. ``user_planes``
+    as for :func:`clip_masks`: clipped after the six view planes, in
+    ascending order (``u_bit_scan`` over the mask bits 6 + i).
     """
     i0, i1, i2 = (int(v) for v in tri)
     m = masks[i0] | masks[i1] | masks[i2]
@@ -90,11 +103,11 @@ def clip_triangle(tri, masks, verts: dict, scale, translate, flat_keys=()):
         return []
     attrs = [k for k in verts if k not in ("clip", "win")]
     inlist = [i0, i1, i2]
+    planes = [(k, PLANES[k]) for k in range(6)] + [(6 + i, np.asarray(p, F32)) for i, p in user_planes]
     with np.errstate(all="ignore"):
-        for plane in range(6):
+        for plane, p in planes:
             if not m & (1 << plane) or len(inlist) < 3:
                 continue
-            p = PLANES[plane]
             out = []
             prev = inlist[0]
             dp_prev = _dot4(verts["clip"][prev], p)

@@ -18,17 +18,40 @@ After the environments (:func:`.fragment.apply_units`) come the colour
 sum and fog (:func:`.fragment.color_ops`, :mod:`.fog`), the alpha test
 (:func:`.fragment.alpha_passes`), the depth test (GL_DEPTH_TEST,
 glDepthFunc, glDepthMask, on the 24-bit depth buffer), then blending and
-the colour mask (:func:`.fragment.write_colors`, :mod:`.blend`). Not
-modelled yet (a draw using them raises NotImplementedError): points and
-lines, the stencil test, logic ops, lighting.
+the colour mask (:func:`.fragment.write_colors`, :mod:`.blend`). Points
+and lines take their own setup (:mod:`.points`, :mod:`.lines`) and the same
+fragment stages (:mod:`.primshade`). Not modelled yet (a draw using them
+raises NotImplementedError): smooth points and lines, the stencil test,
+logic ops, lighting, glPolygonMode GL_LINE / GL_POINT.
+
+Geometry state (:mod:`.geomstate`): user clip planes join the six view
+planes in the clip masks and the clipper (:mod:`.clip`); face culling
+uses llvmpipe's fixed-point area on the direct path, and on the draw
+module's pipeline first ``draw_pipe_cull``'s float determinant; the
+scissor box masks the written pixels; glPolygonOffset adds
+:func:`polygon_offset` to each fragment's z (llvmpipe's setup applies it
+whenever any of GL_POLYGON_OFFSET_FILL / LINE / POINT is enabled:
+measured).
+
+A draw is split in two (:func:`prepare`: the vertex stage; :func:`render`:
+assembly, clipping, rasterisation) so that glEnd can hold a primitive
+back and join the next one of the same mode to it, as Mesa's vbo exec
+buffer does (``core/immediate_calls.py``): the draw module decides per
+draw whether the clipping path runs, so one vertex outside the view
+volume sends the joined primitives down that path (measured: two
+perspective quads, the first crossing the near plane, 87.2% without
+joining, 100% with).
 """
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..core import enums as E
 from . import interp, raster, transform
 from .clip import clip_masks, clip_triangle, pipeline_triangles
+from .geomstate import culled, geom_state, is_front, user_clip_planes
 from .fragment import (FLAT_EXTRAS, FRAGMENT_CAPS, alpha_passes, apply_units, color_ops, interpolate_extras,
                        sample_unit, unit_texture, vertex_extras, write_colors)
 from .primitives import triangle_indices
@@ -38,12 +61,20 @@ from .validate import update_state
 
 F32 = np.float32
 
-__all__ = ["draw_arrays"]
+__all__ = ["draw_arrays", "prepare", "render", "merge", "Prepared"]
 
 #: capabilities a draw handles: modelled (the depth test) or without effect here (dither,
 #: multisample on a single-sample target; seamless cube filtering is read by the texture stage)
 _HARMLESS = {E.GL_DITHER, E.GL_MULTISAMPLE, E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL_DEPTH_TEST,
-             E.GL_NORMALIZE, E.GL_RESCALE_NORMAL}  # normals: pipeline/normals.py (texgen)
+             E.GL_NORMALIZE, E.GL_RESCALE_NORMAL,  # normals: pipeline/normals.py (texgen)
+             E.GL_LINE_STIPPLE,  # pipeline/lines.py (stipple_lines); polygons ignore it
+             E.GL_CULL_FACE, E.GL_SCISSOR_TEST,  # triangles: pipeline/geomstate.py
+             *range(0x3000, 0x3008),  # GL_CLIP_PLANE0..7: pipeline/clip.py
+             E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT}
+
+#: st_atom_rasterizer.c passes glPolygonOffset's values when any of these is enabled, and
+#: llvmpipe's triangle setup applies them whenever they are nonzero (lp_state_setup.c)
+_OFFSET_CAPS = {E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT}
 
 _DEPTH_TESTS = {
     E.GL_NEVER: lambda a, b: np.zeros(a.shape, bool), E.GL_LESS: np.less, E.GL_EQUAL: np.equal,
@@ -55,22 +86,52 @@ def _check_supported(ctx):
     bad = [c for c in ctx.ff.enables if c not in _HARMLESS and c not in FRAGMENT_CAPS]
     if bad:
         raise NotImplementedError("glEnable state not modelled yet: " + ", ".join(f"0x{c:04X}" for c in sorted(bad)))
+    if any(m != E.GL_FILL for m in geom_state(ctx).polygon_mode):
+        raise NotImplementedError("glPolygonMode GL_LINE / GL_POINT is not drawn yet")
 
 
-def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,
-                normals: np.ndarray | None = None, indexed: bool = False) -> None:
-    """Draw ``positions`` (N, 4 object coordinates) as primitive ``mode``.
+@dataclass
+class Prepared:
+    """A draw transformed up to primitive assembly (what :func:`prepare` returns, :func:`render` draws).
 
-    ``colors`` is (N, 4), ``texcoords`` (N, units, 4) float32, ``normals``
-    (N, 3) (default: the current normal), as captured by glVertex. When a
-    vertex lies outside the view volume the draw takes the draw module's
-    pipeline (decomposition order and clipper of :mod:`.clip`).
+    ``varying``: whether the colour, and which units' texture coordinates,
+    vary per vertex (see :func:`prepare`). Two prepared draws of the same
+    mode concatenate (:func:`merge`) the way ``vbo_merge_draws`` joins
+    consecutive glBegin/glEnd primitives into one draw.
+    """
 
-    ``indexed``: the draw is indexed (glDrawElements, a display list's
-    vertices: ``vbo_save`` draws them with an index buffer). llvmpipe's
-    vbuf then splits GL_QUADS as (0, 1, 3), (1, 2, 3) even when smooth
-    (``lp_setup_draw_elements``; measured). A list replayed by glCallList
-    (``ctx.lists.replaying``) is indexed.
+    mode: int
+    clip: np.ndarray
+    win: np.ndarray
+    colors: np.ndarray
+    tc: np.ndarray
+    extras: dict
+    units: list
+    flat: bool
+    indexed: bool
+    scale: np.ndarray
+    translate: np.ndarray
+    const_color: bool = False
+    const_units: frozenset = frozenset()
+
+    @property
+    def count(self) -> int:
+        return int(self.clip.shape[0])
+
+
+def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,
+            normals: np.ndarray | None = None, indexed: bool = False, varying=None) -> Prepared:
+    """Transform a draw's vertices (the vertex stage); see :func:`draw_arrays` for the arguments.
+
+    ``varying`` is None (every attribute varies) or ``(color, units)``: whether
+    the draw's vertex format carries a colour, and the set of units whose
+    texture coordinates it carries. ``filter_fp_input_mask``
+    (``main/ff_fragment_shader.cpp``) then makes the fragment shader read
+    the current colour as a constant when no vertex carries one (and
+    lighting is off), and unit u's current texture coordinate when no
+    vertex carries one and neither texgen nor a texture matrix is enabled
+    on u: the value is not interpolated (measured: a constant colour over a
+    perspective floor, 100% with, 95.1% without).
     """
     lists = getattr(ctx, "lists", None)
     indexed = indexed or bool(lists is not None and lists.replaying)
@@ -85,8 +146,10 @@ def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texco
     clip = transform.transform_points(mvp.m, positions)
     scale, translate = transform.viewport_xform(ff.viewport, ff.depth_range)
     win = transform.to_window(clip, scale, translate)
-    # colours are clamped to [0, 1] at the vertex (GL_CLAMP_VERTEX_COLOR is TRUE)
-    colors = np.clip(np.nan_to_num(np.asarray(colors, F32), nan=0.0), F32(0), F32(1)).astype(F32)
+    # colours are clamped to [0, 1] at the vertex (GL_CLAMP_VERTEX_COLOR is TRUE); a NaN
+    # component becomes 1 (measured: NaN in r, g or a draws as 1.0 exactly)
+    raw = np.asarray(colors, F32)
+    colors = np.clip(np.nan_to_num(raw, nan=1.0), F32(0), F32(1)).astype(F32)
     tc = np.array(texcoords, F32).reshape(n, -1, 4)
     if normals is None:  # the current normal for every vertex
         from .normals import current_normal
@@ -98,22 +161,164 @@ def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texco
         # ffvertex_prog.c: the texture matrix as MUL + 3 MAD over its columns, like the MVP
         tc[:, u] = transform.transform_points(ff.matrices.texture(u).top.m, tc[:, u])
     extras = vertex_extras(ctx, positions)  # fog coordinate (pipeline/fragment.py)
-    masks = clip_masks(clip)
+    const_color, const_units = False, frozenset()
+    if varying is not None:
+        has_color, has_units = varying
+        const_color = not has_color and E.GL_LIGHTING not in ff.enables
+        texgen = {u for u, _ in units if _texgen_on(ctx, u)}
+        const_units = frozenset(u for u, _ in units if u not in has_units and u not in texgen
+                                and u not in ff.matrices.texmat_enabled)
+    if const_color:
+        # the current colour as the fragment shader's constant: clamped too, but NaN becomes 0
+        # there (measured), unlike a vertex's NaN (1); every vertex holds the same value
+        colors = np.clip(np.nan_to_num(raw, nan=0.0), F32(0), F32(1)).astype(F32)
+    return Prepared(mode, clip, win, colors, tc, extras, units, flat, indexed, scale, translate,
+                    const_color, const_units)
+
+
+def _texgen_on(ctx, unit: int) -> bool:
+    """Whether any of glTexGen's S/T/R/Q is enabled on ``unit`` (``Texture._TexGenEnabled``)."""
+    from .texgen import texgen_units
+
+    state = texgen_units(ctx)
+    return unit < len(state) and bool(state[unit].enabled)
+
+
+#: modes whose consecutive draws ``vbo_merge_draws`` joins, with the vertex multiple it needs
+_MERGEABLE = {0x0: 1, 0x1: 2, 0x4: 3, 0x7: 4}
+
+
+def merge(a: Prepared, b: Prepared) -> Prepared | None:
+    """``b`` appended to ``a`` when ``vbo_merge_draws`` would join them (same mode, whole primitives), else None."""
+    if a.mode != b.mode or a.mode not in _MERGEABLE or a.count % _MERGEABLE[a.mode]:
+        return None
+    if (a.flat, a.indexed, a.const_color, a.const_units) != (b.flat, b.indexed, b.const_color, b.const_units):
+        return None
+    cat = lambda x, y: np.concatenate([x, y])  # noqa: E731
+    if set(a.extras) != set(b.extras):
+        return None
+    return Prepared(a.mode, cat(a.clip, b.clip), cat(a.win, b.win), cat(a.colors, b.colors), cat(a.tc, b.tc),
+                    {k: cat(a.extras[k], b.extras[k]) for k in a.extras}, a.units, a.flat, a.indexed,
+                    a.scale, a.translate, a.const_color, a.const_units)
+
+
+def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,
+                normals: np.ndarray | None = None, indexed: bool = False, varying=None) -> None:
+    """Draw ``positions`` (N, 4 object coordinates) as primitive ``mode``.
+
+    ``colors`` is (N, 4), ``texcoords`` (N, units, 4) float32, ``normals``
+    (N, 3) (default: the current normal), as captured by glVertex. When a
+    vertex lies outside the view volume the draw takes the draw module's
+    pipeline (decomposition order and clipper of :mod:`.clip`).
+
+    ``indexed``: the draw is indexed (glDrawElements, a display list's
+    vertices: ``vbo_save`` draws them with an index buffer). llvmpipe's
+    vbuf then splits GL_QUADS as (0, 1, 3), (1, 2, 3) even when smooth
+    (``lp_setup_draw_elements``; measured). A list replayed by glCallList
+    (``ctx.lists.replaying``) is indexed. ``varying``: see :func:`prepare`.
+
+    Immediate-mode primitives still held back (:func:`pygl_soft.core.immediate_calls.flush_vertices`)
+    are drawn first.
+    """
+    from ..core.immediate_calls import flush_vertices
+
+    flush_vertices(ctx)
+    render(ctx, prepare(ctx, mode, positions, colors, texcoords, normals, indexed, varying))
+
+
+def render(ctx, d: Prepared) -> None:
+    """Assemble, clip and rasterise a prepared draw.
+
+    The draw module decides per draw (``llvm_pipeline_generic``): when any
+    of its vertices is outside the view volume, all its primitives take
+    the pipeline path (decomposition order and clipper of :mod:`.clip`).
+    """
+    win, colors, tc, extras, flat = d.win, d.colors, d.tc, d.extras, d.flat
+    ucp = user_clip_planes(ctx)
+    masks = clip_masks(d.clip, ucp)
+    if d.mode in (0x0, 0x1, 0x2, 0x3):  # points and lines: pipeline/points.py, lines.py
+        _render_points_lines(ctx, d, masks & 63)  # user clip planes: triangles only so far
+        return
     if not masks.any():
-        tris = triangle_indices(mode, n, flat=flat or indexed)
+        tris = triangle_indices(d.mode, d.count, flat=flat or d.indexed)
     else:
-        verts = {"clip": list(clip), "win": list(win), "color": list(colors), "tc": list(tc)}
+        verts = {"clip": list(d.clip), "win": list(win), "color": list(colors), "tc": list(tc)}
         verts.update({k: list(v) for k, v in extras.items()})
         tris = []
-        for t in pipeline_triangles(mode, n):
-            tris += clip_triangle(t, masks, verts, scale, translate,
-                                  ("color",) + tuple(k for k in extras if k in FLAT_EXTRAS) if flat else ())
+        cull = geom_state(ctx) if E.GL_CULL_FACE in ctx.ff.enables else None
+        for t in pipeline_triangles(d.mode, d.count):
+            out = clip_triangle(t, masks, verts, d.scale, d.translate,
+                                ("color",) + tuple(k for k in extras if k in FLAT_EXTRAS) if flat else (), ucp)
+            if cull is not None:
+                out = [o for o in out if not _pipe_culled(cull, verts["win"], o)]
+            tris += out
         win = np.array(verts["win"], F32).reshape(-1, 4)
         colors = np.array(verts["color"], F32).reshape(-1, 4)
         tc = np.array(verts["tc"], F32).reshape(len(verts["tc"]), -1, 4)
         extras = {k: np.array(verts[k], F32).reshape(-1, 4) for k in extras}
+    const = (d.colors[0] if d.const_color and d.count else None, {u: d.tc[0, u] for u in d.const_units})
     for t in tris:
-        _draw_triangle(ctx, t, win, colors, tc, units, flat, extras)
+        _draw_triangle(ctx, t, win, colors, tc, d.units, flat, extras, const)
+
+
+def _render_points_lines(ctx, d: Prepared, masks) -> None:
+    """GL_POINTS (:mod:`.points`) and GL_LINES / LINE_LOOP / LINE_STRIP (:mod:`.lines`)."""
+    from ..core.raster_calls import raster_state
+    from .lines import draw_lines
+    from .points import draw_points
+
+    st = raster_state(ctx)
+    const = (d.colors[0] if d.const_color and d.count else None, {u: d.tc[0, u] for u in d.const_units})
+    if d.mode == 0x0:
+        draw_points(ctx, d.win, d.colors, d.tc, d.units, d.flat, d.extras, masks,
+                    st.draw_point_size(), const)
+    else:
+        draw_lines(ctx, d.mode, d.clip, d.win, d.colors, d.tc, d.units, d.flat, d.extras, masks, d.scale,
+                   d.translate, st.draw_line_width(), const)
+
+
+def _pipe_culled(g, win, tri) -> bool:
+    """``draw_pipe_cull.c``'s ``cull_tri``: the float determinant of the window positions.
+
+    ``det = ex*fy - ey*fx`` with ``e = v0 - v2``, ``f = v1 - v2`` (float32,
+    unfused); det < 0 is "ccw" (the same sense as llvmpipe's area > 0); a
+    zero det counts as a back face.
+    """
+    v0, v1, v2 = (win[i] for i in tri)
+    with np.errstate(all="ignore"):
+        ex, ey = F32(v0[0] - v2[0]), F32(v0[1] - v2[1])
+        fx, fy = F32(v1[0] - v2[0]), F32(v1[1] - v2[1])
+        det = F32(F32(ex * fy) - F32(ey * fx))
+    if det == 0:
+        return culled(g, False)
+    # det < 0 is llvmpipe's area > 0 (a NaN det is neither: "cw")
+    return culled(g, is_front(not det < 0, g.front_face))
+
+
+def polygon_offset(g, p) -> np.float32:
+    """llvmpipe's depth offset of one triangle (``lp_do_offset_tri``), float32, unfused.
+
+    ``p`` holds the setup-order window positions. With ``d01 = v0 - v1``,
+    ``d20 = v2 - v0`` and ``ooa = 1 / (dx01*dy20 - dy01*dx20)``:
+    ``dzdx = |(dz20*dy01 - dy20*dz01) * ooa|``, ``dzdy = |(dx20*dz01 -
+    dz20*dx01) * ooa|``, ``offset = units' + max(dzdx, dzdy) * factor``
+    (the max takes dzdx when unordered) with ``units' = (float)(units *
+    mrd * 2)`` in double, ``mrd = 1 / (2^24 - 1)`` for the 24-bit depth
+    buffer. The fragment's z is ``plane(z) + offset`` before the clamp.
+    """
+    if g.offset_factor == 0.0 and g.offset_units == 0.0:
+        return F32(0)
+    p = np.asarray(p, F32)
+    with np.errstate(all="ignore"):
+        d01 = (p[0, :3] - p[1, :3]).astype(F32)
+        d20 = (p[2, :3] - p[0, :3]).astype(F32)
+        ooa = F32(F32(1) / F32(F32(d01[0] * d20[1]) - F32(d01[1] * d20[0])))
+        res1 = F32(F32(d20[2] * d01[1]) - F32(d20[1] * d01[2]))
+        res2 = F32(F32(d20[0] * d01[2]) - F32(d20[2] * d01[0]))
+        dzdx, dzdy = abs(F32(res1 * ooa)), abs(F32(res2 * ooa))
+        big = dzdx if not (dzdx <= dzdy) else dzdy  # LLVMRealUGT: unordered picks dzdx
+        units = F32(float(F32(g.offset_units)) * (1.0 / ((1 << 24) - 1)) * 2)
+        return F32(units + F32(big * F32(g.offset_factor)))
 
 
 def _shaded_groups(s: raster.Setup):
@@ -134,11 +339,19 @@ def _shaded_groups(s: raster.Setup):
     return sel(xs), sel(ys), sel(cov)
 
 
-def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None):
+def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(None, {})):
     s = raster.setup_triangle(win, t, ctx.width, ctx.height)
     if s is None:
         return
+    if E.GL_CULL_FACE in ctx.ff.enables:
+        # lp_setup_tri.c: the sign of the fixed-point area (setup swapped v0, v1 when negative)
+        g = geom_state(ctx)
+        if culled(g, is_front(s.order[0] != int(t[0]), g.front_face)):
+            return
     xs, ys, cov = _shaded_groups(s)
+    if E.GL_SCISSOR_TEST in ctx.ff.enables:
+        sx, sy, sw, sh = geom_state(ctx).scissor
+        cov = cov & (xs >= sx) & (xs < sx + sw) & (ys >= sy) & (ys < sy + sh)
     if not cov.any():
         return
     order = list(s.order)
@@ -148,15 +361,21 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None):
     w_plane = interp.planes(terms, oow)
     with np.errstate(all="ignore"):
         r = (F32(1) / interp.evaluate(w_plane, xs, ys)[:, 0]).astype(F32)[:, None]
-    if flat:
+    const_color, const_tc = const
+    if const_color is not None:  # filter_fp_input_mask: the current colour, a constant
+        color = np.broadcast_to(const_color, (xs.size, 4))
+    elif flat:
         color = np.broadcast_to(colors[order[2]], (xs.size, 4))
     else:
         cp = (colors[order] * oow).astype(F32)
         color = (interp.evaluate(interp.planes(terms, cp), xs, ys) * r).astype(F32)
     texels = {}
     for unit, (target, tex, state, verdict) in units:
-        tp = (tc[order, unit] * oow).astype(F32)
-        st = (interp.evaluate(interp.planes(terms, tp), xs, ys) * r).astype(F32)
+        if unit in const_tc:  # filter_fp_input_mask: the current coordinate, a constant
+            st = np.broadcast_to(const_tc[unit], (xs.size, 4)).astype(F32)
+        else:
+            tp = (tc[order, unit] * oow).astype(F32)
+            st = (interp.evaluate(interp.planes(terms, tp), xs, ys) * r).astype(F32)
         with np.errstate(all="ignore"):
             rq = (F32(1) / st[:, 3]).astype(F32)
             # all four projected: a cube map's shadow reference is q * (1/q) (pipeline/fragment.py)
@@ -178,6 +397,9 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None):
         # to [0, 1], becomes round_half_even(fl(z * 16777215)) and is compared as an integer
         zp = interp.planes(terms, p[:, 2:3])
         z = interp.evaluate(zp, px, py)[:, 0]
+        if _OFFSET_CAPS & ctx.ff.enables:
+            with np.errstate(all="ignore"):
+                z = (z + polygon_offset(geom_state(ctx), p)).astype(F32)
         with np.errstate(invalid="ignore"):
             z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
             zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)

@@ -50,5 +50,5 @@ def triangle_indices(mode: int, n: int, flat: bool = False) -> np.ndarray:
         i = np.arange(3, n, 2)
         t = np.stack([np.stack([i - 3, i - 2, i], 1), np.stack([i - 1, i - 3, i], 1)], axis=1).reshape(-1, 3)
     else:
-        raise NotImplementedError(f"primitive mode 0x{mode:X} (points and lines) is not drawn yet")
+        raise ValueError(f"not a triangle mode: 0x{mode:X} (points and lines: pipeline/points.py, lines.py)")
     return np.asarray(t, np.int64).reshape(-1, 3)
