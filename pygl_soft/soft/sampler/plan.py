@@ -177,6 +177,10 @@ class SamplerPlan:
         if self.lod == "none" and not self.aniso:
             # one level, one filter: no LOD is computed
             lod, bias, grads, unit_bias = np.zeros(n, F32), None, None, 0.0
+            if self.fast_2d and offsets is None and self.compare_func is None:
+                # min filter == mag filter: no per-vector decision, no SIMD groups
+                from .sample2d import sample_2d
+                return sample_2d(levels, self.params, coords, F32(0))
         compare = self._compare(refs, n)
         implicit = lod is None
         simple = offsets is None and compare is None and not self.aniso and unit_bias == 0.0

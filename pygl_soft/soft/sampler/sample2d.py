@@ -144,7 +144,9 @@ def _prepare(levels, params, coords):
 def _sample_2d(levels, params, coords, lod, groups):
     levels, params, coords = _prepare(levels, params, coords)
     n = coords.shape[0]
-    lod = flush_denormals(np.broadcast_to(np.asarray(lod, F32), (n,)))
+    lod = np.asarray(lod, F32)
+    # a single LOD (a plan without a LOD stage passes 0) is flushed once
+    lod = np.broadcast_to(flush_denormals(lod), (n,)) if lod.ndim == 0 else flush_denormals(np.broadcast_to(lod, (n,)))
     sel = select_levels(lod, params, len(levels))
     return _filter(levels, params, coords, sel, groups, uses_aos(params), None)
 
