@@ -23,10 +23,12 @@ from .core import fog_calls as _fog_calls
 from .core import blend_calls as _blend_calls
 from .core import secondary_calls as _secondary_calls
 from .core import raster_calls as _raster_calls
+from .core import stencil_calls as _stencil_calls
 
 _MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer,
             _matrix_calls, _immediate_calls, _state_calls, _texgen_calls, _fog_calls, _blend_calls,
-            _array_calls, _buffer_calls, _list_calls, _secondary_calls, _raster_calls)
+            _array_calls, _buffer_calls, _list_calls, _secondary_calls, _raster_calls,
+            _stencil_calls)
 for _module in _MODULES:
     for _name in _module.__all__:
         # between glBegin and glEnd most entry points are GL_INVALID_OPERATION; between

@@ -20,7 +20,7 @@ class TextureUnit:
 
 
 class Context:
-    """A headless GL context with an RGBA8 colour and a 24-bit depth buffer.
+    """A headless GL context with an RGBA8 colour, a 24-bit depth and an 8-bit stencil buffer.
 
     Parameters
     ----------
@@ -61,6 +61,11 @@ class Context:
         #: Rows bottom to top, as GL addresses the window.
         self.color = np.zeros((self.height, self.width, 4), dtype=np.uint8)
         self.depth = np.full((self.height, self.width), 0xFFFFFF, dtype=np.uint32)
+        #: The 8-bit stencil buffer (rows bottom to top); its state: pipeline/stencil.py.
+        self.stencil = np.zeros((self.height, self.width), dtype=np.uint8)
+        from ..pipeline.stencil import StencilState
+
+        self.stencil_state = StencilState()
         from ..pipeline.state import PipelineState
 
         #: Fixed-function drawing state (matrices, viewport, current attributes,

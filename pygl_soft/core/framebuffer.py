@@ -40,10 +40,11 @@ _CLEAR_BITS = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFE
 
 @entry()
 def glClear(ctx, mask):
-    """Clear the colour and/or depth buffer (GL 4.6 section 17.4.3).
+    """Clear the colour, depth and/or stencil buffer (GL 4.6 section 17.4.3).
 
     The clear is confined to the scissor box when GL_SCISSOR_TEST is
-    enabled, honours glColorMask per channel and glDepthMask.
+    enabled, honours glColorMask per channel, glDepthMask and the front
+    glStencilMask (the stencil buffer: glClearStencil's value, low 8 bits).
     """
     mask = int(mask)
     if mask & ~_CLEAR_BITS:
@@ -69,6 +70,16 @@ def glClear(ctx, mask):
         # (measured: a float32 product differs on ~21% of random depths)
         depth = float(getattr(ctx, "clear_depth", 1.0))
         ctx.depth[region] = np.uint32(np.rint(depth * 16777215.0))
+    stencil = getattr(ctx, "stencil", None)
+    if mask & E.GL_STENCIL_BUFFER_BIT and stencil is not None:
+        # the clear value's low 8 bits through the front write mask (st_Clear; measured:
+        # glClearStencil(0x1234) clears to 0x34; write mask 0x0F keeps the high nibble)
+        from ..pipeline.stencil import stencil_state
+        st = stencil_state(ctx)
+        wm = st.write_mask[0] & 0xFF
+        if wm:
+            old = stencil[region]
+            stencil[region] = (old & ~np.uint8(wm)) | np.uint8(st.clear & wm)
 
 
 def _color_format():

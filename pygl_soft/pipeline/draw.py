@@ -21,7 +21,8 @@ glDepthFunc, glDepthMask, on the 24-bit depth buffer), then blending and
 the colour mask (:func:`.fragment.write_colors`, :mod:`.blend`). Points
 and lines take their own setup (:mod:`.points`, :mod:`.lines`) and the same
 fragment stages (:mod:`.primshade`). Not modelled yet (a draw using them
-raises NotImplementedError): smooth points and lines, the stencil test,
+raises NotImplementedError): smooth points and lines, the stencil test on points
+and lines (triangles: :mod:`.stencil`),
 logic ops, lighting, glPolygonMode GL_LINE / GL_POINT.
 
 Geometry state (:mod:`.geomstate`): user clip planes join the six view
@@ -55,6 +56,7 @@ from .geomstate import culled, geom_state, is_front, user_clip_planes
 from .fragment import (FLAT_EXTRAS, FRAGMENT_CAPS, alpha_passes, apply_units, color_ops, interpolate_extras,
                        sample_unit, unit_texture, vertex_extras, write_colors)
 from .primitives import triangle_indices
+from .stencil import stencil_depth
 from .texgen import generate
 from .state import MAX_TEXTURE_UNITS
 from .validate import update_state
@@ -66,6 +68,7 @@ __all__ = ["draw_arrays", "prepare", "render", "merge", "Prepared"]
 #: capabilities a draw handles: modelled (the depth test) or without effect here (dither,
 #: multisample on a single-sample target; seamless cube filtering is read by the texture stage)
 _HARMLESS = {E.GL_DITHER, E.GL_MULTISAMPLE, E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL_DEPTH_TEST,
+             E.GL_STENCIL_TEST,  # triangles: pipeline/stencil.py (points and lines: not yet)
              E.GL_NORMALIZE, E.GL_RESCALE_NORMAL,  # normals: pipeline/normals.py (texgen)
              E.GL_LINE_STIPPLE,  # pipeline/lines.py (stipple_lines); polygons ignore it
              E.GL_CULL_FACE, E.GL_SCISSOR_TEST,  # triangles: pipeline/geomstate.py
@@ -267,6 +270,8 @@ def _render_points_lines(ctx, d: Prepared, masks) -> None:
     from .lines import draw_lines
     from .points import draw_points
 
+    if E.GL_STENCIL_TEST in ctx.ff.enables:
+        raise NotImplementedError("the stencil test on points and lines is not modelled yet")
     st = raster_state(ctx)
     const = (d.colors[0] if d.const_color and d.count else None, {u: d.tc[0, u] for u in d.const_units})
     if d.mode == 0x0:
@@ -392,6 +397,7 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
     if passed is not None:
         cov = cov & passed
     px, py, out = xs[cov], ys[cov], out[cov]
+    zi = None
     if E.GL_DEPTH_TEST in ctx.ff.enables:
         # position z is a linear (not perspective) plane; lp_bld_depth: the fragment z, clamped
         # to [0, 1], becomes round_half_even(fl(z * 16777215)) and is compared as an integer
@@ -403,6 +409,21 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
         with np.errstate(invalid="ignore"):
             z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
             zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)
+    if E.GL_STENCIL_TEST in ctx.ff.enables:
+        # pipeline/stencil.py: the stencil test, then the depth test on what passes it; the
+        # back-face state for back-facing triangles (the facing as culling reads it)
+        g = geom_state(ctx)
+        face = 0 if is_front(s.order[0] != int(t[0]), g.front_face) else 1
+        test = None if zi is None else (
+            lambda sel: _DEPTH_TESTS[ctx.ff.depth_func](zi[sel], ctx.depth[py[sel], px[sel]]))
+        s_pass, z_pass = stencil_depth(ctx, face, px, py, test)
+        passed = s_pass & z_pass
+        px, py, out = px[passed], py[passed], out[passed]
+        if zi is not None:
+            zi = zi[passed]
+            if ctx.ff.depth_mask:
+                ctx.depth[py, px] = zi
+    elif zi is not None:
         passed = _DEPTH_TESTS[ctx.ff.depth_func](zi, ctx.depth[py, px])
         px, py, out, zi = px[passed], py[passed], out[passed], zi[passed]
         if ctx.ff.depth_mask:
