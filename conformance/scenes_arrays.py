@@ -29,7 +29,7 @@ import pygl_soft
 from pygl_soft import GL
 from pygl_soft.core import enums as E
 
-from .scenes_quads import Figures, compare, mip_chain
+from .scenes_quads import mip_chain, run_stream
 
 #: known inexact cases: id -> (figures, reason); must stay empty
 EXPECTED_FAILURES: dict = {}
@@ -264,31 +264,14 @@ def draw(g, case: Case) -> bytes:
 
 
 def run_case(case: Case, keep_images: bool = False):
-    """Draw ``case`` on pygl_soft, replay it on Mesa, compare (:class:`~conformance.scenes_quads.Figures`)."""
-    from pygl_soft.reference import fresh_mesa
+    """Draw ``case`` on pygl_soft, replay it on Mesa, compare (:class:`~conformance.scenes_quads.Figures`).
+
+    Replayed through :func:`pygl_soft.reference.calls.call` (raw fallbacks for
+    pointer types PyOpenGL's wrappers reject).
+    """
     from pygl_soft.reference.calls import call
 
-    vw, vh = case.viewport
-    ctx = pygl_soft.create_context(vw, vh)
-    start = time.perf_counter()
-    ours = draw(GL, case)
-    soft_s = time.perf_counter() - start
-    soft_err = int(GL.glGetError())
-    gl = fresh_mesa(vw, vh)
-    start = time.perf_counter()
-    theirs = None
-    for name, args in ctx.call_log:
-        result = call(gl, name, args)
-        if name == "glReadPixels":
-            theirs = result
-    mesa_s = time.perf_counter() - start
-    mesa_err = int(gl.glGetError())
-    pygl_soft.make_current(None)
-    exact, worst_d, worst, diff = compare(ours, theirs, vw, vh)
-    fig = Figures(vw * vh, exact, worst_d, worst, soft_s, mesa_s, (soft_err, mesa_err))
-    if keep_images:
-        return fig, (ours, theirs, diff)
-    return fig
+    return run_stream(lambda g: draw(g, case), case.viewport, keep_images, replay=call)
 
 
 def path_cases() -> list:

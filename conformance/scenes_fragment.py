@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import itertools
 import os
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,7 +33,7 @@ import numpy as np
 import pygl_soft
 from pygl_soft import GL
 from pygl_soft.core import enums as E
-from conformance.scenes_quads import Figures, compare
+from conformance.scenes_quads import run_stream
 
 LONG = os.environ.get("PYGL_LONG") == "1"
 
@@ -127,29 +126,7 @@ def draw(g, case: Case) -> bytes:
 
 def run_case(case: Case, keep_images: bool = False):
     """Draw ``case`` on pygl_soft, replay it on Mesa, compare; returns :class:`Figures` (and images)."""
-    from pygl_soft.reference import fresh_mesa
-
-    vw, vh = case.viewport
-    ctx = pygl_soft.create_context(vw, vh)
-    start = time.perf_counter()
-    ours = draw(GL, case)
-    soft_s = time.perf_counter() - start
-    soft_err = int(GL.glGetError())
-    gl = fresh_mesa(vw, vh)
-    start = time.perf_counter()
-    theirs = None
-    for name, args in ctx.call_log:
-        result = getattr(gl, name)(*args)
-        if name == "glReadPixels":
-            theirs = result
-    mesa_s = time.perf_counter() - start
-    mesa_err = int(gl.glGetError())
-    pygl_soft.make_current(None)
-    exact, worst_d, worst, diff = compare(ours, theirs, vw, vh)
-    fig = Figures(vw * vh, exact, worst_d, worst, soft_s, mesa_s, (soft_err, mesa_err))
-    if keep_images:
-        return fig, (ours, theirs, diff)
-    return fig
+    return run_stream(lambda g: draw(g, case), case.viewport, keep_images)
 
 
 # ----------------------------------------------------------------------------------------------

@@ -18,16 +18,13 @@ Run as a script for the table: ``python -m conformance.scenes_geometry``.
 """
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
-import pygl_soft
-from pygl_soft import GL
 from pygl_soft.core import enums as E
-from conformance.scenes_quads import Figures, compare
+from conformance.scenes_quads import run_stream
 
 #: known inexact cases: id -> (figures, reason)
 EXPECTED_FAILURES: dict = {}
@@ -88,27 +85,7 @@ def draw(g, case: Case) -> bytes:
 
 def run_case(case: Case, keep_images: bool = False):
     """Draw ``case`` on pygl_soft, replay it on Mesa, compare; returns :class:`Figures` (and images)."""
-    from pygl_soft.reference import fresh_mesa
-
-    n = case.size
-    ctx = pygl_soft.create_context(n, n)
-    start = time.perf_counter()
-    ours = draw(GL, case)
-    soft_s = time.perf_counter() - start
-    soft_err = int(GL.glGetError())
-    gl = fresh_mesa(n, n)
-    start = time.perf_counter()
-    theirs = None
-    for name, args in ctx.call_log:
-        result = getattr(gl, name)(*args)
-        if name == "glReadPixels":
-            theirs = result
-    mesa_s = time.perf_counter() - start
-    mesa_err = int(gl.glGetError())
-    pygl_soft.make_current(None)
-    exact, worst_d, worst, diff = compare(ours, theirs, n, n)
-    fig = Figures(n * n, exact, worst_d, worst, soft_s, mesa_s, (soft_err, mesa_err))
-    return (fig, (ours, theirs, diff)) if keep_images else fig
+    return run_stream(lambda g: draw(g, case), (case.size, case.size), keep_images)
 
 
 # ----------------------------------------------------------------------------------------------

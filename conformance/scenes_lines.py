@@ -18,15 +18,12 @@ Run as a script for the table: ``python -m conformance.scenes_lines``.
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 
-import pygl_soft
-from pygl_soft import GL
 from pygl_soft.core import enums as E
 
-from .scenes_quads import Figures, compare
+from .scenes_quads import run_stream
 
 #: known inexact cases: id -> (figures, reason); must stay empty to resolve issue 4
 EXPECTED_FAILURES: dict = {}
@@ -451,29 +448,7 @@ def cases() -> dict:
 
 def run_case(name: str, fn=None, keep_images: bool = False):
     """Draw case ``name`` on pygl_soft, replay its call log on Mesa, compare; returns :class:`Figures`."""
-    from pygl_soft.reference import fresh_mesa
-
-    fn = fn or cases()[name]
-    ctx = pygl_soft.create_context(W, H)
-    start = time.perf_counter()
-    ours = fn(GL)
-    soft_s = time.perf_counter() - start
-    soft_err = int(GL.glGetError())
-    gl = fresh_mesa(W, H)
-    start = time.perf_counter()
-    theirs = None
-    for call, args in ctx.call_log:
-        result = getattr(gl, call)(*args)
-        if call == "glReadPixels":
-            theirs = result
-    mesa_s = time.perf_counter() - start
-    mesa_err = int(gl.glGetError())
-    pygl_soft.make_current(None)
-    exact, worst_d, worst, diff = compare(ours, theirs, W, H)
-    fig = Figures(W * H, exact, worst_d, worst, soft_s, mesa_s, (soft_err, mesa_err))
-    if keep_images:
-        return fig, (ours, theirs, diff)
-    return fig
+    return run_stream(fn or cases()[name], (W, H), keep_images)
 
 
 def main():  # pragma: no cover - a table for the console

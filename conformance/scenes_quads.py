@@ -163,20 +163,39 @@ def compare(ours: bytes, theirs: bytes, width: int, height: int):
 
 def run_case(case: Case, keep_images: bool = False):
     """Draw ``case`` on pygl_soft, replay it on Mesa, compare; returns :class:`Figures` (and images)."""
+    return run_stream(lambda g: draw(g, case), case.viewport, keep_images)
+
+
+def _getattr_call(gl, name, args):
+    return getattr(gl, name)(*args)
+
+
+def run_stream(fn, viewport, keep_images: bool = False, replay=_getattr_call):
+    """Run ``fn(g) -> read-back`` on pygl_soft, replay its call log on a fresh Mesa context, compare.
+
+    The one scene runner of every ``conformance/scenes_*.py`` module: the
+    same calls, in the same order (``ctx.call_log``), on Mesa; the last
+    glReadPixels of each side is compared. ``replay(gl, name, args)`` issues
+    one call on Mesa (default: PyOpenGL's function; pass
+    :func:`pygl_soft.reference.calls.call` for the raw fallbacks).
+
+    Returns
+    -------
+    Figures, or (Figures, (ours, theirs, diff image)) with ``keep_images``.
+    """
     from pygl_soft.reference import fresh_mesa
 
-    vw, vh = case.viewport
+    vw, vh = viewport
     ctx = pygl_soft.create_context(vw, vh)
     start = time.perf_counter()
-    ours = draw(GL, case)
+    ours = fn(GL)
     soft_s = time.perf_counter() - start
     soft_err = int(GL.glGetError())
     gl = fresh_mesa(vw, vh)
-    # the same calls, in the same order (ctx.call_log), on Mesa
     start = time.perf_counter()
     theirs = None
     for name, args in ctx.call_log:
-        result = getattr(gl, name)(*args)
+        result = replay(gl, name, args)
         if name == "glReadPixels":
             theirs = result
     mesa_s = time.perf_counter() - start

@@ -24,7 +24,6 @@ Run as a script for the table: ``python -m conformance.scenes_texgen``.
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,7 +32,7 @@ import pygl_soft
 from pygl_soft import GL
 from pygl_soft.core import enums as E
 
-from .scenes_quads import Figures, compare, mip_chain
+from .scenes_quads import mip_chain, run_stream
 
 #: known inexact cases: id -> (figures, reason); must stay empty to resolve issue 4
 EXPECTED_FAILURES: dict = {}
@@ -412,33 +411,6 @@ def draw(g, case: Case) -> bytes:
 def run_case(case: Case, keep_images: bool = False):
     """Draw ``case`` on pygl_soft, replay it on Mesa, compare; returns :class:`Figures` (and images)."""
     return run_stream(lambda g: draw(g, case), case.viewport, keep_images)
-
-
-def run_stream(fn, viewport, keep_images: bool = False):
-    """Run ``fn(g) -> read-back`` on pygl_soft, replay its call log on a fresh Mesa context, compare."""
-    from pygl_soft.reference import fresh_mesa
-
-    vw, vh = viewport
-    ctx = pygl_soft.create_context(vw, vh)
-    start = time.perf_counter()
-    ours = fn(GL)
-    soft_s = time.perf_counter() - start
-    soft_err = int(GL.glGetError())
-    gl = fresh_mesa(vw, vh)
-    start = time.perf_counter()
-    theirs = None
-    for name, args in ctx.call_log:
-        result = getattr(gl, name)(*args)
-        if name == "glReadPixels":
-            theirs = result
-    mesa_s = time.perf_counter() - start
-    mesa_err = int(gl.glGetError())
-    pygl_soft.make_current(None)
-    exact, worst_d, worst, diff = compare(ours, theirs, vw, vh)
-    fig = Figures(vw * vh, exact, worst_d, worst, soft_s, mesa_s, (soft_err, mesa_err))
-    if keep_images:
-        return fig, (ours, theirs, diff)
-    return fig
 
 
 def sphere_cases() -> list:
