@@ -29,7 +29,7 @@ import pygl_soft
 from pygl_soft import GL
 from pygl_soft.core import enums as E
 
-from .scenes_quads import mip_chain, run_stream
+from .scenes_quads import mip_chain, run_stream, run_table
 
 #: known inexact cases: id -> (figures, reason); must stay empty
 EXPECTED_FAILURES: dict = {}
@@ -294,15 +294,8 @@ def type_cases() -> list:
 
 def main() -> int:
     """Print one line per case and the totals."""
-    total = exact = 0
-    bad = []
-    for case in path_cases() + type_cases():
-        fig = run_case(case)
-        total += fig.pixels
-        exact += fig.exact
-        print(f"{case.id}: {fig}")
-        if fig.exact != fig.pixels or fig.errors != (0, 0):
-            bad.append(case.id)
+    total, exact, bad = run_table(path_cases() + type_cases(), run_case,
+                                  lambda fig: fig.exact != fig.pixels or fig.errors != (0, 0))
     for name, script in attribute_scripts().items():
         start = time.perf_counter()
         ours, theirs = run_both(script, 32, 32)

@@ -33,7 +33,7 @@ import numpy as np
 import pygl_soft
 from pygl_soft import GL
 from pygl_soft.core import enums as E
-from conformance.scenes_quads import run_stream
+from conformance.scenes_quads import run_stream, run_table
 
 LONG = os.environ.get("PYGL_LONG") == "1"
 
@@ -406,20 +406,8 @@ def assert_same(calls, getters):
 
 def main() -> int:
     """Print one line per case and the totals."""
-    total = exact = 0
-    bad = []
-    for case in all_cases():
-        try:
-            fig = run_case(case)
-        except NotImplementedError as exc:
-            print(f"{case.id}: not drawn ({exc})")
-            bad.append(case.id)
-            continue
-        total += fig.pixels
-        exact += fig.exact
-        print(f"{case.id}: {fig}")
-        if (fig.exact != fig.pixels or fig.errors != (0, 0)) and case.id not in EXPECTED_FAILURES:
-            bad.append(case.id)
+    total, exact, bad = run_table(all_cases(), run_case,
+                                  lambda fig: fig.exact != fig.pixels or fig.errors != (0, 0), EXPECTED_FAILURES)
     print(f"{exact}/{total} pixels exact; {len(bad)} inexact cases")
     return 1 if bad else 0
 

@@ -24,7 +24,7 @@ from typing import Callable
 import numpy as np
 
 from pygl_soft.core import enums as E
-from conformance.scenes_quads import run_stream
+from conformance.scenes_quads import run_stream, run_table
 
 #: known inexact cases: id -> (figures, reason)
 EXPECTED_FAILURES: dict = {}
@@ -457,17 +457,8 @@ def cases() -> list:
 
 def main() -> int:
     """Print one line per case and the totals."""
-    bad = []
-    for case in cases():
-        try:
-            fig = run_case(case)
-        except NotImplementedError as exc:
-            print(f"{case.id}: not drawn ({exc})")
-            bad.append(case.id)
-            continue
-        print(f"{case.id}: {fig} errors {fig.errors}")
-        if (fig.exact != fig.pixels or fig.errors[0] != fig.errors[1]) and case.id not in EXPECTED_FAILURES:
-            bad.append(case.id)
+    _, _, bad = run_table(cases(), run_case, lambda fig: fig.exact != fig.pixels or fig.errors[0] != fig.errors[1],
+                          EXPECTED_FAILURES, show_errors=True)
     print(f"{len(bad)} unexpected inexact cases: {bad}")
     return 1 if bad else 0
 

@@ -258,22 +258,35 @@ def lecture_cases(long: bool = LONG) -> list:
             for minf, magf, wrap in itertools.product(MIN_FILTERS, MAG_FILTERS, ("REPEAT", "CLAMP"))]
 
 
-def main() -> int:
-    """Print one line per case and the totals."""
+def run_table(cases, run_case, inexact, expected=(), name=lambda c: c.id, show_errors=False):
+    """Run and print every case, one line each (the console view of a scene module).
+
+    ``inexact(fig)`` decides which figures count as a failure; a case in
+    ``expected`` does not count; a case whose state is not drawn yet
+    (NotImplementedError) does. Returns ``(pixels, exact pixels, failed case names)``.
+    """
     total = exact = 0
     bad = []
-    for case in quad_cases() + env_cases() + lecture_cases():
+    for case in cases:
+        cid = name(case)
         try:
             fig = run_case(case)
         except NotImplementedError as exc:
-            print(f"{case.id}: not drawn ({exc})")
-            bad.append(case.id)
+            print(f"{cid}: not drawn ({exc})")
+            bad.append(cid)
             continue
         total += fig.pixels
         exact += fig.exact
-        print(f"{case.id}: {fig}")
-        if fig.exact != fig.pixels:
-            bad.append(case.id)
+        print(f"{cid}: {fig}" + (f" errors {fig.errors}" if show_errors else ""))
+        if inexact(fig) and cid not in expected:
+            bad.append(cid)
+    return total, exact, bad
+
+
+def main() -> int:
+    """Print one line per case and the totals."""
+    total, exact, bad = run_table(quad_cases() + env_cases() + lecture_cases(), run_case,
+                                  lambda fig: fig.exact != fig.pixels)
     print(f"{exact}/{total} pixels exact; {len(bad)} inexact cases")
     return 1 if bad else 0
 

@@ -32,7 +32,7 @@ import pygl_soft
 from pygl_soft import GL
 from pygl_soft.core import enums as E
 
-from .scenes_quads import mip_chain, run_stream
+from .scenes_quads import mip_chain, run_stream, run_table
 
 #: known inexact cases: id -> (figures, reason); must stay empty to resolve issue 4
 EXPECTED_FAILURES: dict = {}
@@ -477,20 +477,7 @@ def all_cases() -> list:
 
 def main() -> int:
     """Print one line per case and the totals."""
-    total = exact = 0
-    bad = []
-    for case in all_cases():
-        try:
-            fig = run_case(case)
-        except NotImplementedError as exc:
-            print(f"{case.id}: not drawn ({exc})")
-            bad.append(case.id)
-            continue
-        total += fig.pixels
-        exact += fig.exact
-        print(f"{case.id}: {fig} errors {fig.errors}")
-        if fig.exact != fig.pixels:
-            bad.append(case.id)
+    total, exact, bad = run_table(all_cases(), run_case, lambda fig: fig.exact != fig.pixels, show_errors=True)
     print(f"{exact}/{total} pixels exact; {len(bad)} inexact cases")
     comps = same = 0
     for config, modelview, texmat in vertex_cases():
