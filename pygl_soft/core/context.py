@@ -35,7 +35,9 @@ class Context:
     def __init__(self, width: int, height: int, device=None):
         if int(width) <= 0 or int(height) <= 0:
             raise ValueError(f"framebuffer size must be positive, got {width}x{height}")
-        self.width, self.height = int(width), int(height)
+        width, height = int(width), int(height)
+        #: The window's size (the draw framebuffer's: :attr:`width` / :attr:`height`).
+        self.window_size = (width, height)
         #: The device that does the pixel work (``pygl_soft.soft`` by default).
         self.device = device
         self.error = E.GL_NO_ERROR
@@ -58,11 +60,13 @@ class Context:
 
         self.unpack = PixelStore()
         self.pack = PixelStore()
-        #: Rows bottom to top, as GL addresses the window.
-        self.color = np.zeros((self.height, self.width, 4), dtype=np.uint8)
-        self.depth = np.full((self.height, self.width), 0xFFFFFF, dtype=np.uint32)
-        #: The 8-bit stencil buffer (rows bottom to top); its state: pipeline/stencil.py.
-        self.stencil = np.zeros((self.height, self.width), dtype=np.uint8)
+        from .surfaces import window_surfaces
+
+        #: The window's colour, depth and stencil buffers (core/surfaces.py); a draw
+        #: writes ``draw_surfaces`` and a read reads ``read_surfaces`` (framebuffer objects).
+        self.window = window_surfaces(width, height)
+        self.draw_surfaces = self.window
+        self.read_surfaces = self.window
         from ..pipeline.stencil import StencilState
 
         self.stencil_state = StencilState()
@@ -70,7 +74,7 @@ class Context:
 
         #: Fixed-function drawing state (matrices, viewport, current attributes,
         #: glBegin/glEnd, texture enables and environments): pygl_soft.pipeline.
-        self.ff = PipelineState(self.width, self.height)
+        self.ff = PipelineState(width, height)
         from ..pipeline.arrays import ClientArrays
 
         #: Buffer objects (core/buffer_calls.py) and the buffer bound to each target (None: 0).
@@ -82,6 +86,32 @@ class Context:
 
         #: Display lists (core/list_calls.py): names, the list being compiled, glListBase.
         self.lists = ListState()
+
+    # The draw framebuffer's arrays and size, as the pipeline stages address them.
+    @property
+    def color(self):
+        """The draw framebuffer's RGBA8 colour array (rows bottom to top), or None."""
+        return self.draw_surfaces.color
+
+    @property
+    def depth(self):
+        """The draw framebuffer's Z24 depth array, or None."""
+        return self.draw_surfaces.depth
+
+    @property
+    def stencil(self):
+        """The draw framebuffer's 8-bit stencil array, or None."""
+        return self.draw_surfaces.stencil
+
+    @property
+    def width(self) -> int:
+        """The draw framebuffer's width."""
+        return self.draw_surfaces.width
+
+    @property
+    def height(self) -> int:
+        """The draw framebuffer's height."""
+        return self.draw_surfaces.height
 
     def record_error(self, code: int, message: str) -> None:
         """Record a GL error; only the first one stays until glGetError."""

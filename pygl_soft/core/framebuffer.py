@@ -80,6 +80,7 @@ def glClear(ctx, mask):
         if wm:
             old = stencil[region]
             stencil[region] = (old & ~np.uint8(wm)) | np.uint8(st.clear & wm)
+    ctx.draw_surfaces.written()
 
 
 def _color_format():
@@ -114,11 +115,12 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None):
     err = convert.check_readback(fmt, format, type)
     if err is not None:
         raise GLErrorSignal(*err)
+    src = ctx.read_surfaces
     region = np.zeros((height, width, 4), dtype=np.uint8)
     x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+    x1, y1 = min(x + width, src.width), min(y + height, src.height)
     if x1 > x0 and y1 > y0:
-        region[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.color[y0:y1, x0:x1]
+        region[y0 - y:y1 - y, x0 - x:x1 - x] = src.color[y0:y1, x0:x1]
     lay = client.layout(format, type)
     raw = convert.from_storage(fmt, region.reshape(-1, 4), format, type)
     tight = np.frombuffer(client.encode(raw, format, type), dtype=np.uint8)
@@ -135,13 +137,14 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None):
 
 def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
     """The source rectangle converted to ``fmt``, and the mask of texels inside the framebuffer."""
+    src = ctx.read_surfaces
     inside = np.zeros((height, width), dtype=bool)
     x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+    x1, y1 = min(x + width, src.width), min(y + height, src.height)
     if is_depth:
         region = np.zeros((height, width), dtype=np.uint32)
         if x1 > x0 and y1 > y0:
-            region[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
+            region[y0 - y:y1 - y, x0 - x:x1 - x] = src.depth[y0:y1, x0:x1]
         # llvmpipe copies depth with a blit: the Z24 value is read as the
         # sampler reads it, fl(z * fl(1 / 0xffffff)), and stored into the
         # texture's format from that float (measured on Z16, Z24, Z32, Z32F,
@@ -164,7 +167,7 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
     else:
         region = np.zeros((height, width, 4), dtype=np.uint8)
         if x1 > x0 and y1 > y0:
-            region[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.color[y0:y1, x0:x1]
+            region[y0 - y:y1 - y, x0 - x:x1 - x] = src.color[y0:y1, x0:x1]
         stored = convert.to_storage(fmt, region.reshape(-1, 4), E.GL_RGBA, E.GL_UNSIGNED_BYTE)
     if x1 > x0 and y1 > y0:
         inside[y0 - y:y1 - y, x0 - x:x1 - x] = True

@@ -241,6 +241,7 @@ def render(ctx, d: Prepared) -> None:
     masks = clip_masks(d.clip, ucp)
     if d.mode in (0x0, 0x1, 0x2, 0x3):  # points and lines: pipeline/points.py, lines.py
         _render_points_lines(ctx, d, masks & 63)  # user clip planes: triangles only so far
+        ctx.draw_surfaces.written()
         return
     if not masks.any():
         tris = triangle_indices(d.mode, d.count, flat=flat or d.indexed)
@@ -262,6 +263,7 @@ def render(ctx, d: Prepared) -> None:
     const = (d.colors[0] if d.const_color and d.count else None, {u: d.tc[0, u] for u in d.const_units})
     for t in tris:
         _draw_triangle(ctx, t, win, colors, tc, d.units, flat, extras, const)
+    ctx.draw_surfaces.written()  # a framebuffer object stores into its attachments
 
 
 def _render_points_lines(ctx, d: Prepared, masks) -> None:

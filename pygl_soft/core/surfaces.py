@@ -1,0 +1,46 @@
+"""The buffers a draw writes and a read reads: the window's, or a framebuffer object's.
+
+A :class:`Surfaces` holds what the pipeline touches: an RGBA8 colour
+array (rows bottom to top, as GL addresses windows), the Z24 depth array
+and the 8-bit stencil array, any of which may be absent (a framebuffer
+object without that attachment). The context draws into
+``ctx.draw_surfaces`` and reads from ``ctx.read_surfaces``; both are the
+window's until glBindFramebuffer selects an object's
+(``core/fbo_calls.py``).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["Surfaces", "window_surfaces"]
+
+
+class Surfaces:
+    """The colour, depth and stencil arrays of one framebuffer.
+
+    Parameters
+    ----------
+    width, height : int
+        The size every present array has.
+    color : numpy.ndarray or None
+        ``(height, width, 4)`` uint8, or None without a colour buffer.
+    depth : numpy.ndarray or None
+        ``(height, width)`` uint32 holding 24-bit depth values, or None.
+    stencil : numpy.ndarray or None
+        ``(height, width)`` uint8, or None.
+    """
+
+    def __init__(self, width: int, height: int, color=None, depth=None, stencil=None):
+        self.width, self.height = int(width), int(height)
+        self.color, self.depth, self.stencil = color, depth, stencil
+
+    def written(self) -> None:
+        """Called after a draw or clear changed the arrays (an object's hook: store into attachments)."""
+
+
+def window_surfaces(width: int, height: int) -> Surfaces:
+    """The window's buffers: RGBA8 cleared to 0, depth to 1.0 (0xFFFFFF), stencil to 0."""
+    return Surfaces(width, height,
+                    color=np.zeros((height, width, 4), dtype=np.uint8),
+                    depth=np.full((height, width), 0xFFFFFF, dtype=np.uint32),
+                    stencil=np.zeros((height, width), dtype=np.uint8))
