@@ -119,7 +119,7 @@ def _register_queries():
     reg = queries.register
     b = lambda ctx: fragment_state(ctx).blend  # noqa: E731
     reg(E.GL_ALPHA_TEST_FUNC, lambda ctx: [b(ctx).alpha_func])
-    reg(E.GL_ALPHA_TEST_REF, lambda ctx: [b(ctx).alpha_ref])
+    reg(E.GL_ALPHA_TEST_REF, lambda ctx: [b(ctx).alpha_ref], normalized=True)
     reg(E.GL_BLEND_SRC, lambda ctx: [b(ctx).src_rgb])  # == GL_BLEND_SRC_RGB's value
     reg(E.GL_BLEND_SRC_RGB, lambda ctx: [b(ctx).src_rgb])
     reg(E.GL_BLEND_DST, lambda ctx: [b(ctx).dst_rgb])
@@ -128,7 +128,7 @@ def _register_queries():
     reg(E.GL_BLEND_DST_ALPHA, lambda ctx: [b(ctx).dst_a])
     reg(E.GL_BLEND_EQUATION_RGB, lambda ctx: [b(ctx).eq_rgb])
     reg(E.GL_BLEND_EQUATION_ALPHA, lambda ctx: [b(ctx).eq_a])
-    reg(GL_BLEND_COLOR, lambda ctx: list(b(ctx).color))
+    reg(GL_BLEND_COLOR, lambda ctx: list(b(ctx).color), normalized=True)
     reg(E.GL_COLOR_WRITEMASK, lambda ctx: [int(v) for v in b(ctx).color_mask])
 
 

@@ -203,7 +203,7 @@ def _register_queries():
     reg(E.GL_FOG_START, lambda ctx: [fog(ctx).start])
     reg(E.GL_FOG_END, lambda ctx: [fog(ctx).end])
     reg(E.GL_FOG_INDEX, lambda ctx: [fog(ctx).index])
-    reg(E.GL_FOG_COLOR, lambda ctx: list(fog(ctx).color))
+    reg(E.GL_FOG_COLOR, lambda ctx: list(fog(ctx).color), normalized=True)
     reg(E.GL_FOG_COORD_SRC, lambda ctx: [fog(ctx).coord_src])
     reg(GL_FOG_DISTANCE_MODE_NV, lambda ctx: [fog(ctx).distance_mode])
     reg(GL_CURRENT_FOG_COORD, lambda ctx: [fog(ctx).coord])

@@ -414,8 +414,8 @@ def guard(fn):
 def _register_queries():
     from . import queries
 
-    # get.c: CURRENT_NORMAL is TYPE_FLOATN_3 (glGetIntegerv would scale it; not modelled)
-    queries.register(E.GL_CURRENT_NORMAL, lambda ctx: [float(v) for v in current_normal(ctx)])
+    # get.c: CURRENT_NORMAL is TYPE_FLOATN_3: glGetIntegerv scales it (queries.py _float_to_int)
+    queries.register(E.GL_CURRENT_NORMAL, lambda ctx: [float(v) for v in current_normal(ctx)], normalized=True)
 
 
 _register_queries()

@@ -26,16 +26,24 @@ _GETTERS: dict[int, Callable] = {}
 #: pname -> the array shape PyOpenGL returns (its glget size table), where not flat
 _SHAPES: dict[int, tuple] = {}
 
+#: pnames whose values are normalized (get_hash_params.py TYPE_FLOATN / TYPE_DOUBLEN)
+_NORMALIZED: set[int] = set()
 
-def register(pname: int, getter: Callable, shape: tuple | None = None) -> None:
+
+def register(pname: int, getter: Callable, shape: tuple | None = None, normalized: bool = False) -> None:
     """Make ``getter(ctx) -> list`` the answer to glGet*(``pname``).
 
     ``shape``: the result's array shape as PyOpenGL gives it (matrices are
     (4, 4)); by default a scalar for one value, else a flat array.
+    ``normalized``: the state is a colour-like value (Mesa's TYPE_FLOATN /
+    TYPE_DOUBLEN): glGetIntegerv scales it by 2^31 - 1 (``FLOAT_TO_INT``)
+    instead of rounding it.
     """
     _GETTERS[pname] = getter
     if shape is not None:
         _SHAPES[pname] = tuple(shape)
+    if normalized:
+        _NORMALIZED.add(pname)
 
 
 def _limit(field: str):
@@ -99,13 +107,39 @@ def _as_result(values: list, dtype, pname: int):
     return array[0] if array.size == 1 else array
 
 
+def _wrap32(value: int) -> int:
+    """The low 32 bits of ``value`` as a signed int (a C cast of a 64-bit integer to GLint)."""
+    return (value + 2**31) % 2**32 - 2**31
+
+
 def _to_int(value) -> int:
-    """Mesa's IROUND for float state read as integers (get.c)."""
+    """Mesa's ``IROUND`` for float state read as integers (get.c).
+
+    ``(int) lroundf(f)``: the float32 value rounded half away from zero to a
+    64-bit integer whose low 32 bits are kept; NaN, infinities and values
+    beyond 2^63 give lroundf's 0x8000000000000000, so 0 (measured on Mesa:
+    2.5 -> 3, -2.5 -> -3, 0.49999997 -> 0, 1e10 -> 1410065408, 2^31 -> -2^31).
+    """
     if isinstance(value, float):
-        if math.isnan(value):
+        f = float(np.float32(value))
+        if not math.isfinite(f) or abs(f) >= 2.0**63:
             return 0
-        return int(max(min(math.floor(value + 0.5), 2**31 - 1), -(2**31)))
+        r = math.floor(abs(f) + 0.5)  # exact: |f| + 0.5 is exact in double for a float32 f
+        return _wrap32(int(r) if f >= 0 else -int(r))
     return int(value)
+
+
+def _float_to_int(value) -> int:
+    """Mesa's ``FLOAT_TO_INT(X)``, ``(GLint) (2147483647.0 * X)`` in double (macros.h).
+
+    The conversion truncates; out of range or NaN it is x86's cvttsd2si
+    "integer indefinite" value, -2^31 (measured: glColor4f(0.5, 2, -3, NaN)
+    reads back as (1073741823, -2^31, -2^31, -2^31)).
+    """
+    t = 2147483647.0 * float(value)
+    if not -2.0**31 <= t < 2.0**31:  # NaN compares false
+        return -(2**31)
+    return int(t)
 
 
 @entry(default=E.GL_NO_ERROR, record=True)
@@ -118,7 +152,8 @@ def glGetError(ctx):
 @entry(default=np.int32(0))
 def glGetIntegerv(ctx, pname):
     """Return integer state (an int32 scalar, or an array for vectors)."""
-    return _as_result([_to_int(v) for v in _lookup(ctx, pname, "glGetIntegerv")], np.int32, pname)
+    convert = _float_to_int if int(pname) in _NORMALIZED else _to_int
+    return _as_result([convert(v) for v in _lookup(ctx, pname, "glGetIntegerv")], np.int32, pname)
 
 
 @entry(default=np.float32(0))

@@ -66,7 +66,10 @@ del _t, _vec, _name
 def _register_queries():
     from . import queries
 
-    queries.register(E.GL_CURRENT_SECONDARY_COLOR, lambda ctx: [float(v) for v in fragment_state(ctx).secondary])
+    # PyOpenGL's glget size table has no entry for it (its glGet* gives the first value only);
+    # pygl_soft returns all four
+    queries.register(E.GL_CURRENT_SECONDARY_COLOR, lambda ctx: [float(v) for v in fragment_state(ctx).secondary],
+                     normalized=True)
 
 
 _register_queries()

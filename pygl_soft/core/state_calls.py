@@ -100,9 +100,15 @@ def glDepthRange(ctx, nearVal, farVal):
     ctx.ff.depth_range = (float(F32(n)), float(F32(f)))
 
 
+#: enable.c _mesa_set_enable / _mesa_IsEnabled: in the compatibility profile the client arrays
+#: are capabilities too, glEnable(GL_VERTEX_ARRAY) acting as glEnableClientState
+_CLIENT_ARRAY_CAPS = (E.GL_VERTEX_ARRAY, E.GL_NORMAL_ARRAY, E.GL_COLOR_ARRAY, E.GL_TEXTURE_COORD_ARRAY,
+                      E.GL_INDEX_ARRAY, E.GL_EDGE_FLAG_ARRAY, E.GL_FOG_COORD_ARRAY, E.GL_SECONDARY_COLOR_ARRAY)
+
+
 def _check_cap(cap):
     cap = int(cap)
-    if cap not in TEXTURE_TARGET_CAPS and cap not in OTHER_CAPS:
+    if cap not in TEXTURE_TARGET_CAPS and cap not in OTHER_CAPS and cap not in _CLIENT_ARRAY_CAPS:
         raise invalid_enum(f"glEnable/glDisable(0x{cap:04X})")
     return cap
 
@@ -111,6 +117,9 @@ _TEXGEN_CAPS = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL
 
 
 def _set_cap(ctx, cap, state):
+    if cap in _CLIENT_ARRAY_CAPS:  # the texture coordinate array of the client active unit
+        ctx.arrays.by_cap(cap).enabled = bool(state)
+        return
     if cap in _TEXGEN_CAPS:  # per coordinate unit (pipeline/texgen.py)
         from ..pipeline import texgen
 
@@ -144,6 +153,8 @@ def glDisable(ctx, cap):
 def glIsEnabled(ctx, cap):
     """Whether a capability is enabled (GL_TRUE / GL_FALSE)."""
     cap = _check_cap(cap)
+    if cap in _CLIENT_ARRAY_CAPS:
+        return np.uint8(ctx.arrays.by_cap(cap).enabled)
     if cap in _TEXGEN_CAPS:
         from ..pipeline import texgen
 
@@ -397,9 +408,15 @@ def _register_queries():
 
     reg = queries.register
     reg(E.GL_VIEWPORT, lambda ctx: [int(v) for v in ctx.ff.viewport])
-    reg(E.GL_DEPTH_RANGE, lambda ctx: list(ctx.ff.depth_range))
+    # get_hash_params.py: DEPTH_RANGE and the clear values are normalized (TYPE_DOUBLEN, FLOATN)
+    reg(E.GL_DEPTH_RANGE, lambda ctx: list(ctx.ff.depth_range), normalized=True)
+    reg(E.GL_DEPTH_CLEAR_VALUE, lambda ctx: [float(getattr(ctx, "clear_depth", 1.0))], normalized=True)
+    # get.c: the clear colour reads back clamped to [0, 1] for a fixed-point colour buffer
+    # (_mesa_get_clamp_fragment_color; measured: (0.5, 2, -3, NaN) -> (0.5, 1, 0, 0))
+    reg(E.GL_COLOR_CLEAR_VALUE, lambda ctx: [float(np.nan_to_num(np.clip(np.float32(v), 0, 1), nan=0.0))
+                                             for v in getattr(ctx, "clear_color", (0.0,) * 4)], normalized=True)
     reg(E.GL_SHADE_MODEL, lambda ctx: [ctx.ff.shade_model])
-    reg(E.GL_CURRENT_COLOR, lambda ctx: [float(v) for v in ctx.ff.color])
+    reg(E.GL_CURRENT_COLOR, lambda ctx: [float(v) for v in ctx.ff.color], normalized=True)
     reg(E.GL_CURRENT_TEXTURE_COORDS,
         lambda ctx: [float(v) for v in ctx.ff.texcoord[min(ctx.active_unit, MAX_TEXTURE_COORDS - 1)]])
     reg(E.GL_MAX_VIEWPORT_DIMS, lambda ctx: [_MAX_VIEWPORT, _MAX_VIEWPORT])
