@@ -145,16 +145,17 @@ def run_scenes(family: str, module, cases: list, long: bool) -> FamilyResult:
 
 def run_gl_scenes(long: bool) -> list:
     """Every scene family: textured quads (issue 3's GL-API path), fragment stages, texgen, vertex arrays,
-    stiff geometry / culling / clip planes, points and lines."""
+    stiff geometry / culling / clip planes, points and lines, the stencil test (colour, stencil and depth)."""
     from . import (scenes_arrays as A, scenes_fragment as F, scenes_geometry as G, scenes_lines as L,
-                   scenes_quads as Q, scenes_texgen as T)
+                   scenes_quads as Q, scenes_stencil as S, scenes_texgen as T)
 
     return [run_scenes("gl-api-textured-quads", Q, Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long), long),
             run_scenes("gl-fragment-stages", F, F.all_cases(long), long),
             run_scenes("gl-texgen-cube-shadow", T, T.all_cases(), long),
             run_scenes("gl-vertex-arrays-lists", A, A.path_cases() + A.type_cases(), long),
             run_scenes("gl-geometry-stiff-culling-clipping", G, G.cases(), long),
-            run_scenes("gl-points-lines", L, sorted(L.cases()), long)]
+            run_scenes("gl-points-lines", L, sorted(L.cases()), long),
+            run_scenes("gl-stencil", S, S.cases(long), long)]
 
 
 def main(argv=None) -> int:

@@ -170,7 +170,7 @@ def _getattr_call(gl, name, args):
     return getattr(gl, name)(*args)
 
 
-def run_stream(fn, viewport, keep_images: bool = False, replay=_getattr_call):
+def run_stream(fn, viewport, keep_images: bool = False, replay=_getattr_call, buffers=None):
     """Run ``fn(g) -> read-back`` on pygl_soft, replay its call log on a fresh Mesa context, compare.
 
     The one scene runner of every ``conformance/scenes_*.py`` module: the
@@ -178,6 +178,9 @@ def run_stream(fn, viewport, keep_images: bool = False, replay=_getattr_call):
     glReadPixels of each side is compared. ``replay(gl, name, args)`` issues
     one call on Mesa (default: PyOpenGL's function; pass
     :func:`pygl_soft.reference.calls.call` for the raw fallbacks).
+    ``buffers(ctx, gl) -> (values, exact, max_diff)``, when given, compares
+    more of the final state (e.g. the stencil and depth buffers) after the
+    replay; its counts join the figures' pixels and exact values.
 
     Returns
     -------
@@ -200,9 +203,11 @@ def run_stream(fn, viewport, keep_images: bool = False, replay=_getattr_call):
             theirs = result
     mesa_s = time.perf_counter() - start
     mesa_err = int(gl.glGetError())
+    more = buffers(ctx, gl) if buffers is not None else (0, 0, 0)
     pygl_soft.make_current(None)
     exact, worst_d, worst, diff = compare(ours, theirs, vw, vh)
-    fig = Figures(vw * vh, exact, worst_d, worst, soft_s, mesa_s, (soft_err, mesa_err))
+    fig = Figures(vw * vh + more[0], exact + more[1], max(worst_d, more[2]), worst, soft_s, mesa_s,
+                  (soft_err, mesa_err))
     if keep_images:
         return fig, (ours, theirs, diff)
     return fig
