@@ -17,6 +17,8 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 
 @dataclass
 class FamilyResult:
@@ -30,6 +32,8 @@ class FamilyResult:
     mesa_seconds: float = 0.0
     mismatches: list = field(default_factory=list)
     notes: str = ""
+    #: image cases: one dict per case (id, pixels, exact, max_diff, worst, soft_ms, mesa_ms, image)
+    scenes: list = field(default_factory=list)
 
     @property
     def share(self) -> float:
@@ -208,6 +212,52 @@ def _sampler_html(rows: list[dict]) -> str:
             f"<h3>Error against run time</h3>{error_time_svg(rows)}")
 
 
+def scene_strip(ours: bytes, theirs: bytes, diff, path: Path) -> None:
+    """Write one scene's images side by side as a PNG: pygl_soft's, Mesa's, and the difference.
+
+    The read-backs are RGBA8 rows bottom to top (flipped here to look as on
+    screen, alpha dropped); the difference panel is black where the pixel is
+    exact and red where it is not, brighter for larger differences (64 +
+    16 x the largest channel difference, saturated).
+    """
+    from PIL import Image
+
+    h, w = diff.shape
+    a = np.frombuffer(ours, np.uint8).reshape(h, w, 4)[::-1, :, :3]
+    b = np.frombuffer(theirs, np.uint8).reshape(h, w, 4)[::-1, :, :3]
+    d = np.zeros((h, w, 3), np.uint8)
+    d[..., 0] = np.where(diff[::-1] > 0, np.minimum(64 + 16 * diff[::-1].astype(np.int32), 255), 0)
+    gap = np.full((h, 2, 3), 255, np.uint8)
+    Image.fromarray(np.concatenate([a, gap, b, gap, d], axis=1)).save(path, optimize=False, compress_level=1)
+
+
+def _scenes_html(r: FamilyResult) -> str:
+    """The per-case page of an image family: figures and the strip of each case."""
+    def row(c):
+        bad = c["exact"] != c["pixels"] or c.get("errors", (0, 0))[0] != c.get("errors", (0, 0))[1]
+        img = (f"<img loading=lazy src='{html.escape(c['image'])}' style='height:96px;image-rendering:pixelated'>"
+               if c.get("image") else "")
+        return (f"<tr><td>{html.escape(c['id'])}</td><td>{c['pixels']}</td>"
+                f"<td class={'bad' if bad else 'ok'}>{100 * c['exact'] / max(c['pixels'], 1):.3f}</td>"
+                f"<td>{c['max_diff']}</td><td>{html.escape(str(c.get('worst') or ''))}</td>"
+                f"<td>{c['soft_ms']:.1f}</td><td>{c['mesa_ms']:.1f}</td><td>{html.escape(str(c.get('errors')))}</td>"
+                f"<td>{img}</td></tr>")
+    return ("<!doctype html><meta charset=utf-8><title>" + html.escape(r.family) + "</title>"
+            "<style>body{font-family:sans-serif}td,th{padding:2px 8px;border-bottom:1px solid #ccc}"
+            ".ok{color:green}.bad{color:#b00;font-weight:bold}</style>"
+            f"<h1>{html.escape(r.family)}</h1><p>{html.escape(r.notes)}</p>"
+            "<p>Each strip: pygl_soft | Mesa | difference (black: exact; red: differs).</p>"
+            "<table><tr><th>case</th><th>values</th><th>exact %</th><th>max diff</th><th>worst (x, y)</th>"
+            "<th>pygl_soft ms</th><th>Mesa ms</th><th>GL errors (soft, Mesa)</th><th>images</th></tr>"
+            + "".join(row(c) for c in r.scenes) + "</table>")
+
+
+def _family_cell(family: str, pages: dict) -> str:
+    if family in pages:
+        return f"<a href='{html.escape(pages[family])}'>{html.escape(family)}</a>"
+    return html.escape(family)
+
+
 def write(folder: Path, results: list[FamilyResult], meta: dict, sampler: list | None = None) -> None:
     """Write the report folder; ``sampler``: the sampler suite's rows (``Figures.row()``)."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -216,6 +266,11 @@ def write(folder: Path, results: list[FamilyResult], meta: dict, sampler: list |
         {k: v for k, v in asdict(r).items() if k != "mismatches"} | {"share": r.share,
                                                                       "mismatch_count": len(r.mismatches)}
         for r in results], "sampler": sampler}
+    pages = {}
+    for r in results:
+        if r.scenes:
+            pages[r.family] = f"scenes-{r.family}.html"
+            (folder / pages[r.family]).write_text(_scenes_html(r))
     if sampler:
         (folder / "error_time.svg").write_text(error_time_svg(sampler))
     (folder / "summary.json").write_text(json.dumps(summary, indent=2, default=str))
@@ -224,7 +279,7 @@ def write(folder: Path, results: list[FamilyResult], meta: dict, sampler: list |
             for m in r.mismatches:
                 out.write(f"{r.family}\t{m}\n")
     rows = "".join(
-        f"<tr><td>{html.escape(r.family)}</td><td>{r.cases}</td><td>{r.compared}</td>"
+        f"<tr><td>{_family_cell(r.family, pages)}</td><td>{r.cases}</td><td>{r.compared}</td>"
         f"<td class={'ok' if r.share == 1 else 'bad'}>{100 * r.share:.4f}</td><td>{r.soft_seconds:.2f}</td>"
         f"<td>{r.mesa_seconds:.2f}</td><td>{len(r.mismatches)}</td><td>{html.escape(r.notes)}</td></tr>"
         for r in results)

@@ -6,7 +6,7 @@ import time
 from pathlib import Path
 
 from . import fuzz_state
-from .report import FamilyResult, Progress, sampler_table, table, write
+from .report import FamilyResult, Progress, sampler_table, scene_strip, table, write
 
 
 def run_state_fuzz(sequences: int, length: int, seed: int) -> FamilyResult:
@@ -111,21 +111,35 @@ def run_sampler(n_cases: int | None, seed: int = 1):
     return result, [f.row() for f in figs]
 
 
-def run_scenes(family: str, module, cases: list, long: bool) -> FamilyResult:
+def run_scenes(family: str, module, cases: list, long: bool, report: Path | None = None) -> FamilyResult:
     """Scenes drawn through the GL API and replayed on Mesa (conformance/scenes_*.py): every pixel compared.
 
     Each case is one GL call stream: pygl_soft draws it, the same calls run on
     Mesa, both read back with glReadPixels. A case is inexact when a pixel or
     the GL error differs; one listed in the module's ``EXPECTED_FAILURES`` is
-    reported as such, with its figures.
+    reported as such, with its figures. Every case's figures are kept
+    (``result.scenes``) and, with ``report``, its images are written there
+    (``images/<family>/<case>.png``: pygl_soft | Mesa | difference).
     """
     expected = getattr(module, "EXPECTED_FAILURES", {})
     case_id = (lambda c: c) if cases and isinstance(cases[0], str) else (lambda c: c.id)
     result = FamilyResult(family, notes="long sweep" if long else "default slice")
     progress = Progress(family, len(cases))
     worst = 0
+    images = None
+    if report is not None:
+        images = Path(report) / "images" / family
+        images.mkdir(parents=True, exist_ok=True)
     for i, case in enumerate(cases):
-        fig = module.run_case(case)
+        fig, (ours, theirs, diff) = module.run_case(case, keep_images=True)
+        row = {"id": case_id(case), "pixels": fig.pixels, "exact": fig.exact, "max_diff": fig.max_diff,
+               "worst": fig.worst, "soft_ms": 1e3 * fig.soft_seconds, "mesa_ms": 1e3 * fig.mesa_seconds,
+               "errors": fig.errors}
+        if images is not None and ours is not None and theirs is not None:
+            name = "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in row["id"]) + ".png"
+            scene_strip(ours, theirs, diff, images / name)
+            row["image"] = f"images/{family}/{name}"
+        result.scenes.append(row)
         result.cases += 1
         result.compared += fig.pixels
         result.agreed += fig.exact
@@ -143,19 +157,20 @@ def run_scenes(family: str, module, cases: list, long: bool) -> FamilyResult:
     return result
 
 
-def run_gl_scenes(long: bool) -> list:
+def run_gl_scenes(long: bool, report: Path | None = None) -> list:
     """Every scene family: textured quads (issue 3's GL-API path), fragment stages, texgen, vertex arrays,
     stiff geometry / culling / clip planes, points and lines, the stencil test (colour, stencil and depth)."""
     from . import (scenes_arrays as A, scenes_fragment as F, scenes_geometry as G, scenes_lines as L,
                    scenes_quads as Q, scenes_stencil as S, scenes_texgen as T)
 
-    return [run_scenes("gl-api-textured-quads", Q, Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long), long),
-            run_scenes("gl-fragment-stages", F, F.all_cases(long), long),
-            run_scenes("gl-texgen-cube-shadow", T, T.all_cases(), long),
-            run_scenes("gl-vertex-arrays-lists", A, A.path_cases() + A.type_cases(), long),
-            run_scenes("gl-geometry-stiff-culling-clipping", G, G.cases(), long),
-            run_scenes("gl-points-lines", L, sorted(L.cases()), long),
-            run_scenes("gl-stencil", S, S.cases(long), long)]
+    quads = Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long)
+    return [run_scenes("gl-api-textured-quads", Q, quads, long, report),
+            run_scenes("gl-fragment-stages", F, F.all_cases(long), long, report),
+            run_scenes("gl-texgen-cube-shadow", T, T.all_cases(), long, report),
+            run_scenes("gl-vertex-arrays-lists", A, A.path_cases() + A.type_cases(), long, report),
+            run_scenes("gl-geometry-stiff-culling-clipping", G, G.cases(), long, report),
+            run_scenes("gl-points-lines", L, sorted(L.cases()), long, report),
+            run_scenes("gl-stencil", S, S.cases(long), long, report)]
 
 
 def main(argv=None) -> int:
@@ -177,7 +192,7 @@ def main(argv=None) -> int:
     results = [sampler_result]
     if not args.sampler_only:
         results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
-                   run_mipmaps(not args.quick), sampler_result, *run_gl_scenes(not args.quick)]
+                   run_mipmaps(not args.quick), sampler_result, *run_gl_scenes(not args.quick, Path(args.report))]
     print(table(results))
     print(sampler_table(sampler_rows))
     from pygl_soft.reference import open_mesa
