@@ -100,18 +100,19 @@ def test_clear_and_read_pixels(soft, color):
 
 
 @pytest.mark.parametrize("internal", [E.GL_DEPTH_COMPONENT16, E.GL_DEPTH_COMPONENT24, E.GL_DEPTH_COMPONENT32F,
-                                      E.GL_DEPTH24_STENCIL8, E.GL_DEPTH_COMPONENT])
+                                      E.GL_DEPTH24_STENCIL8, E.GL_DEPTH_COMPONENT, E.GL_DEPTH_COMPONENT32])
 def test_copy_depth_formats(soft, internal):
     """glClear of the 24-bit depth buffer, then glCopyTexImage2D into a depth texture, read back.
 
     The clear is ``lrint(double(depth) * 0xffffff)`` (util_pack_z; a float32
     product differs on ~21% of depths); the copy is a blit: the Z24 value
     read as ``fl(z * fl(1/0xffffff))`` and packed into the texture's format
-    (Z16 ``rint(z * 65535)``, Z24 unchanged, Z32F the float). Z32_UNORM is
-    left out: ``fl(z * 2^32)`` matches 39 of 40 random depths (a known gap).
+    (Z16 ``rint(z * 65535)``, Z24 unchanged, Z32F the float, Z32_UNORM
+    ``(r << 1) - (r >> 31)`` with ``r = trunc(z * 2^31)``: the depth
+    0.0027452064 is the one that ``fl(z * 2^32)`` got wrong).
     """
     rng = np.random.default_rng(internal)
-    for d in [0.3599531, 0.5 + 2 ** -26, *rng.random(10)]:
+    for d in [0.3599531, 0.5 + 2 ** -26, 0.0027452064082378325, 1.0, 0.0, *rng.random(10)]:
         steps = [("glClearDepth", float(d)), ("glClear", E.GL_DEPTH_BUFFER_BIT),
                  ("glBindTexture", E.GL_TEXTURE_2D, 1),
                  ("glCopyTexImage2D", E.GL_TEXTURE_2D, 0, internal, 0, 0, 4, 4, 0)]

@@ -150,8 +150,9 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
         # texture's format from that float (measured on Z16, Z24, Z32, Z32F,
         # Z24S8: tests/test_copyteximage.py::test_copy_depth_formats)
         # llvmpipe's depth store then packs that float: Z16 rint(z * 65535),
-        # Z24 the value itself (the round trip is exact), Z32 unorm
-        # fl(z * fl(0xffffffff)) = fl(z * 2^32) saturated, float depth z
+        # Z24 the value itself (the round trip is exact), Z32 unorm as
+        # lp_build_clamped_float_to_unsigned_norm's widest case: r = fptoui(z * 2^31),
+        # then (r << 1) - (r >> 31) mod 2^32 (1.0 -> 0xffffffff), float depth z
         raw = region.reshape(-1, 1)
         z = (raw.astype(np.float32) * np.float32(1.0 / 16777215.0)).astype(np.float32)
         stored = convert.to_storage(fmt, z, E.GL_DEPTH_COMPONENT, E.GL_FLOAT)
@@ -162,7 +163,8 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
             elif bits == 24:
                 d = raw
             else:
-                d = np.minimum((z * np.float32(2.0 ** 32)).astype(np.float64), 2.0 ** 32 - 1)
+                r = (z * np.float32(2.0 ** 31)).astype(np.float64).astype(np.uint64)
+                d = ((r << np.uint64(1)) - (r >> np.uint64(31))) & np.uint64(0xFFFFFFFF)
             stored[:, :1] = d.astype(stored.dtype)
     else:
         region = np.zeros((height, width, 4), dtype=np.uint8)
