@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need=()
-for pkg in libegl1 libegl-mesa0 libgl1-mesa-dri python3-venv; do
+# libglu1-mesa: the reference GLU (libGLU) that pygl_soft.GLU is compared with
+for pkg in libegl1 libegl-mesa0 libgl1-mesa-dri libglu1-mesa python3-venv; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then
