@@ -46,7 +46,7 @@ from ..pipeline.state import MAX_TEXTURE_COORDS
 
 F32 = np.float32
 
-__all__ = ["glViewport", "glDepthRange", "glEnable", "glDisable", "glIsEnabled", "glTexEnvi", "glTexEnvf",
+__all__ = ["glFlush", "glFinish", "glViewport", "glDepthRange", "glEnable", "glDisable", "glIsEnabled", "glTexEnvi", "glTexEnvf",
            "glTexEnviv", "glTexEnvfv", "glGetTexEnviv", "glGetTexEnvfv", "glShadeModel", "glDepthFunc",
            "glDepthMask", "glCullFace", "glFrontFace", "glPolygonMode", "glPolygonOffset", "glScissor",
            "glClipPlane", "glGetClipPlane"]
@@ -90,6 +90,22 @@ def glViewport(ctx, x, y, width, height):
     # viewport.c clamp_viewport: x and y into GL_VIEWPORT_BOUNDS_RANGE [-32768, 32767] (measured)
     x, y = min(max(x, -32768), 32767), min(max(y, -32768), 32767)
     ctx.ff.viewport = (float(x), float(y), float(min(width, _MAX_VIEWPORT)), float(min(height, _MAX_VIEWPORT)))
+
+
+@entry()
+def glFlush(ctx):
+    """Draw what is queued: the primitives glEnd held back (``FLUSH_VERTICES``); rendering is synchronous."""
+    from .immediate_calls import flush_vertices
+
+    flush_vertices(ctx)
+
+
+@entry()
+def glFinish(ctx):
+    """As glFlush: every command has completed when it returns."""
+    from .immediate_calls import flush_vertices
+
+    flush_vertices(ctx)
 
 
 @entry()

@@ -3,8 +3,9 @@
 The reference device runs on Mesa's llvmpipe: ``EGL_MESA_platform_surfaceless``
 gives a display with no window system, ``eglBindAPI(EGL_OPENGL_API)`` and a
 context created with no attributes give the compatibility profile (4.5 on
-Mesa 22.3), so fixed-function calls work. Nothing here draws; the device
-module attaches an FBO and moderngl.
+Mesa 22.3), so fixed-function calls work. The surfaceless platform's EGL
+pbuffer surfaces give a context a real default framebuffer (the reference's
+"window", :func:`pygl_soft.reference.fresh_mesa`).
 """
 from __future__ import annotations
 
@@ -16,6 +17,10 @@ EGL_OPENGL_API = 0x30A2
 EGL_RENDERABLE_TYPE = 0x3040
 EGL_OPENGL_BIT = 0x0008
 EGL_SURFACE_TYPE = 0x3033
+EGL_PBUFFER_BIT = 0x0001
+EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE = 0x3024, 0x3023, 0x3022, 0x3021
+EGL_DEPTH_SIZE, EGL_STENCIL_SIZE, EGL_SAMPLES = 0x3025, 0x3026, 0x3031
+EGL_WIDTH, EGL_HEIGHT = 0x3057, 0x3056
 EGL_NONE = 0x3038
 
 MISSING_MESA = (
@@ -30,13 +35,23 @@ class MesaUnavailable(RuntimeError):
 
 
 class EGLContext:
-    """A current, surfaceless EGL context on llvmpipe.
+    """A current EGL context on llvmpipe, surfaceless or with a pbuffer "window".
 
     Creating one makes it current on the calling thread; PyOpenGL and
     moderngl calls made afterwards act on it.
+
+    Parameters
+    ----------
+    width, height : int, optional
+        When given, the context draws into an EGL pbuffer surface of that
+        size (RGBA8, 24-bit depth, 8-bit stencil, single-sampled) as its
+        default framebuffer; without them it has none (surfaceless).
+        Measured on Mesa 22.3: the pbuffer is single-buffered
+        (GL_DOUBLEBUFFER 0) yet starts with GL_DRAW_BUFFER GL_BACK and
+        GL_READ_BUFFER GL_FRONT, and front and back name the same pixels.
     """
 
-    def __init__(self):
+    def __init__(self, width: int | None = None, height: int | None = None):
         os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
         # Force the software rasterizer even where a GPU driver exists.
         os.environ.setdefault("LIBGL_ALWAYS_SOFTWARE", "1")
@@ -66,10 +81,23 @@ class EGLContext:
             raise MesaUnavailable(MISSING_MESA.format(why="eglInitialize failed on the surfaceless platform"))
         if not egl.eglBindAPI(EGL_OPENGL_API):
             raise MesaUnavailable(MISSING_MESA.format(why="eglBindAPI(EGL_OPENGL_API) failed"))
-        attrs = (ctypes.c_int * 5)(EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE)
+        egl.eglCreatePbufferSurface.restype = vp
+        egl.eglCreatePbufferSurface.argtypes = [vp, vp, vp]
+        self.surface = None
+        if width is None:
+            attrs = (ctypes.c_int * 5)(EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE)
+        else:
+            attrs = (ctypes.c_int * 19)(EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                                        EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
+                                        EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8, EGL_SAMPLES, 0, EGL_NONE)
         config, count = ctypes.c_void_p(), ctypes.c_int()
         if not egl.eglChooseConfig(self.display, attrs, ctypes.byref(config), 1, ctypes.byref(count)) or not count.value:
             raise MesaUnavailable(MISSING_MESA.format(why="no EGL config for desktop OpenGL"))
+        if width is not None:
+            size = (ctypes.c_int * 5)(EGL_WIDTH, int(width), EGL_HEIGHT, int(height), EGL_NONE)
+            self.surface = egl.eglCreatePbufferSurface(self.display, config, size)
+            if not self.surface:
+                raise MesaUnavailable(MISSING_MESA.format(why="eglCreatePbufferSurface failed"))
         self.context = egl.eglCreateContext(self.display, config, None, None)
         if not self.context:
             raise MesaUnavailable(MISSING_MESA.format(why="eglCreateContext failed"))
@@ -77,7 +105,7 @@ class EGLContext:
 
     def make_current(self) -> None:
         """Make this context current on the calling thread."""
-        if not self._egl.eglMakeCurrent(self.display, None, None, self.context):
+        if not self._egl.eglMakeCurrent(self.display, self.surface, self.surface, self.context):
             raise MesaUnavailable(MISSING_MESA.format(why="eglMakeCurrent failed"))
 
     def release(self) -> None:

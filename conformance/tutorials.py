@@ -1,0 +1,69 @@
+"""The tutorial corpus (issue 5): each program of examples/tutorials/ compared with Mesa at several frames.
+
+Each case runs ``pygl-soft compare`` on one program at one frame: the
+program unmodified on pygl_soft, and under real PyOpenGL on Mesa's llvmpipe
+with the headless GLUT's EGL pbuffer as its window. A case is exact when
+every pixel (all four channels) is equal; the known gaps are listed in
+``EXPECTED_FAILURES`` with their figures and reason.
+
+Run as a script for the table: ``python -m conformance.tutorials``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CORPUS = ROOT / "examples" / "tutorials"
+
+#: window-system framebuffers are drawn y-inverted by Mesa (st_atom_viewport: Y_0_TOP), pygl_soft's
+#: window is not yet: the rasterisation differs where a sample lies on an edge or texel boundary
+_FLIP = "Mesa draws into a window-system framebuffer y-inverted (Y_0_TOP); pygl_soft's window does not yet"
+
+#: known inexact cases: id -> (figures, reason)
+EXPECTED_FAILURES = {
+    "checkerboard@1": ("12168/12288 pixels exact (99.023%), max diff 215", _FLIP),
+}
+
+
+@dataclass(frozen=True)
+class Case:
+    """One program at one frame, with its scripted keys."""
+
+    program: str
+    frame: int
+    keys: str | None = None
+    size: tuple | None = None
+
+    @property
+    def id(self) -> str:
+        return f"{Path(self.program).stem}@{self.frame}" + (f"+{self.keys}" if self.keys else "")
+
+
+def cases() -> list:
+    """Every corpus case."""
+    return [Case("checkerboard.py", f) for f in (1, 5, 30)]
+
+
+def run_case(case: Case, output=None):
+    """Compare one case; returns :class:`pygl_soft.dropin.compare.Comparison`."""
+    from pygl_soft.dropin.compare import compare
+
+    return compare(CORPUS / case.program, [], case.frame, case.size, case.keys, output=output)
+
+
+def main() -> int:
+    """Print one line per case and the unexpected failures."""
+    bad = []
+    for case in cases():
+        result = run_case(case)
+        known = case.id in EXPECTED_FAILURES
+        print(f"{case.id}: {result}" + ("  [expected failure]" if known and not result.identical else ""))
+        if not result.identical and not known:
+            bad.append(case.id)
+    print(f"{len(bad)} unexpected inexact cases: {bad}")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,91 @@
+"""Where a headless GLUT window's pixels live: pygl_soft, or Mesa through an EGL pbuffer.
+
+A backend creates the window's GL context and reads a frame back. Both
+give the frame as RGBA8 rows bottom to top, read from the window itself
+(not from whatever framebuffer object or read buffer the program left
+bound) and without touching the program's GL state.
+"""
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+
+
+class SoftBackend:
+    """The window is a pygl_soft context (:func:`pygl_soft.create_context`)."""
+
+    name = "pygl_soft"
+
+    def __init__(self):
+        self.ctx = None
+        from .. import GL
+
+        #: the GL module GLUT's own drawing calls go through (shapes, fonts, default reshape)
+        self.gl = GL
+
+    def create_window(self, width: int, height: int, double_buffered: bool) -> None:
+        import pygl_soft
+
+        self.ctx = pygl_soft.create_context(width, height)
+
+    def make_current(self) -> None:
+        import pygl_soft
+
+        pygl_soft.make_current(self.ctx)
+
+    def read_frame(self) -> np.ndarray:
+        """The window's colour buffer, (height, width, 4) uint8, rows bottom to top."""
+        from ..core.immediate_calls import flush_vertices
+
+        flush_vertices(self.ctx)  # primitives glEnd held back are part of the frame
+        return self.ctx.window.color.copy()
+
+
+class MesaBackend:
+    """The window is an EGL pbuffer on Mesa's llvmpipe; GL calls go through real PyOpenGL."""
+
+    name = "mesa"
+
+    def __init__(self):
+        self.egl = None
+        self.size = (0, 0)
+        import OpenGL.GL as gl
+
+        self.gl = gl
+
+    def create_window(self, width: int, height: int, double_buffered: bool) -> None:
+        from ..reference.egl import EGLContext
+
+        self.egl = EGLContext(width, height)
+        self.size = (width, height)
+
+    def make_current(self) -> None:
+        self.egl.make_current()
+
+    def read_frame(self) -> np.ndarray:
+        """glReadPixels of the window's back buffer, with the program's state saved and restored."""
+        gl = self.gl
+        w, h = self.size
+        gl.glFinish()
+        saved_fb = int(gl.glGetIntegerv(gl.GL_READ_FRAMEBUFFER_BINDING))
+        saved_pbo = int(gl.glGetIntegerv(gl.GL_PIXEL_PACK_BUFFER_BINDING))
+        pnames = (gl.GL_PACK_ALIGNMENT, gl.GL_PACK_ROW_LENGTH, gl.GL_PACK_SKIP_PIXELS, gl.GL_PACK_SKIP_ROWS,
+                  gl.GL_PACK_SWAP_BYTES, gl.GL_PACK_LSB_FIRST)
+        saved_pack = [int(gl.glGetIntegerv(p)) for p in pnames]
+        gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
+        saved_rb = int(gl.glGetIntegerv(gl.GL_READ_BUFFER))
+        gl.glReadBuffer(gl.GL_BACK)
+        gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, 0)
+        for p, v in zip(pnames, (1, 0, 0, 0, 0, 0)):
+            gl.glPixelStorei(p, v)
+        out = np.zeros((h, w, 4), np.uint8)
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels as raw_read
+
+        raw_read(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, out.ctypes.data_as(ctypes.c_void_p))
+        for p, v in zip(pnames, saved_pack):
+            gl.glPixelStorei(p, v)
+        gl.glReadBuffer(saved_rb)
+        gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, saved_fb)
+        gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, saved_pbo)
+        return out
