@@ -116,6 +116,10 @@ def _keeps_batch(ctx, name, args) -> bool:
     """
     if name in _NO_FLUSH:
         return True
+    from .redundant import is_redundant
+
+    if is_redundant(ctx, name, args):  # the other setters' early returns (core/redundant.py)
+        return True
     try:
         if name == "glMatrixMode":
             mode = int(args[0])
@@ -287,6 +291,9 @@ def glBegin(ctx, mode):
     update_state(ctx)
     if mode not in _PRIM_MODES:
         raise invalid_enum("glBegin(mode)")
+    from .fbo_objects import check_draw_complete
+
+    check_draw_complete(ctx, "glBegin")  # _mesa_valid_prim_mode: ctx->DrawGLError
     imm = ctx.ff.immediate
     fmt = _fmt(imm)
     if fmt and "pos" not in fmt:
