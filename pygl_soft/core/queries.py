@@ -29,21 +29,28 @@ _SHAPES: dict[int, tuple] = {}
 #: pnames whose values are normalized (get_hash_params.py TYPE_FLOATN / TYPE_DOUBLEN)
 _NORMALIZED: set[int] = set()
 
+#: pnames whose values are unsigned (TYPE_UINT): glGetIntegerv clamps them to INT_MAX
+_UNSIGNED: set[int] = set()
 
-def register(pname: int, getter: Callable, shape: tuple | None = None, normalized: bool = False) -> None:
+
+def register(pname: int, getter: Callable, shape: tuple | None = None, normalized: bool = False,
+             unsigned: bool = False) -> None:
     """Make ``getter(ctx) -> list`` the answer to glGet*(``pname``).
 
     ``shape``: the result's array shape as PyOpenGL gives it (matrices are
     (4, 4)); by default a scalar for one value, else a flat array.
     ``normalized``: the state is a colour-like value (Mesa's TYPE_FLOATN /
     TYPE_DOUBLEN): glGetIntegerv scales it by 2^31 - 1 (``FLOAT_TO_INT``)
-    instead of rounding it.
+    instead of rounding it. ``unsigned``: the state is a GLuint (TYPE_UINT):
+    glGetIntegerv gives ``MIN2(value, INT_MAX)`` (get.c).
     """
     _GETTERS[pname] = getter
     if shape is not None:
         _SHAPES[pname] = tuple(shape)
     if normalized:
         _NORMALIZED.add(pname)
+    if unsigned:
+        _UNSIGNED.add(pname)
 
 
 def _limit(field: str):
@@ -153,6 +160,8 @@ def glGetError(ctx):
 def glGetIntegerv(ctx, pname):
     """Return integer state (an int32 scalar, or an array for vectors)."""
     convert = _float_to_int if int(pname) in _NORMALIZED else _to_int
+    if int(pname) in _UNSIGNED:
+        convert = lambda v: min(int(v), 2**31 - 1)  # noqa: E731
     return _as_result([convert(v) for v in _lookup(ctx, pname, "glGetIntegerv")], np.int32, pname)
 
 

@@ -110,8 +110,8 @@ def _register_queries():
 
     reg = queries.register
     st = stencil_state
-    # masks as floats: glGetIntegerv rounds and clamps them to INT_MAX as Mesa does for its
-    # unsigned state (measured), glGetFloatv gives the unsigned value
+    # the masks are GLuint state (TYPE_UINT): glGetIntegerv clamps them to INT_MAX (measured),
+    # glGetFloatv gives the unsigned value as a float
     for f, (func, ref, vmask, fail, zfail, zpass, wmask) in enumerate((
             (E.GL_STENCIL_FUNC, E.GL_STENCIL_REF, E.GL_STENCIL_VALUE_MASK, E.GL_STENCIL_FAIL,
              E.GL_STENCIL_PASS_DEPTH_FAIL, E.GL_STENCIL_PASS_DEPTH_PASS, E.GL_STENCIL_WRITEMASK),
@@ -119,11 +119,11 @@ def _register_queries():
              E.GL_STENCIL_BACK_PASS_DEPTH_FAIL, E.GL_STENCIL_BACK_PASS_DEPTH_PASS, E.GL_STENCIL_BACK_WRITEMASK))):
         reg(func, lambda ctx, f=f: [st(ctx).func[f]])
         reg(ref, lambda ctx, f=f: [clamped_ref(st(ctx).ref[f])])
-        reg(vmask, lambda ctx, f=f: [float(st(ctx).value_mask[f])])
+        reg(vmask, lambda ctx, f=f: [int(st(ctx).value_mask[f])], unsigned=True)
         reg(fail, lambda ctx, f=f: [st(ctx).fail[f]])
         reg(zfail, lambda ctx, f=f: [st(ctx).zfail[f]])
         reg(zpass, lambda ctx, f=f: [st(ctx).zpass[f]])
-        reg(wmask, lambda ctx, f=f: [float(st(ctx).write_mask[f])])
+        reg(wmask, lambda ctx, f=f: [int(st(ctx).write_mask[f])], unsigned=True)
     reg(E.GL_STENCIL_CLEAR_VALUE, lambda ctx: [st(ctx).clear])
     reg(E.GL_STENCIL_BITS, lambda ctx: [8])
 
