@@ -1,0 +1,27 @@
+"""GLU enumerants (values of ``GL/glu.h``, GLU 1.3 as shipped in libglu1-mesa 9.0.2)."""
+
+GLU_FALSE = 0
+GLU_TRUE = 1
+
+GLU_VERSION = 100800
+GLU_EXTENSIONS = 100801
+
+GLU_INVALID_ENUM = 100900
+GLU_INVALID_VALUE = 100901
+GLU_OUT_OF_MEMORY = 100902
+GLU_INCOMPATIBLE_GL_VERSION = 100903
+GLU_INVALID_OPERATION = 100904
+
+# quadric draw styles, normals, orientations, callback
+GLU_POINT = 100010
+GLU_LINE = 100011
+GLU_FILL = 100012
+GLU_SILHOUETTE = 100013
+GLU_SMOOTH = 100000
+GLU_FLAT = 100001
+GLU_NONE = 100002
+GLU_OUTSIDE = 100020
+GLU_INSIDE = 100021
+GLU_ERROR = 100103
+
+__all__ = [name for name in dir() if name.startswith("GLU_")]
