@@ -40,9 +40,26 @@ class Case:
         return f"{Path(self.program).stem}@{self.frame}" + (f"+{self.keys}" if self.keys else "")
 
 
+#: the corpus: program -> (frames, scripted keys)
+PROGRAMS = {
+    "checkerboard.py": ((1, 5, 30), None),
+    "two_textures.py": ((1, 4, 20), None),
+    "mipmap_levels.py": ((1, 3, 12), None),
+    "wrap_modes.py": ((1, 6), None),
+    "texgen_planes.py": ((1, 5), None),
+    "subimage_update.py": ((1, 3, 9), None),
+    "filters_keys.py": ((1, 3, 5), "2:f,4:f"),
+    "fog_floor.py": ((1, 3, 5), "2:m,4:m"),
+    "particles.py": ((2, 10), None),
+    "display_lists.py": ((1, 3, 8), None),
+    "multitexture_lightmap.py": ((1, 3), None),
+    "cubemap_reflection.py": ((1, 3), None),
+}
+
+
 def cases() -> list:
     """Every corpus case."""
-    return [Case("checkerboard.py", f) for f in (1, 5, 30)]
+    return [Case(program, f, keys) for program, (frames, keys) in PROGRAMS.items() for f in frames]
 
 
 def run_case(case: Case, output=None):
