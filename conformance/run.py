@@ -74,6 +74,26 @@ def run_format_sweeps() -> list:
     return out
 
 
+def run_readpixels(long: bool) -> FamilyResult:
+    """glReadPixels over every (format, type), pack states, pack buffers, clipped rectangles, depth and stencil."""
+    from . import readpixels_sweep as R
+
+    result = FamilyResult("readpixels-combinations", notes="long sweep" if long else "default slice")
+    for case, ok, fig in R.run(long):
+        result.cases += 1
+        result.compared += fig.bytes
+        result.agreed += fig.equal
+        result.soft_seconds += fig.soft_seconds
+        result.mesa_seconds += fig.mesa_seconds
+        if not ok:
+            name = str(getattr(case, "id", case))
+            known = name in R.EXPECTED_FAILURES
+            result.mismatches.append((name, f"errors {fig.soft_error}/{fig.mesa_error}, {fig.equal}/{fig.bytes} "
+                                      "bytes equal", "expected failure" if known else "NEW"))
+    result.notes += "; compared: the bytes written, and the GL error of every case"
+    return result
+
+
 #: sampler cases run by ``--quick`` when ``--sampler-cases`` is not given
 QUICK_SAMPLER_CASES = 300
 
@@ -159,9 +179,10 @@ def run_scenes(family: str, module, cases: list, long: bool, report: Path | None
 
 def run_gl_scenes(long: bool, report: Path | None = None) -> list:
     """Every scene family: textured quads (issue 3's GL-API path), fragment stages, texgen, vertex arrays,
-    stiff geometry / culling / clip planes, points and lines, the stencil test (colour, stencil and depth)."""
+    stiff geometry / culling / clip planes, points, lines and polygon modes, the stencil test (colour, stencil
+    and depth), framebuffer objects (render to texture), the named scenes of issue 4."""
     from . import (scenes_arrays as A, scenes_fragment as F, scenes_geometry as G, scenes_lines as L,
-                   scenes_quads as Q, scenes_stencil as S, scenes_texgen as T)
+                   scenes_fbo as B, scenes_named as N, scenes_quads as Q, scenes_stencil as S, scenes_texgen as T)
 
     quads = Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long)
     return [run_scenes("gl-api-textured-quads", Q, quads, long, report),
@@ -170,7 +191,9 @@ def run_gl_scenes(long: bool, report: Path | None = None) -> list:
             run_scenes("gl-vertex-arrays-lists", A, A.path_cases() + A.type_cases(), long, report),
             run_scenes("gl-geometry-stiff-culling-clipping", G, G.cases(), long, report),
             run_scenes("gl-points-lines", L, sorted(L.cases()), long, report),
-            run_scenes("gl-stencil", S, S.cases(long), long, report)]
+            run_scenes("gl-stencil", S, S.cases(long), long, report),
+            run_scenes("gl-framebuffer-objects", B, B.cases(), long, report),
+            run_scenes("gl-named-scenes", N, N.cases(), long, report)]
 
 
 def main(argv=None) -> int:
@@ -192,6 +215,7 @@ def main(argv=None) -> int:
     results = [sampler_result]
     if not args.sampler_only:
         results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
+                   run_readpixels(not args.quick),
                    run_mipmaps(not args.quick), sampler_result, *run_gl_scenes(not args.quick, Path(args.report))]
     print(table(results))
     print(sampler_table(sampler_rows))

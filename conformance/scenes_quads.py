@@ -170,13 +170,15 @@ def _getattr_call(gl, name, args):
     return getattr(gl, name)(*args)
 
 
-def run_stream(fn, viewport, keep_images: bool = False, replay=_getattr_call, buffers=None):
+def run_stream(fn, viewport, keep_images: bool = False, replay=None, buffers=None):
     """Run ``fn(g) -> read-back`` on pygl_soft, replay its call log on a fresh Mesa context, compare.
 
     The one scene runner of every ``conformance/scenes_*.py`` module: the
     same calls, in the same order (``ctx.call_log``), on Mesa; the last
     glReadPixels of each side is compared. ``replay(gl, name, args)`` issues
-    one call on Mesa (default: PyOpenGL's function; pass
+    one call on Mesa (default: PyOpenGL's function through
+    :class:`pygl_soft.reference.window.WindowReplay`, which keeps framebuffer
+    0 meaning the window on Mesa's stand-in; pass
     :func:`pygl_soft.reference.calls.call` for the raw fallbacks).
     ``buffers(ctx, gl) -> (values, exact, max_diff)``, when given, compares
     more of the final state (e.g. the stencil and depth buffers) after the
@@ -188,6 +190,10 @@ def run_stream(fn, viewport, keep_images: bool = False, replay=_getattr_call, bu
     """
     from pygl_soft.reference import fresh_mesa
 
+    if replay is None:
+        from pygl_soft.reference.window import WindowReplay
+
+        replay = WindowReplay(issue=_getattr_call)
     vw, vh = viewport
     ctx = pygl_soft.create_context(vw, vh)
     start = time.perf_counter()

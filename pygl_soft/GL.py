@@ -12,6 +12,7 @@ from .core import teximage as _teximage
 from .core import queries as _queries
 from .core import mipmap as _mipmap
 from .core import framebuffer as _framebuffer
+from .core import readpixels as _readpixels
 from .core import matrix_calls as _matrix_calls
 from .core import immediate_calls as _immediate_calls
 from .core import state_calls as _state_calls
@@ -24,11 +25,12 @@ from .core import blend_calls as _blend_calls
 from .core import secondary_calls as _secondary_calls
 from .core import raster_calls as _raster_calls
 from .core import stencil_calls as _stencil_calls
+from .core import fbo_calls as _fbo_calls
 
-_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer,
+_MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer, _readpixels,
             _matrix_calls, _immediate_calls, _state_calls, _texgen_calls, _fog_calls, _blend_calls,
             _array_calls, _buffer_calls, _list_calls, _secondary_calls, _raster_calls,
-            _stencil_calls)
+            _stencil_calls, _fbo_calls)
 for _module in _MODULES:
     for _name in _module.__all__:
         # between glBegin and glEnd most entry points are GL_INVALID_OPERATION; between

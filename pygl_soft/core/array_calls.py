@@ -286,6 +286,11 @@ def validate_draw(mode, count):
     if count < 0:
         raise invalid_value(f"draw(count={count} < 0)")
     _validate_mode(mode)
+    # _mesa_valid_prim_mode: a supported mode on an incomplete framebuffer is DrawGLError
+    from .entry import current_context
+    from .fbo_objects import check_draw_complete
+
+    check_draw_complete(current_context(), "draw")
 
 
 def validate_elements(mode, count, type_):

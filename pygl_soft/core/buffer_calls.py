@@ -19,9 +19,11 @@ Validation as ``src/mesa/main/bufferobj.c`` (Mesa 22.3), measured on llvmpipe:
   GL_*_ARRAY_BUFFER_BINDING reads 0, measured).
 
 Only the vertex targets (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER) take
-part in drawing; binding a non-zero buffer to GL_PIXEL_PACK_BUFFER or
-GL_PIXEL_UNPACK_BUFFER raises NotImplementedError (the pixel transfers do
-not read buffers yet). PyOpenGL's call shapes are followed:
+part in drawing; GL_PIXEL_PACK_BUFFER is written by glReadPixels
+(core/readpixels.py; glGetTexImage does not write buffers yet and raises
+NotImplementedError while one is bound); binding a non-zero buffer to
+GL_PIXEL_UNPACK_BUFFER raises NotImplementedError (the uploads do not read
+buffers yet). PyOpenGL's call shapes are followed:
 ``glBufferData(target, size, data, usage)`` or ``(target, data, usage)``,
 ``glBufferSubData(target, offset, size, data)`` or ``(target, offset, data)``.
 """
@@ -109,8 +111,8 @@ def glBindBuffer(ctx, target, buffer):
     if name == 0:
         ctx.buffer_bindings[target] = None
         return
-    if target in _PIXEL_TARGETS:
-        raise NotImplementedError("glBindBuffer: pixel pack/unpack buffers are not modelled yet")
+    if target == E.GL_PIXEL_UNPACK_BUFFER:
+        raise NotImplementedError("glBindBuffer: pixel unpack buffers are not modelled yet")
     buf = ctx.buffers.get(name)
     if buf is None:
         buf = BufferObject(name)

@@ -122,15 +122,23 @@ class Context:
     def on_texture_deleted(self, tex) -> None:
         """Detach a texture being deleted from everything that refers to it.
 
-        Framebuffer attachments join here when framebuffer objects arrive.
+        The bound framebuffer objects drop their attachments of it
+        (core/fbo_objects.py ``texture_deleted``).
         """
+        if getattr(self, "fbo", None) is not None:
+            from .fbo_objects import texture_deleted
+
+            texture_deleted(self, tex)
 
     def on_texture_changed(self, tex, face: int, level) -> None:
         """Note that an image of ``tex`` changed (``level`` None: all of them).
 
         Automatic mipmap generation (GL_GENERATE_MIPMAP) and sampler caches
-        hook in here.
+        hook in here; framebuffer objects re-read their attached images
+        (core/fbo_objects.py ``texture_changed``).
         """
+        if getattr(self, "fbo", None) is not None:
+            self.fbo.version += 1
 
     def bound_texture(self, target: int, unit: int | None = None) -> TextureObject:
         """Return the texture object bound to ``target`` on ``unit`` (default: active)."""

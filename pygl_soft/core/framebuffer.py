@@ -1,4 +1,4 @@
-"""The default framebuffer: clearing, reading pixels, copying into textures.
+"""The default framebuffer: clearing and copying into textures (glReadPixels: :mod:`.readpixels`).
 
 The colour buffer is RGBA8 (rows bottom to top, as GL addresses windows)
 and the depth buffer 24-bit. glClear converts the clear colour as llvmpipe
@@ -17,9 +17,9 @@ from . import enums as E
 from . import targets as T
 from .entry import entry
 from .errors import GLErrorSignal, invalid_enum, invalid_operation, invalid_value
-from ..formats import client, convert, internal
+from ..formats import convert, internal
 
-__all__ = ["glClearColor", "glClearDepth", "glClear", "glReadPixels", "glCopyTexImage1D", "glCopyTexImage2D",
+__all__ = ["glClearColor", "glClearDepth", "glClear", "glCopyTexImage1D", "glCopyTexImage2D",
            "glCopyTexSubImage1D", "glCopyTexSubImage2D", "glCopyTexSubImage3D"]
 
 
@@ -49,6 +49,9 @@ def glClear(ctx, mask):
     mask = int(mask)
     if mask & ~_CLEAR_BITS:
         raise invalid_value(f"glClear(0x{mask:x})")
+    from .fbo_objects import check_draw_complete
+
+    check_draw_complete(ctx, "glClear")  # clear.c: after the mask check
     ff = getattr(ctx, "ff", None)
     region = (slice(None), slice(None))
     if ff is not None and E.GL_SCISSOR_TEST in ff.enables:
@@ -65,7 +68,7 @@ def glClear(ctx, mask):
             channels = [k for k, on in enumerate(fragment_state(ctx).blend.color_mask) if on]
         for k in channels:
             ctx.color[region + (k,)] = value[k]
-    if mask & E.GL_DEPTH_BUFFER_BIT and (ff is None or ff.depth_mask):
+    if mask & E.GL_DEPTH_BUFFER_BIT and (ff is None or ff.depth_mask) and ctx.depth is not None:
         # util_pack_z for Z24: lrint(double(depth) * 0xffffff), in double
         # (measured: a float32 product differs on ~21% of random depths)
         depth = float(getattr(ctx, "clear_depth", 1.0))
@@ -81,54 +84,6 @@ def glClear(ctx, mask):
             old = stencil[region]
             stencil[region] = (old & ~np.uint8(wm)) | np.uint8(st.clear & wm)
     ctx.draw_surfaces.written()
-
-
-def _color_format():
-    return internal.lookup(E.GL_RGBA8)
-
-
-@entry()
-def glReadPixels(ctx, x, y, width, height, format, type, array=None):
-    """Read a rectangle of the colour buffer, with PyOpenGL's conventions.
-
-    Without ``array`` the pack state is reset first as PyOpenGL's wrapper
-    does (swap bytes, LSB first, skip images and image height to 0,
-    alignment 1) and the result is ``bytes`` for GL_UNSIGNED_BYTE, else an
-    array shaped ``(width, height, components)``.
-    """
-    from .teximage import _as_pyopengl_result, _pyopengl_pack_defaults
-    from . import pixelstore
-
-    x, y, width, height, format, type = (int(v) for v in (x, y, width, height, format, type))
-    if array is None:
-        _pyopengl_pack_defaults(ctx, 3)
-    if width < 0 or height < 0:
-        raise invalid_value("glReadPixels(width=%d height=%d)" % (width, height))
-    # readpix.c: _mesa_update_state runs here (it analyses changed matrices)
-    from ..pipeline.validate import update_state
-
-    update_state(ctx)
-    err = client.check_format_type(format, type)
-    if err is not None:
-        raise GLErrorSignal(*err)
-    fmt = _color_format()
-    err = convert.check_readback(fmt, format, type)
-    if err is not None:
-        raise GLErrorSignal(*err)
-    src = ctx.read_surfaces
-    region = np.zeros((height, width, 4), dtype=np.uint8)
-    x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + width, src.width), min(y + height, src.height)
-    if x1 > x0 and y1 > y0:
-        region[y0 - y:y1 - y, x0 - x:x1 - x] = src.color[y0:y1, x0:x1]
-    lay = client.layout(format, type)
-    raw = convert.from_storage(fmt, region.reshape(-1, 4), format, type)
-    tight = np.frombuffer(client.encode(raw, format, type), dtype=np.uint8)
-    if array is None:
-        return _as_pyopengl_result(tight.tobytes(), format, type, (width, height))
-    pixelstore.pack_image(ctx.pack, tight, width, height, 1, lay.bytes_per_pixel, lay.element_size, 2, type,
-                          out=array)
-    return None
 
 
 # --------------------------------------------------------------------------
@@ -188,6 +143,14 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
     _copyteximage(ctx, 2, target, level, internalformat, x, y, width, height, border)
 
 
+def _no_source(ctx, fmt) -> bool:
+    """``_mesa_get_read_renderbuffer_for_format`` is NULL: no read colour buffer / depth buffer."""
+    src = ctx.read_surfaces
+    if fmt.is_depth:
+        return src.depth is None
+    return src.color is None
+
+
 def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height, border):
     from .teximage import choose_format, new_image, size_ok, target_object
     from .mipmap import auto_generate
@@ -199,6 +162,9 @@ def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height,
         raise invalid_enum(f"{name}(target=0x{target:04X})")
     if not 0 <= level < T.max_levels(ctx, target):
         raise invalid_value(f"{name}(level={level})")
+    from .fbo_objects import check_read_complete
+
+    check_read_complete(ctx, name)  # copytexture_error_check: after the level check
     base = T.object_target(target)
     if border < 0 or border > 1 or (base == E.GL_TEXTURE_RECTANGLE and border != 0):
         raise invalid_value(f"{name}(border={border})")
@@ -206,7 +172,7 @@ def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height,
         raise invalid_enum(f"{name}(internalFormat=0x{internalformat:04X})")
     tex = target_object(ctx, target)
     fmt = choose_format(tex, target, level, internalformat)
-    if fmt.base_format in (E.GL_STENCIL_INDEX,):
+    if fmt.base_format in (E.GL_STENCIL_INDEX,) or _no_source(ctx, fmt):
         raise invalid_operation(f"{name}(read buffer)")
     if fmt.is_integer:
         raise invalid_operation(f"{name}(integer vs non-integer)")
@@ -242,6 +208,9 @@ def _copytexsubimage(ctx, dims, target, level, xoffset, yoffset, zoffset, x, y, 
                                                                        height))
     if target not in T.TEXSUBIMAGE_TARGETS[dims]:
         raise invalid_enum(f"{name}(target=0x{target:04X})")
+    from .fbo_objects import check_read_complete
+
+    check_read_complete(ctx, name)  # copytexsubimage_error_check: first
     if not 0 <= level < T.max_levels(ctx, target):
         raise invalid_value(f"{name}(level={level})")
     tex = target_object(ctx, target)
@@ -260,6 +229,8 @@ def _copytexsubimage(ctx, dims, target, level, xoffset, yoffset, zoffset, x, y, 
         raise invalid_value(f"{name}(zoffset {zoffset} + depth 1 > {img.depth})")
     if img.fmt.is_integer:
         raise invalid_operation(f"{name}(integer vs non-integer)")
+    if _no_source(ctx, img.fmt):
+        raise invalid_operation(f"{name}(read buffer)")
     if width * height == 0:
         return
     texels, inside = _framebuffer_texels(ctx, img.fmt, x, y, width, height, img.fmt.is_depth)

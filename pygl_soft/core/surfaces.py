@@ -6,7 +6,12 @@ and the 8-bit stencil array, any of which may be absent (a framebuffer
 object without that attachment). The context draws into
 ``ctx.draw_surfaces`` and reads from ``ctx.read_surfaces``; both are the
 window's until glBindFramebuffer selects an object's
-(``core/fbo_calls.py``).
+(``core/fbo_calls.py``): a :class:`~pygl_soft.core.fbo_objects.FramebufferSurfaces`,
+whose arrays are working copies of the attached images, stored back by
+:meth:`Surfaces.written`. A draw framebuffer without a colour buffer (draw
+buffer GL_NONE) gets a scratch colour array whose content is discarded; a
+missing depth or stencil buffer is None, and the pipeline's tests then pass
+everything, as GL says.
 """
 from __future__ import annotations
 

@@ -478,6 +478,8 @@ def glGetTexImage(ctx, target, level, format, type, array=None):
     tex = target_object(ctx, target) if target in T.GETTEXIMAGE_TARGETS else None
     img = tex.image(face, level) if tex is not None and 0 <= level < 15 else None
     owned = array is None
+    if ctx.buffer_bindings.get(E.GL_PIXEL_PACK_BUFFER) is not None:
+        raise NotImplementedError("glGetTexImage into a pixel pack buffer is not modelled yet")
     if owned:
         if type not in _PYOPENGL_TYPES:
             raise ValueError(f"glGetTexImage: PyOpenGL has no array type for type 0x{type:04X}; "

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .egl import EGLContext, MesaUnavailable
 
-__all__ = ["open_mesa", "fresh_mesa", "replay", "MesaUnavailable"]
+__all__ = ["open_mesa", "fresh_mesa", "replay", "MesaUnavailable", "WINDOW_FBO", "WINDOW_RENDERBUFFERS"]
 
 _state = {}
 
@@ -41,6 +41,14 @@ def open_mesa():
     return gl
 
 
+#: The framebuffer and renderbuffer names of the stand-in window on Mesa. Mesa hands out
+#: names from 1 upwards while its largest key is at the top of the range
+#: (``_mesa_HashFindFreeKeyBlock``'s slow path), so the application's glGenFramebuffers /
+#: glGenRenderbuffers answer 1, 2, ... as on pygl_soft. :mod:`.replay` maps name 0 to it.
+WINDOW_FBO = 0xFFFFFFFE
+WINDOW_RENDERBUFFERS = (0xFFFFFFFD, 0xFFFFFFFE)
+
+
 def fresh_mesa(width: int = 64, height: int = 64):
     """Replace the process's Mesa context by a new one (all GL state at defaults).
 
@@ -48,7 +56,20 @@ def fresh_mesa(width: int = 64, height: int = 64):
     framebuffer object standing in for the default framebuffer: RGBA8 colour
     and 24-bit depth (with 8-bit stencil), ``width`` x ``height``, bound for
     drawing and reading, viewport set to it. Texture and sampler names are
-    not affected (framebuffers and renderbuffers are other namespaces).
+    not affected; the stand-in's framebuffer and renderbuffer names are
+    :data:`WINDOW_FBO` and :data:`WINDOW_RENDERBUFFERS`, out of the way of the
+    application's (see :mod:`.replay` for how a call log's framebuffer 0 is
+    replayed).
+
+    An EGL pbuffer surface (:class:`.egl.EGLContext` with a size) would be a
+    real default framebuffer, but Mesa rasterizes window-system framebuffers
+    upside down (``fb->FlipY``: st_atom_viewport.c negates the viewport's y
+    scale, st_atom_rasterizer.c sets ``bottom_edge_rule``), so the same stream
+    differs from what an FBO -- and pygl_soft -- draws (measured: the
+    arrays-TRIANGLES-g6-vFLOAT-cUBYTE-tFLOAT-vp64x64 scene 78.2% exact on the
+    pbuffer, max diff 5, 100% on the framebuffer object; a glCopyTexImage2D
+    of its depth gives other values too). The framebuffer object stays the
+    reference window.
 
     Returns
     -------
@@ -69,9 +90,9 @@ def fresh_mesa(width: int = 64, height: int = 64):
 
 def attach_window(gl, width: int, height: int) -> None:
     """Bind an RGBA8 + D24S8 framebuffer object as the context's "window"."""
-    fbo = gl.glGenFramebuffers(1)
+    fbo = WINDOW_FBO
     gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    color, depth = gl.glGenRenderbuffers(2)
+    color, depth = WINDOW_RENDERBUFFERS
     gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, color)
     gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_RGBA8, width, height)
     gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_RENDERBUFFER, color)

@@ -48,7 +48,11 @@ class EGLContext:
         default framebuffer; without them it has none (surfaceless).
         Measured on Mesa 22.3: the pbuffer is single-buffered
         (GL_DOUBLEBUFFER 0) yet starts with GL_DRAW_BUFFER GL_BACK and
-        GL_READ_BUFFER GL_FRONT, and front and back name the same pixels.
+        GL_READ_BUFFER GL_FRONT, and front and back name the same pixels;
+        its colour buffer reports GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING
+        GL_SRGB (GL_FRAMEBUFFER_SRGB is off, so values are stored linearly).
+        Mesa draws it with y flipped (a window-system framebuffer), so its
+        pixels differ slightly from a framebuffer object's for the same calls.
     """
 
     def __init__(self, width: int | None = None, height: int | None = None):

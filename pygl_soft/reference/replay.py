@@ -3,7 +3,8 @@
 Every GL call made through :mod:`pygl_soft.GL` is recorded in the context's
 ``call_log`` as ``(name, args)``; :func:`replay` issues the same calls through
 PyOpenGL on a fresh Mesa context. glGetError calls in the log are replayed
-too, so the error state evolves identically.
+too, so the error state evolves identically; framebuffer calls go through
+:class:`.window.WindowReplay` (Mesa's window is a framebuffer object).
 """
 from __future__ import annotations
 
@@ -50,10 +51,14 @@ def replay(ctx, width: int | None = None, height: int | None = None, results=Non
         The number of calls replayed and, when ``results`` is given, the
         calls whose results differ: ``(index, name, ours, mesa)``.
     """
-    gl = fresh_mesa(width or ctx.width, height or ctx.height)
+    from .window import WindowReplay
+
+    gl = fresh_mesa(width or ctx.window.width, height or ctx.window.height)
+    # framebuffer 0 stays the window on Mesa's stand-in (reference/window.py)
+    issue = WindowReplay(issue=lambda gl, name, args: getattr(gl, name)(*args))
     differences = []
     for index, (name, args) in enumerate(ctx.call_log):
-        theirs = getattr(gl, name)(*args)
+        theirs = issue(gl, name, args)
         if results is not None and index < len(results):
             if _comparable(results[index]) != _comparable(theirs):
                 differences.append((index, name, results[index], theirs))
