@@ -56,16 +56,17 @@ def test_state_and_errors(mesa, calls):
     assert_same([("glScissor", (0, 0, 8, 8))] + calls, _GETS)
 
 
-def test_unfilled_and_offset_drawing_not_modelled():
+def test_unfilled_drawing_is_modelled():
+    """glPolygonMode GL_LINE draws now (pipeline/polymode.py; its scenes: tests/test_pipeline_polymode.py)."""
     pygl_soft.create_context(8, 8)
     try:
         GL.glPolygonMode(E.GL_FRONT_AND_BACK, E.GL_LINE)
         GL.glBegin(E.GL_TRIANGLES)
-        for v in ((0, 0), (1, 0), (0, 1)):
+        for v in ((-0.9, -0.9), (0.9, -0.9), (-0.9, 0.9)):
             GL.glVertex2f(*v)
-        with pytest.raises(NotImplementedError):
-            GL.glEnd()
-            GL.glFlush()
+        GL.glEnd()
+        img = bytes(GL.glReadPixels(0, 0, 8, 8, E.GL_RGBA, E.GL_UNSIGNED_BYTE))
+        assert any(img)
     finally:
         pygl_soft.make_current(None)
 

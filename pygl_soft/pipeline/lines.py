@@ -294,7 +294,13 @@ def draw_lines(ctx, mode, clip, win, colors, tc, units, flat, extras, masks, sca
         from .fragment import FLAT_EXTRAS
 
         keys = ("color",) + tuple(k for k in extras if k in FLAT_EXTRAS) if flat else ()
-        pairs, win, colors, tc, extras = stipple_lines(st, pairs, resets, win, colors, tc, extras, keys)
+        pairs, win, colors, tc, extras = stipple_lines(st, pairs, resets, win, colors, tc, extras, keys,
+                                                       rectangular=E.GL_LINE_SMOOTH in ctx.ff.enables)
+    if E.GL_LINE_SMOOTH in ctx.ff.enables:  # the draw module's aaline stage (pipeline/smooth.py)
+        from .smooth import draw_aa_lines
+
+        draw_aa_lines(ctx, pairs, win, colors, tc, units, flat, extras, width, const)
+        return
     for i1, i2 in pairs:
         found = setup_line(win, i1, i2, width, ctx.width, ctx.height)
         if found is None:
@@ -308,10 +314,11 @@ def _stipple_on(counter: int, pattern: int, factor: int) -> bool:
     return bool((1 << ((counter // factor) & 0xF)) & pattern)
 
 
-def stipple_lines(st, pairs, resets, win, colors, tc, extras, flat_keys=()):
+def stipple_lines(st, pairs, resets, win, colors, tc, extras, flat_keys=(), rectangular=False):
     """The draw module's stipple stage (``draw_pipe_stipple.c``, ``stipple_line``) on window-space lines.
 
-    Per line: ``length = max(|dx|, |dy|)`` (non-smooth lines), ``ceilf`` of it
+    Per line: ``length = max(|dx|, |dy|)`` (non-smooth lines; ``rectangular``,
+    i.e. GL_LINE_SMOOTH: ``sqrtf(dx*dx + dy*dy)``), ``ceilf`` of it
     pixels are tested against ``pattern`` bit ``((counter + i) / factor) & 15``;
     each run of "on" pixels [start, i) becomes a line from ``t0 = start/length``
     to ``t1 = i/length`` (the last to 1.0), its ends interpolated linearly in
@@ -336,9 +343,16 @@ def stipple_lines(st, pairs, resets, win, colors, tc, extras, flat_keys=()):
             a.append((a[i] + (t * (a[j] - a[i]).astype(F32)).astype(F32)).astype(F32))
         return len(arrays["win"]) - 1
 
+    def copy(i):
+        for a in arrays.values():
+            a.append(a[i].copy())
+        return len(arrays["win"]) - 1
+
     def emit(i, j, t0, t1):
         a = vertex(i, j, t0) if t0 > 0 else i
         b = vertex(i, j, t1) if t1 < 1 else j
+        if flat_keys and a == i:
+            a = copy(i)  # the flatshade stage's dup_vert: the shared vertex keeps its own colour
         for k in flat_keys:
             for v in (a, b):
                 arrays[k][v] = arrays[k][j].copy()
@@ -349,9 +363,13 @@ def stipple_lines(st, pairs, resets, win, colors, tc, extras, flat_keys=()):
             counter = 0
         p0, p1 = arrays["win"][i], arrays["win"][j]
         with np.errstate(all="ignore"):
-            dx = F32(p0[0] - p1[0]) if p0[0] > p1[0] else F32(p1[0] - p0[0])
-            dy = F32(p0[1] - p1[1]) if p0[1] > p1[1] else F32(p1[1] - p0[1])
-            length = dx if dx > dy else dy  # MAX2(dx, dy)
+            if rectangular:
+                dx, dy = F32(p1[0] - p0[0]), F32(p1[1] - p0[1])
+                length = F32(np.sqrt(F32(F32(dx * dx) + F32(dy * dy))))
+            else:
+                dx = F32(p0[0] - p1[0]) if p0[0] > p1[0] else F32(p1[0] - p0[0])
+                dy = F32(p0[1] - p1[1]) if p0[1] > p1[1] else F32(p1[1] - p0[1])
+                length = dx if dx > dy else dy  # MAX2(dx, dy)
         intlength = 0 if not np.isfinite(length) else int(np.ceil(length))
         state, start = False, F32(0)
         for k in range(intlength):

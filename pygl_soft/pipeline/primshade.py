@@ -6,7 +6,9 @@ fragment goes through the same stages as a triangle's (:mod:`.draw`):
 perspective-correct inputs are ``plane(x, y) * fl(1 / w_plane(x, y))``
 (:func:`.interp.evaluate`), the texture units sample over the 4x2 pixel
 groups of the box (helper pixels included), then the environments, colour
-sum and fog, the alpha test, the 24-bit depth test and the colour store.
+sum and fog, the alpha test, the stencil test (always the front state:
+points and lines are front-facing), the 24-bit depth test and the colour
+store.
 """
 from __future__ import annotations
 
@@ -18,6 +20,7 @@ import numpy as np
 from ..core import enums as E
 from . import interp
 from .fragment import FLAT_EXTRAS, alpha_passes, apply_units, color_ops, sample_unit, write_colors
+from .stencil import stencil_depth
 
 F32 = np.float32
 
@@ -66,12 +69,15 @@ def pixel_groups(bbox, cover: Callable):
 
 
 def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extras: dict,
-          const=(None, {})) -> None:
+          const=(None, {}), tc_planes=None) -> None:
     """Shade the pixels ``xs``, ``ys`` of ``prim`` and store the covered ones (``cov``).
 
     ``const``: (constant colour or None, {unit: constant coordinate}), the inputs
     ``filter_fp_input_mask`` turns into constants (:func:`.draw.prepare`).
+    ``tc_planes``: {unit: (a0, dadx, dady)} perspective planes replacing those
+    units' coordinates (point sprites' GL_COORD_REPLACE, :func:`.points.sprite_planes`).
     """
+    tc_planes = tc_planes or {}
     if not cov.any():
         return
     v = list(prim.verts)
@@ -91,7 +97,12 @@ def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extr
             color = persp(colors)
         texels = {}
         for unit, (target, tex, state, verdict) in units:
-            st = np.broadcast_to(const_tc[unit], (xs.size, 4)).astype(F32) if unit in const_tc else persp(tc[:, unit])
+            if unit in tc_planes:
+                st = (interp.evaluate(tc_planes[unit], xs, ys) * r).astype(F32)
+            elif unit in const_tc:
+                st = np.broadcast_to(const_tc[unit], (xs.size, 4)).astype(F32)
+            else:
+                st = persp(tc[:, unit])
             rq = (F32(1) / st[:, 3]).astype(F32)
             coords = (st * rq[:, None]).astype(F32)
             texels[unit] = sample_unit(target, tex, state, verdict, coords, 4, ctx.ff.unit_lod_bias.get(unit, 0.0),
@@ -104,12 +115,27 @@ def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extr
     if passed is not None:
         cov = cov & passed
     px, py, out = xs[cov], ys[cov], out[cov]
-    if E.GL_DEPTH_TEST in ctx.ff.enables:
+    zi = None
+    if E.GL_DEPTH_TEST in ctx.ff.enables and ctx.depth is not None:  # no depth buffer: no test
         # the position's z is a linear plane; lp_bld_depth: clamp to [0, 1], rint(z * 16777215)
         z = interp.evaluate(prim.coef(win[v, 2:3].astype(F32)), px, py)[:, 0]
         with np.errstate(invalid="ignore"):
             z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
             zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)
+    if E.GL_STENCIL_TEST in ctx.ff.enables and ctx.stencil is not None:  # no stencil buffer: no test
+        # pipeline/stencil.py, the front state: llvmpipe's point and line setup pass
+        # frontfacing = TRUE (no face slot in a fixed-function fragment shader), so even the
+        # edges of a back-facing glPolygonMode(GL_LINE) polygon use it (measured)
+        test = None if zi is None else (
+            lambda sel: _DEPTH_TESTS[ctx.ff.depth_func](zi[sel], ctx.depth[py[sel], px[sel]]))
+        s_pass, z_pass = stencil_depth(ctx, 0, px, py, test)
+        passed = s_pass & z_pass
+        px, py, out = px[passed], py[passed], out[passed]
+        if zi is not None:
+            zi = zi[passed]
+            if ctx.ff.depth_mask:
+                ctx.depth[py, px] = zi
+    elif zi is not None:
         passed = _DEPTH_TESTS[ctx.ff.depth_func](zi, ctx.depth[py, px])
         px, py, out, zi = px[passed], py[passed], out[passed], zi[passed]
         if ctx.ff.depth_mask:
