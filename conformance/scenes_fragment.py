@@ -10,8 +10,9 @@ The stream is drawn by pygl_soft, its call log replayed on a fresh Mesa
 context and the read-backs compared pixel by pixel
 (:func:`conformance.scenes_quads.compare`).
 
-Case families: :func:`combine_cases` (GL_COMBINE), :func:`fog_cases`,
-:func:`blend_cases` (alpha test, blending, colour mask).
+Case families: :func:`combine_cases` (GL_COMBINE), :func:`shared_sum_cases`
+(signed sums NIR leaves unfolded), :func:`fog_cases`, :func:`blend_cases`
+(alpha test, blending, colour mask).
 
 Known, outside these stages: Mesa draws consecutive glBegin/glEnd
 primitives as one draw, so a vertex of one quad outside the view volume
@@ -37,11 +38,8 @@ from conformance.scenes_quads import run_stream, run_table
 
 LONG = os.environ.get("PYGL_LONG") == "1"
 
-#: known inexact cases (long sweep only): id -> reason
+#: known inexact cases: id -> reason
 EXPECTED_FAILURES: dict = {
-    "combine-after-MODULATE-INTENSITY8": "3/1024 alpha values off by 1: unit 1 ADD_SIGNED of 1 - PREVIOUS.a "
-                                         "(= ta*pa of an INTENSITY texel) and TEXTURE0.a (the same ta); some "
-                                         "further NIR folding through the shared texel is not modelled",
 }
 
 
@@ -225,6 +223,56 @@ def combine4_cases(long: bool = LONG) -> list:
                 calls += [_env(E.GL_SOURCE0_RGB + i, src), _env(E.GL_OPERAND0_RGB + i, int(rng.choice(_OPS_RGB))),
                           _env(E.GL_SOURCE0_ALPHA + i, src), _env(E.GL_OPERAND0_ALPHA + i, int(rng.choice(_OPS_A)))]
             out.append(Case(f"combine4-{mode}-{k}", tuple(calls), units=(0,), seed=k))
+    return out
+
+
+def _comb(unit, mode_rgb, mode_a, src_rgb, src_a, op_rgb, op_a, scale_rgb=1.0, scale_a=1.0,
+          color=(0.3, 0.6, 0.2, 0.7), env_mode=E.GL_COMBINE):
+    """One unit's combiner, every term given (COMBINE4_NV: four terms)."""
+    calls = [("glActiveTexture", (E.GL_TEXTURE0 + unit,)), _env(E.GL_TEXTURE_ENV_MODE, env_mode),
+             _env(E.GL_COMBINE_RGB, mode_rgb), _env(E.GL_COMBINE_ALPHA, mode_a),
+             ("glTexEnvfv", (E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_COLOR, np.array(color, np.float32)))]
+    for i, (sr, orgb) in enumerate(zip(src_rgb, op_rgb)):
+        calls += [_env(E.GL_SOURCE0_RGB + i, sr), _env(E.GL_OPERAND0_RGB + i, orgb)]
+    for i, (sa, oa) in enumerate(zip(src_a, op_a)):
+        calls += [_env(E.GL_SOURCE0_ALPHA + i, sa), _env(E.GL_OPERAND0_ALPHA + i, oa)]
+    calls += [("glTexEnvf", (E.GL_TEXTURE_ENV, E.GL_RGB_SCALE, float(scale_rgb))),
+              ("glTexEnvf", (E.GL_TEXTURE_ENV, E.GL_ALPHA_SCALE, float(scale_a))),
+              ("glActiveTexture", (E.GL_TEXTURE0,))]
+    return tuple(calls)
+
+
+def shared_sum_cases(long: bool = LONG) -> list:
+    """Signed sums NIR cannot reassociate because CSE shares a fadd (:func:`pygl_soft.pipeline.texenv.plan_folds`).
+
+    64x64 pixels each: a literal ``(s0 + s1) - 0.5`` against the folded
+    ``(s0 - 0.5) + s1`` changes 0.1-0.3% of the 8-bit values here (about 9%
+    when both operands are texels, 8-bit values themselves).
+    """
+    A, OMA, C = E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA, E.GL_SRC_COLOR
+    P, T0, T1, TX, PC = E.GL_PREVIOUS, E.GL_TEXTURE0, E.GL_TEXTURE1, E.GL_TEXTURE, E.GL_PRIMARY_COLOR
+    AS = E.GL_ADD_SIGNED
+    mod0 = (_env(E.GL_TEXTURE_ENV_MODE, E.GL_MODULATE),)
+    big = dict(units=(0, 1), viewport=(64, 64), tex_size=64)
+    out = []
+    # one combine for both groups (args_match), consumed as x * 4 and sat(x): the outer sum has two uses
+    # (rgb scale 1: every channel reads sat(x), one use: folded, the control)
+    for sr, sa in ((4, 1), (2, 4), (1, 4)):
+        out.append(Case(f"shared-outer-one-combine-{sr}-{sa}",
+                        mod0 + _comb(1, AS, AS, (P, TX), (P, TX), (OMA, A), (OMA, A), sr, sa), seed=sr + 3 * sa, **big))
+    # two combines (TEXTURE and TEXTURE1 are one value): sat(x) and x * 2 differ as well
+    for sr, sa in ((1, 2), (4, 1)):
+        out.append(Case(f"shared-outer-two-combines-{sr}-{sa}",
+                        mod0 + _comb(1, AS, AS, (P, TX), (P, T1), (OMA, A), (OMA, A), sr, sa), seed=7 + sr, **big))
+    # the inner sum is the other group's ADD / MODULATE_ADD_ATI
+    out.append(Case("shared-inner-ADD-ADD_SIGNED",
+                    mod0 + _comb(1, E.GL_ADD, AS, (TX, P), (P, TX), (A, OMA), (OMA, A)), seed=11, **big))
+    # (ATI and COMBINE4 sums of products rarely change an 8-bit value: tests/test_pipeline_combine.py
+    # measures them on a float render target)
+    # across units: unit 0's live ADD(1 - t0.a, t1.a) is unit 1's inner sum (texels: 8-bit exact operands)
+    out.append(Case("shared-inner-across-units",
+                    _comb(0, E.GL_MODULATE, E.GL_ADD, (TX, PC), (T0, T1), (C, C), (OMA, A))
+                    + _comb(1, E.GL_REPLACE, AS, (P,), (T0, T1), (A,), (OMA, A)), seed=15, **big))
     return out
 
 
@@ -415,7 +463,7 @@ def main() -> int:
 def all_cases(long: bool = LONG) -> list:
     """Every family."""
     out = combine_cases(long)
-    for name in ("fog_cases", "color_sum_cases", "blend_cases"):
+    for name in ("shared_sum_cases", "fog_cases", "color_sum_cases", "blend_cases"):
         fn = globals().get(name)
         if fn is not None:
             out += fn(long)

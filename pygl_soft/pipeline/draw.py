@@ -13,6 +13,10 @@ differences, helper pixels included, all from the triangle's own planes)
 inside 8-wide vectors of 4x2 pixels; only covered pixels are written.
 Units 0-7 are applied in order, each environment taking the previous
 unit's result (GL_PREVIOUS) and the primary colour entering unit 0.
+A draw's triangles go through these stages together
+(:func:`.tribatch.draw_triangles`: every pixel ends as when the triangles
+are drawn one by one, by :func:`_draw_triangle`, the reference it is
+tested against; ``TRIANGLE_BATCH = False`` draws that way).
 
 After the environments (:func:`.fragment.apply_units`) come the colour
 sum and fog (:func:`.fragment.color_ops`, :mod:`.fog`), the alpha test
@@ -20,10 +24,11 @@ sum and fog (:func:`.fragment.color_ops`, :mod:`.fog`), the alpha test
 glDepthFunc, glDepthMask, on the 24-bit depth buffer), then blending and
 the colour mask (:func:`.fragment.write_colors`, :mod:`.blend`). Points
 and lines take their own setup (:mod:`.points`, :mod:`.lines`) and the same
-fragment stages (:mod:`.primshade`). Not modelled yet (a draw using them
-raises NotImplementedError): smooth points and lines, the stencil test on points
-and lines (triangles: :mod:`.stencil`),
-logic ops, lighting, glPolygonMode GL_LINE / GL_POINT.
+fragment stages (:mod:`.primshade`, the stencil test included). glPolygonMode
+GL_LINE / GL_POINT (and polygon offset while llvmpipe hands its rasteriser
+state to the draw module) runs the draw module's pipeline in :mod:`.polymode`.
+Smooth points and lines: :mod:`.smooth`. Not modelled yet (a draw using them
+raises NotImplementedError): logic ops, lighting.
 
 Geometry state (:mod:`.geomstate`): user clip planes join the six view
 planes in the clip masks and the clipper (:mod:`.clip`); face culling
@@ -73,11 +78,17 @@ _HARMLESS = {E.GL_DITHER, E.GL_MULTISAMPLE, E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL
              E.GL_LINE_STIPPLE,  # pipeline/lines.py (stipple_lines); polygons ignore it
              E.GL_CULL_FACE, E.GL_SCISSOR_TEST,  # triangles: pipeline/geomstate.py
              *range(0x3000, 0x3008),  # GL_CLIP_PLANE0..7: pipeline/clip.py
-             E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT}
+             E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT,
+             E.GL_POINT_SPRITE,  # pipeline/points.py (sprite quads, GL_COORD_REPLACE)
+             E.GL_POINT_SMOOTH, E.GL_LINE_SMOOTH}  # pipeline/smooth.py (aapoint / aaline)
 
 #: st_atom_rasterizer.c passes glPolygonOffset's values when any of these is enabled, and
 #: llvmpipe's triangle setup applies them whenever they are nonzero (lp_state_setup.c)
 _OFFSET_CAPS = {E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT}
+
+#: draw a draw's triangles together (:func:`.tribatch.draw_triangles`); False: one by one
+#: (:func:`_draw_triangle`, the reference the batched path is tested against)
+TRIANGLE_BATCH = True
 
 _DEPTH_TESTS = {
     E.GL_NEVER: lambda a, b: np.zeros(a.shape, bool), E.GL_LESS: np.less, E.GL_EQUAL: np.equal,
@@ -89,8 +100,6 @@ def _check_supported(ctx):
     bad = [c for c in ctx.ff.enables if c not in _HARMLESS and c not in FRAGMENT_CAPS]
     if bad:
         raise NotImplementedError("glEnable state not modelled yet: " + ", ".join(f"0x{c:04X}" for c in sorted(bad)))
-    if any(m != E.GL_FILL for m in geom_state(ctx).polygon_mode):
-        raise NotImplementedError("glPolygonMode GL_LINE / GL_POINT is not drawn yet")
 
 
 @dataclass
@@ -163,14 +172,28 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
     for u in ff.matrices.texmat_enabled:
         # ffvertex_prog.c: the texture matrix as MUL + 3 MAD over its columns, like the MVP
         tc[:, u] = transform.transform_points(ff.matrices.texture(u).top.m, tc[:, u])
+    if E.GL_POINT_SPRITE in ff.enables:
+        # ffvertex_prog.c (build_texture_transform): with point sprites on, a unit whose
+        # GL_COORD_REPLACE is set gets no texture coordinate output at all; an unwritten output
+        # reads as (0, 0, 0, 0) for every primitive (measured: lines and polygons drawn with it)
+        from .fragstate import fragment_state
+
+        replace = fragment_state(ctx).coord_replace
+        for u in range(tc.shape[1]):
+            if replace >> u & 1:
+                tc[:, u] = 0
     extras = vertex_extras(ctx, positions)  # fog coordinate (pipeline/fragment.py)
+    from .points import size_extra
+
+    extras.update(size_extra(ctx, mode, positions))  # attenuated point sizes (pipeline/points.py)
     const_color, const_units = False, frozenset()
     if varying is not None:
         has_color, has_units = varying
         const_color = not has_color and E.GL_LIGHTING not in ff.enables
         texgen = {u for u, _ in units if _texgen_on(ctx, u)}
+        # filter_fp_input_mask: with GL_POINT_SPRITE every texture varying may be read
         const_units = frozenset(u for u, _ in units if u not in has_units and u not in texgen
-                                and u not in ff.matrices.texmat_enabled)
+                                and u not in ff.matrices.texmat_enabled and E.GL_POINT_SPRITE not in ff.enables)
     if const_color:
         # the current colour as the fragment shader's constant: clamped too, but NaN becomes 0
         # there (measured), unlike a vertex's NaN (1); every vertex holds the same value
@@ -236,6 +259,13 @@ def render(ctx, d: Prepared) -> None:
     of its vertices is outside the view volume, all its primitives take
     the pipeline path (decomposition order and clipper of :mod:`.clip`).
     """
+    if d.mode >= 0x4:  # unfilled polygons (and the draw module's offset): pipeline/polymode.py
+        from .polymode import needs_pipeline, render_unfilled
+
+        if needs_pipeline(ctx, d):
+            render_unfilled(ctx, d)
+            ctx.draw_surfaces.written()
+            return
     win, colors, tc, extras, flat = d.win, d.colors, d.tc, d.extras, d.flat
     ucp = user_clip_planes(ctx)
     masks = clip_masks(d.clip, ucp)
@@ -261,8 +291,15 @@ def render(ctx, d: Prepared) -> None:
         tc = np.array(verts["tc"], F32).reshape(len(verts["tc"]), -1, 4)
         extras = {k: np.array(verts[k], F32).reshape(-1, 4) for k in extras}
     const = (d.colors[0] if d.const_color and d.count else None, {u: d.tc[0, u] for u in d.const_units})
-    for t in tris:
-        _draw_triangle(ctx, t, win, colors, tc, d.units, flat, extras, const)
+    if TRIANGLE_BATCH:
+        # every triangle at once, each pixel as if drawn one by one (pipeline/tribatch.py)
+        from .tribatch import draw_triangles
+
+        draw_triangles(ctx, np.asarray(tris, np.int64).reshape(-1, 3), win, colors, tc, d.units, flat, extras,
+                       const)
+    else:
+        for t in tris:
+            _draw_triangle(ctx, t, win, colors, tc, d.units, flat, extras, const)
     ctx.draw_surfaces.written()  # a framebuffer object stores into its attachments
 
 
@@ -272,13 +309,18 @@ def _render_points_lines(ctx, d: Prepared, masks) -> None:
     from .lines import draw_lines
     from .points import draw_points
 
-    if E.GL_STENCIL_TEST in ctx.ff.enables:
-        raise NotImplementedError("the stencil test on points and lines is not modelled yet")
     st = raster_state(ctx)
     const = (d.colors[0] if d.const_color and d.count else None, {u: d.tc[0, u] for u in d.const_units})
     if d.mode == 0x0:
-        draw_points(ctx, d.win, d.colors, d.tc, d.units, d.flat, d.extras, masks,
-                    st.draw_point_size(), const)
+        extras = dict(d.extras)
+        psize = extras.pop("psize", None)  # GL_POINT_DISTANCE_ATTENUATION: per-vertex sizes
+        draw_points(ctx, d.win, d.colors, d.tc, d.units, d.flat, extras, masks,
+                    st.draw_point_size() if psize is None else psize[:, 0], const, per_vertex=psize is not None)
+        if (masks.any() and (masks == 0).any() and E.GL_LINE_STIPPLE in ctx.ff.enables
+                and st.stipple_pattern != 0xFFFF):
+            # a vertex outside sends the draw down the draw module's pipeline, where a point that
+            # survives clip_point passes the stipple stage: stipple_reset_point zeroes the counter
+            st.stipple_counter = 0
     else:
         draw_lines(ctx, d.mode, d.clip, d.win, d.colors, d.tc, d.units, d.flat, d.extras, masks, d.scale,
                    d.translate, st.draw_line_width(), const)
@@ -400,7 +442,7 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
         cov = cov & passed
     px, py, out = xs[cov], ys[cov], out[cov]
     zi = None
-    if E.GL_DEPTH_TEST in ctx.ff.enables:
+    if E.GL_DEPTH_TEST in ctx.ff.enables and ctx.depth is not None:  # no depth buffer: no test
         # position z is a linear (not perspective) plane; lp_bld_depth: the fragment z, clamped
         # to [0, 1], becomes round_half_even(fl(z * 16777215)) and is compared as an integer
         zp = interp.planes(terms, p[:, 2:3])
@@ -411,7 +453,7 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
         with np.errstate(invalid="ignore"):
             z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
             zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)
-    if E.GL_STENCIL_TEST in ctx.ff.enables:
+    if E.GL_STENCIL_TEST in ctx.ff.enables and ctx.stencil is not None:  # no stencil buffer: no test
         # pipeline/stencil.py: the stencil test, then the depth test on what passes it; the
         # back-face state for back-facing triangles (the facing as culling reads it)
         g = geom_state(ctx)

@@ -26,9 +26,9 @@ from ..soft.sampler import SamplerParams, plan_for
 
 F32 = np.float32
 
-__all__ = ["unit_texture", "sampler_inputs", "sample_unit", "apply_units", "to_unorm8", "TARGET_NAMES",
-           "vertex_extras", "interpolate_extras", "color_ops", "alpha_passes", "write_colors", "FRAGMENT_CAPS",
-           "FLAT_EXTRAS"]
+__all__ = ["unit_texture", "sampler_inputs", "sample_unit", "unit_quad_local", "apply_units", "to_unorm8",
+           "TARGET_NAMES", "vertex_extras", "interpolate_extras", "color_ops", "alpha_passes", "write_colors",
+           "FRAGMENT_CAPS", "FLAT_EXTRAS"]
 
 _PRECEDENCE = (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D, E.GL_TEXTURE_RECTANGLE, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D)
 
@@ -63,11 +63,14 @@ def _level_data(img, target, tex=None):
     return np.ascontiguousarray(data[0])
 
 
-def sampler_inputs(target, tex, state, verdict):
-    """(levels, SamplerParams) for the sampler: stored texels of every level up to the last sampled."""
-    levels = []
+def sampler_inputs(target, tex, state, verdict, levels: bool = True):
+    """(levels, SamplerParams) for the sampler: stored texels of every level up to the last sampled.
+
+    ``levels=False``: the parameters only (the levels list is empty).
+    """
     base = tex.images[0][verdict.base_level]
-    for level in range(verdict.last_level + 1):
+    want, levels = levels, []
+    for level in range(verdict.last_level + 1 if want else 0):
         img = tex.images[0][level]
         if img is None:
             # below the base level nothing is sampled; keep the list indexable with the base's layout
@@ -107,12 +110,7 @@ def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, uni
     if target == E.GL_TEXTURE_CUBE_MAP and unit_bias:
         raise NotImplementedError("GL_TEXTURE_LOD_BIAS on a cube map unit is not implemented yet")
     levels, params = sampler_inputs(target, tex, state, verdict)
-    depth_mode = tex.depth_texture_mode if fmt.is_depth else None
-    plan = plan_for(name, fmt, params, wrap_r=state.wrap_r, swizzle=tex.swizzle, depth_mode=depth_mode,
-                    max_anisotropy=float(state.max_anisotropy),
-                    compare_func=int(state.compare_func) if shadow else None,
-                    seamless=bool(seamless or state.cube_map_seamless),
-                    srgb_decode=int(state.srgb_decode) != E.GL_SKIP_DECODE_EXT)
+    plan = _unit_plan(name, fmt, tex, state, params, shadow, seamless)
     refs = np.ascontiguousarray(coords[:, dims], F32) if shadow else None
     out = plan.sample(levels, np.ascontiguousarray(coords[:, :dims], F32), width=width,
                       unit_bias=float(unit_bias), refs=refs)
@@ -121,15 +119,56 @@ def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, uni
     return out
 
 
+def _unit_plan(name, fmt, tex, state, params, shadow: bool, seamless: bool):
+    """The sampler plan (:func:`pygl_soft.soft.sampler.plan_for`, cached) of a unit's lookup."""
+    depth_mode = tex.depth_texture_mode if fmt.is_depth else None
+    return plan_for(name, fmt, params, wrap_r=state.wrap_r, swizzle=tex.swizzle, depth_mode=depth_mode,
+                    max_anisotropy=float(state.max_anisotropy),
+                    compare_func=int(state.compare_func) if shadow else None,
+                    seamless=bool(seamless or state.cube_map_seamless),
+                    srgb_decode=int(state.srgb_decode) != E.GL_SKIP_DECODE_EXT)
+
+
+def unit_quad_local(target, tex, state, verdict, unit_bias: float = 0.0, seamless: bool = False) -> bool:
+    """Whether :func:`sample_unit` gives each 2x2 quad of fragments its bits from that quad alone.
+
+    (:meth:`pygl_soft.soft.sampler.plan.SamplerPlan.quad_local`): then the
+    quads of a 4x2 vector without coverage need not be shaded.
+    """
+    if target not in TARGET_NAMES:
+        return False
+    name, _ = TARGET_NAMES[target]
+    fmt = tex.images[0][verdict.base_level].fmt
+    shadow = state.compare_mode == E.GL_COMPARE_REF_TO_TEXTURE and fmt.is_depth
+    _, params = sampler_inputs(target, tex, state, verdict, levels=False)
+    return _unit_plan(name, fmt, tex, state, params, shadow, seamless).quad_local(float(unit_bias))
+
+
 def to_unorm8(c: np.ndarray) -> np.ndarray:
     """float32 colours -> uint8 as llvmpipe stores them."""
+    c = np.asarray(c, F32)
+    flat = np.ascontiguousarray(c).reshape(-1)
+    out = np.empty(flat.shape, np.uint8)
+    tmp = np.empty(min(_UNORM_BLOCK, flat.size), F32)
     with np.errstate(invalid="ignore"):
-        c = np.nan_to_num(np.asarray(c, F32), nan=0.0)
-        c = np.clip(c, F32(0), F32(1)).astype(F32)
-        return np.rint((c * F32(255)).astype(F32)).astype(np.uint8)
+        # block by block (the scratch stays in cache); fmax drops a NaN (-> 0) and clamps below,
+        # minimum clamps above (+inf -> 1): the values of nan_to_num(nan=0) then clip
+        for i in range(0, flat.size, _UNORM_BLOCK):
+            j = min(i + _UNORM_BLOCK, flat.size)
+            t = tmp[:j - i]
+            np.fmax(flat[i:j], F32(0), out=t)
+            np.minimum(t, F32(1), out=t)
+            np.multiply(t, F32(255), out=t)
+            np.rint(t, out=t)
+            np.copyto(out[i:j], t, casting="unsafe")  # integers 0..255: exact
+    return out.reshape(c.shape)
+
+
+_UNORM_BLOCK = 1 << 16
 
 
 GL_COMBINE, GL_COMBINE4_NV = 0x8570, 0x8503
+_MODULATE, _RGBA = 0x2100, 0x1908
 GL_LIGHTING = 0x0B50
 
 
@@ -142,20 +181,51 @@ def apply_units(ctx, units, texels: dict, primary: np.ndarray) -> np.ndarray:
     GL_COMBINE through :func:`.texenv.apply_combine`.
     """
     from .fragstate import fragment_state
-    from .texenv import Value, apply_combine, apply_env
+    from .texenv import Value, apply_combine, apply_env, plan_folds
 
+    folds = {}
+    if any(ctx.ff.texenv[u].mode in (GL_COMBINE, GL_COMBINE4_NV) for u, _ in units):
+        # NIR reassociates a signed sum only where its additions have one use across the
+        # whole shader (texenv.plan_folds): the chain of units decides, not each unit alone
+        chain = []
+        for unit, (target, tex, state, verdict) in units:
+            env = ctx.ff.texenv[unit]
+            fmt = tex.images[0][verdict.base_level].fmt
+            base = tex.depth_texture_mode if fmt.is_depth else fmt.base_format
+            chain.append((unit, env.mode, fragment_state(ctx).combine[unit]
+                          if env.mode in (GL_COMBINE, GL_COMBINE4_NV) else None, base))
+        folds = plan_folds(chain)
     out = Value(primary)
     for unit, (target, tex, state, verdict) in units:
         env = ctx.ff.texenv[unit]
         if env.mode in (GL_COMBINE, GL_COMBINE4_NV):
             comb = fragment_state(ctx).combine[unit]
-            out = apply_combine(comb, unit, texels, out, primary, env.color, env.mode, first=unit == units[0][0])
+            out = apply_combine(comb, unit, texels, out, primary, env.color, env.mode, first=unit == units[0][0],
+                                folds=folds.get(unit))
         else:
             fmt = tex.images[0][verdict.base_level].fmt
             base = tex.depth_texture_mode if fmt.is_depth else fmt.base_format
+            if env.mode == _MODULATE and base == _RGBA:
+                # apply_env's MODULATE of an RGBA texture (t.rgb * p.rgb, t.a * p.a) as one product
+                out = Value(_modulate(texels[unit], out.v), *_legacy_kinds(env.mode, base, out))
+                continue
             out = Value(apply_env(env.mode, texels[unit], out.v, env.color, base),
                         *_legacy_kinds(env.mode, base, out))
     return out.v
+
+
+def _modulate(t: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """``t * p`` (float32, (N, 4)); a constant ``p`` (one row broadcast) multiplied as flat runs, block by block."""
+    with np.errstate(all="ignore"):
+        if p.ndim != 2 or p.strides[0] != 0 or t.shape[1] != 4:
+            return np.multiply(t, p, dtype=F32)
+        flat = np.ascontiguousarray(t, F32).reshape(-1)
+        out = np.empty(flat.shape, F32)
+        row = np.tile(np.asarray(p[0], F32), _UNORM_BLOCK // 4)
+        for i in range(0, flat.size, row.size):
+            j = min(i + row.size, flat.size)
+            np.multiply(flat[i:j], row[:j - i], out=out[i:j])
+        return out.reshape(-1, 4)
 
 
 def _legacy_kinds(mode, base, prev):
@@ -207,12 +277,16 @@ def vertex_extras(ctx, positions: np.ndarray) -> dict:
 
     fs = fragment_state(ctx)
     n = positions.shape[0]
-    coords = vertex_values(ctx, "fog", n, fs.fog.coord)
-    secondary = vertex_values(ctx, "secondary", n, fs.secondary)
+    use_secondary = GL_COLOR_SUM in ctx.ff.enables and GL_LIGHTING not in ctx.ff.enables
+    use_fog = GL_FOG in ctx.ff.enables
+    # a stage that is off reads nothing: its values are only consumed (no per-vertex array built)
+    coords = vertex_values(ctx, "fog", n, fs.fog.coord) if use_fog else fs.vertex_events["fog"].clear()
+    secondary = (vertex_values(ctx, "secondary", n, fs.secondary) if use_secondary
+                 else fs.vertex_events["secondary"].clear())
     out = {}
-    if GL_COLOR_SUM in ctx.ff.enables and GL_LIGHTING not in ctx.ff.enables:
+    if use_secondary:
         out["secondary"] = np.clip(np.nan_to_num(secondary.astype(F32), nan=0.0), F32(0), F32(1)).astype(F32)
-    if GL_FOG in ctx.ff.enables:
+    if use_fog:
         fc = vertex_fog(fs.fog, positions, ctx.ff.matrices.modelview.top.m, coords)
         v = np.zeros((n, 4), F32)
         v[:, 0], v[:, 3] = fc, 1

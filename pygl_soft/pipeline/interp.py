@@ -24,11 +24,96 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..soft.linearf import fma_f32
+from ..soft.linearf import fma_f32 as _fma_exact
 
 F32 = np.float32
 
-__all__ = ["plane_setup", "planes", "evaluate"]
+__all__ = ["plane_setup", "planes", "evaluate", "fma_f32", "plane_setup_batch", "planes_batch", "evaluate_rows",
+           "evaluate_at", "fma_f32_flat"]
+
+_MID_MASK = np.int64(0x1FFFFFFF)   # the float64 mantissa bits below float32's
+_MID = np.int64(0x10000000)        # ... holding exactly half a float32 ulp
+_EXP32 = np.uint32(0x7F800000)
+
+
+def fma_f32(a, b, c) -> np.ndarray:
+    """Correctly rounded float32 ``a * b + c`` (:func:`pygl_soft.soft.linearf.fma_f32`'s bits, faster).
+
+    The float64 product of two float32 values is exact; the float64 sum,
+    rounded to float32, is the fused result unless the sum was rounded
+    onto a float32 midpoint (then the second rounding may go the wrong
+    way) or lies in float32's denormal range (its midpoints sit elsewhere).
+    Only those few elements take the exact round-to-odd form.
+    """
+    with np.errstate(invalid="ignore", over="ignore"):
+        s = np.multiply(a, b, dtype=np.float64)
+        s = np.add(s, c) if s.shape != np.broadcast_shapes(s.shape, np.shape(c)) else np.add(s, c, out=s)
+        r = s.astype(F32)
+        _fix_fma(a, b, c, s, r)
+        return r
+
+
+def _fix_fma(a, b, c, s, r) -> None:
+    """Redo, exactly, the elements of ``r`` (float32 of the float64 sums ``s``) a double rounding may have spoilt.
+
+    ``a``, ``b``, ``c`` broadcast to ``s``'s shape (see :func:`_fix_flat`).
+    """
+    _fix_flat(*(_flat_getter(np.asarray(v, F32), s.shape) for v in (a, b, c)), s.reshape(-1), r.reshape(-1))
+
+
+def _flat_getter(v: np.ndarray, shape):
+    """``i -> v`` broadcast to ``shape``, flattened, at the flat indices ``i``."""
+    if v.shape == shape:
+        flat = v.reshape(-1)
+        return lambda i: flat[i]
+    full = np.broadcast_to(v, shape)
+    return lambda i: full[np.unravel_index(i, shape)]
+
+
+def _fix_flat(get_a, get_b, get_c, s: np.ndarray, r: np.ndarray) -> None:
+    """:func:`_fix_fma` on 1-D views ``s``, ``r``; ``get_x(i)`` gives an operand's values at flat indices ``i``.
+
+    Candidates: sums on a float32 midpoint, and sums in float32's denormal
+    range (whose midpoints sit elsewhere). A candidate whose float64 sum was
+    exact (its TwoSum error is zero) was rounded once, correctly: common, as
+    ``x*dadx + a0`` with ``x`` a power of two; only the rest take the exact
+    round-to-odd form.
+    """
+    suspect = (s.view(np.int64) & _MID_MASK) == _MID
+    tiny = (r.view(np.uint32) & _EXP32) == 0
+    if tiny.any():
+        suspect |= tiny & (s != 0)
+    if not suspect.any():
+        return
+    i = np.flatnonzero(suspect)
+    a, b, c = get_a(i), get_b(i), get_c(i)
+    p, sv = a.astype(np.float64) * b, s[i]
+    bb = sv - p
+    inexact = ((p - (sv - bb)) + (c.astype(np.float64) - bb)) != 0
+    if inexact.any():
+        r[i[inexact]] = _fma_exact(a[inexact], b[inexact], c[inexact])
+
+
+#: elements per block of :func:`fma_f32_flat` (its float64 scratch stays in cache)
+FMA_BLOCK = 1 << 15
+
+
+def fma_f32_flat(a: np.ndarray, b: np.ndarray, c: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """:func:`fma_f32` of three equal-length 1-D float32 arrays, block by block (no large temporaries)."""
+    n = a.shape[0]
+    if out is None:
+        out = np.empty(n, F32)
+    s = np.empty(min(n, FMA_BLOCK), np.float64)
+    with np.errstate(invalid="ignore", over="ignore"):
+        for i in range(0, n, FMA_BLOCK):
+            j = min(i + FMA_BLOCK, n)
+            ss, rr = s[:j - i], out[i:j]
+            np.multiply(a[i:j], b[i:j], out=ss, dtype=np.float64)
+            np.add(ss, c[i:j], out=ss)
+            np.copyto(rr, ss, casting="same_kind")
+            ai, bi, ci = a[i:j], b[i:j], c[i:j]
+            _fix_flat(ai.__getitem__, bi.__getitem__, ci.__getitem__, ss, rr)
+    return out
 
 
 def plane_setup(p: np.ndarray):
@@ -88,3 +173,91 @@ def evaluate(plane, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
         else:
             out[:, j] = fma_f32(dady[j], yf[:, 0], inner)
     return out
+
+
+# ----------------------------------------------------------------------------------------------
+# The same planes for many triangles at once (pipeline/tribatch.py): every operation as above,
+# elementwise over the triangles, so each triangle's bits are those of its own setup.
+
+def plane_setup_batch(p: np.ndarray) -> dict:
+    """:func:`plane_setup`'s terms for T triangles: ``p`` (T, 3, >=2) setup-order positions -> (T,) arrays."""
+    p = np.asarray(p, F32)
+    x0, y0 = p[:, 0, 0], p[:, 0, 1]
+    with np.errstate(all="ignore"):
+        x0c, y0c = x0 - F32(0.5), y0 - F32(0.5)
+        dx01, dy01 = x0 - p[:, 1, 0], y0 - p[:, 1, 1]
+        dx20, dy20 = p[:, 2, 0] - x0, p[:, 2, 1] - y0
+        ooa = F32(1) / (dx01 * dy20 - dy01 * dx20)
+        return dict(x0c=x0c, y0c=y0c, dy20_ooa=dy20 * ooa, dy01_ooa=dy01 * ooa, dx20_ooa=dx20 * ooa,
+                    dx01_ooa=dx01 * ooa)
+
+
+def planes_batch(terms: dict, a: np.ndarray):
+    """:func:`planes` for T triangles: attribute values ``a`` (T, 3, K) -> (a0, dadx, dady), each (T, K)."""
+    a = np.asarray(a, F32)
+    t = {k: v[:, None] for k, v in terms.items()}
+    with np.errstate(all="ignore"):
+        da01 = a[:, 0] - a[:, 1]
+        da20 = a[:, 2] - a[:, 0]
+        dadx = da01 * t["dy20_ooa"] - da20 * t["dy01_ooa"]
+        dady = da20 * t["dx01_ooa"] - da01 * t["dx20_ooa"]
+        a0 = a[:, 0] - (dadx * t["x0c"] + dady * t["y0c"])
+    return a0, dadx, dady
+
+
+def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np.ndarray:
+    """(K, R, 2, L) float32 plane values over rows of 4x2 pixel groups laid side by side.
+
+    ``plane`` holds (T, K) arrays (:func:`planes_batch`); ``tri4``, ``x4``,
+    ``y4`` are (R, L) arrays giving, for each pixel of a group's first row,
+    its triangle and framebuffer column and row (float32); the second row
+    is the next framebuffer row. The values are :func:`evaluate`'s,
+    ``fma(dady, y, fma(dadx, x, a0))``: the inner fma once per pixel of the
+    first rows, the outer once per pixel; a plane column and a few rows at
+    a time, so that the float64 scratch stays in cache.
+    """
+    a0, dadx, dady = (np.asarray(v, F32) for v in plane)
+    k = a0.shape[1]
+    rows, length = tri4.shape
+    y2 = np.stack([y4, y4 + F32(1)], axis=1)                        # (R, 2, L)
+    rb = max(1, FMA_BLOCK // (2 * length))
+    out = np.empty((k, rows, 2, length), F32)
+    s_in = np.empty((min(rb, rows), length), np.float64)
+    s_out = np.empty((min(rb, rows), 2, length), np.float64)
+    inner = np.empty((min(rb, rows), length), F32)
+    with np.errstate(invalid="ignore", over="ignore"):
+        for j in range(k):
+            cx, cy, c0 = (np.ascontiguousarray(v[:, j]) for v in (dadx, dady, a0))
+            for r0 in range(0, rows, rb):
+                r1 = min(r0 + rb, rows)
+                t = tri4[r0:r1]
+                ay = cy[t]
+                so, inn, o = s_out[:r1 - r0], inner[:r1 - r0], out[j, r0:r1]
+                ax, a, si = cx[t], c0[t], s_in[:r1 - r0]
+                np.multiply(ax, x4[r0:r1], out=si, dtype=np.float64)
+                np.add(si, a, out=si)
+                np.copyto(inn, si, casting="same_kind")
+                xb = x4[r0:r1]
+                fa, fx, fc = ax.reshape(-1), xb.reshape(-1), a.reshape(-1)
+                _fix_flat(fa.__getitem__, fx.__getitem__, fc.__getitem__, si.reshape(-1), inn.reshape(-1))
+                yb = y2[r0:r1]
+                np.multiply(ay[:, None, :], yb, out=so, dtype=np.float64)
+                np.add(so, inn[:, None, :], out=so)
+                np.copyto(o, so, casting="same_kind")
+                # (row, dy, column) -> (row, column) of the operands broadcast over dy
+                fy, fi, fyb = ay.reshape(-1), inn.reshape(-1), yb.reshape(-1)
+                half = lambda i: (i // (2 * length)) * length + i % length  # noqa: E731
+                _fix_flat(lambda i: fy[half(i)], fyb.__getitem__, lambda i: fi[half(i)], so.reshape(-1),
+                          o.reshape(-1))
+    return out
+
+
+def evaluate_at(plane, tri: np.ndarray, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+    """(N, K) float32 values of the (T, K) planes ``plane`` of triangle ``tri[i]`` at pixel ``(xs[i], ys[i])``."""
+    a0, dadx, dady = (np.asarray(v, F32) for v in plane)
+    x, y = xs.astype(F32), ys.astype(F32)
+    out = np.empty((a0.shape[1], tri.shape[0]), F32)
+    for j in range(a0.shape[1]):
+        cx, cy, c0 = (np.ascontiguousarray(v[:, j]) for v in (dadx, dady, a0))
+        fma_f32_flat(cy[tri], y, fma_f32_flat(cx[tri], x, c0[tri]), out[j])
+    return out.T

@@ -34,7 +34,8 @@ float32 with every operation rounded:
 REPLACE                s0
 MODULATE               s0*s1
 ADD                    sat(s0 + s1)
-ADD_SIGNED             sat(s1 + (s0 - 0.5))  (reassociated by the compiler)
+ADD_SIGNED             sat(s1 + (s0 - 0.5))  (reassociated by the compiler,
+                       unless CSE shares a sum: :func:`plan_folds`)
 INTERPOLATE            s0*s2 + s1*(1 - s2)
 SUBTRACT               sat(s0 - s1)
 DOT3_RGB(A)            sat((pz + py) + px), p = (2*s0 - 1)*(2*s1 - 1)
@@ -51,7 +52,7 @@ import numpy as np
 
 F32 = np.float32
 
-__all__ = ["apply_env", "apply_combine", "texture_sources", "Value"]
+__all__ = ["apply_env", "apply_combine", "plan_folds", "texture_sources", "Value"]
 
 GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD = 0x2100, 0x2101, 0x0BE2, 0x1E01, 0x0104
 GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA = 0x1906, 0x1907, 0x1908, 0x1909, 0x190A
@@ -117,7 +118,7 @@ GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA = 0x0
 GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT = 0x8574, 0x8575, 0x84E7
 GL_DOT3_RGB, GL_DOT3_RGBA, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT = 0x86AE, 0x86AF, 0x8740, 0x8741
 GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI, GL_MODULATE_SUBTRACT_ATI = 0x8744, 0x8745, 0x8746
-GL_COMBINE4_NV = 0x8503
+GL_COMBINE4_NV, GL_COMBINE = 0x8503, 0x8570
 _DOT3 = (GL_DOT3_RGB, GL_DOT3_RGBA, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT)
 #: modes whose result is clamped when no scale applies (``need_saturate``)
 _SATURATED = {GL_ADD, GL_ADD_SIGNED, GL_SUBTRACT, GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI,
@@ -246,16 +247,190 @@ def _minus_half(a: _Arg):
     return (a.v - F32(0.5)).astype(F32)
 
 
-def _signed_sum(a: _Arg, b: _Arg):
+def _signed_sum(a: _Arg, b: _Arg, fold: int = 2):
     """``(a + b) + -0.5`` after nir_opt_algebraic.
 
     ``(x + y) + #c`` becomes ``(x + #c) + y`` where y is preferably an fmul
     (the rule for fmuls comes first, and commutative operands are tried in
-    order): the constant joins ``a`` unless only ``a`` is an fmul.
+    order): the constant joins ``a`` unless only ``a`` is an fmul. Those
+    rules need both fadds used once (``is_used_once``); the rule for a sum
+    of two fmuls (``a*b + c*d`` then ``+ #e``) only the inner one. ``fold``
+    (:func:`plan_folds`): 2 both used once, 1 the inner sum used once (the
+    outer one shared), 0 the inner sum shared; a sum not reassociated stays
+    literal, ``(a + b) + -0.5`` (measured: RGBA32F targets, bit for bit).
     """
+    if fold == 0 or (fold == 1 and not (a.kind == MUL and b.kind == MUL)):
+        return ((a.v + b.v).astype(F32) - F32(0.5)).astype(F32)
     if a.kind == MUL and b.kind != MUL:
         a, b = b, a
     return (_minus_half(a) + b.v).astype(F32)
+
+
+#: the signed sums and the unsigned sums they contain: ``(s0 + s1) + -0.5`` holds ADD's ``s0 + s1``
+_SIGNED = {GL_ADD_SIGNED: GL_ADD, GL_MODULATE_SIGNED_ADD_ATI: GL_MODULATE_ADD_ATI}
+
+
+def _n_args(mode, env_mode):
+    return 4 if env_mode == GL_COMBINE4_NV and mode in (GL_ADD, GL_ADD_SIGNED) else _NUM_ARGS.get(mode, 0)
+
+
+def _shifts(comb):
+    """(rgb shift, alpha shift) as ``emit_texenv`` applies them (the _EXT dot products ignore some)."""
+    if comb.mode_rgb == GL_DOT3_RGB_EXT:
+        return 0, comb.shift_a
+    if comb.mode_rgb == GL_DOT3_RGBA_EXT:
+        return 0, 0
+    return comb.shift_rgb, comb.shift_a
+
+
+def _sum_signature(mode, sources, operands, n, unit, first, rgb: bool):
+    """Which scalar sum one group's combiner computes, as NIR's CSE sees it (None: not a shared scalar).
+
+    The sum itself for ADD and MODULATE_ADD_ATI, the inner sum for their
+    signed forms. The rgb group is a scalar (smeared to .xyz) only when
+    every operand is an alpha operand; commutative operands are compared in
+    either order (``nir_instrs_equal``).
+    """
+    base = _SIGNED.get(mode, mode)
+    if base not in (GL_ADD, GL_MODULATE_ADD_ATI):
+        return None
+    if rgb and any(op in (GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR) for op in operands[:n]):
+        return None
+    keys = [(_source_id(sources[i], unit, first), operands[i]) for i in range(n)]
+    if n == 4:  # COMBINE4_NV: s0*s1 + s2*s3
+        terms = sorted((tuple(sorted(keys[:2], key=repr)), tuple(sorted(keys[2:], key=repr))), key=repr)
+    elif base == GL_MODULATE_ADD_ATI:  # s0*s2 + s1
+        terms = (tuple(sorted((keys[0], keys[2]), key=repr)), keys[1])
+    else:
+        terms = sorted(keys, key=repr)
+    return n, base, tuple(terms)
+
+
+def _args_match(comb, n) -> bool:
+    """``args_match`` of ``ff_fragment_shader.cpp``: the same sources (as enums) and operand polarities."""
+    for i in range(n):
+        if comb.source_a[i] != comb.source_rgb[i]:
+            return False
+        if (comb.operand_a[i] == GL_ONE_MINUS_SRC_ALPHA) != (comb.operand_rgb[i] in (GL_ONE_MINUS_SRC_COLOR,
+                                                                                  GL_ONE_MINUS_SRC_ALPHA)):
+            return False
+    return True
+
+
+def _sum_uses(comb, unit, first, env_mode, live=(True, True)):
+    """The scalar sums a combiner's live groups compute: [(group 0 rgb / 1 alpha, signed, signature, consumer)].
+
+    ``consumer`` is what reads the sum (the signed form's outer sum for a
+    signed group): ``sat(x)`` or ``x * scale``. ``emit_texenv`` builds one
+    combine for both groups when the modes are equal and ``args_match``,
+    saturated before the scales when the rgb scale is 1 (every channel then
+    reads ``sat(x)``); two combines otherwise, each saturated when unscaled.
+    """
+    mr, ma = comb.mode_rgb, comb.mode_a
+    if mr in (GL_DOT3_RGBA, GL_DOT3_RGBA_EXT):  # no alpha combine (and the rgb one is no sum)
+        return []
+    shift_rgb, shift_a = _shifts(comb)
+    one = mr == ma and _args_match(comb, _n_args(mr, env_mode))
+    out = []
+    for g, (mode, srcs, ops, shift) in enumerate(((mr, comb.source_rgb, comb.operand_rgb, shift_rgb),
+                                                  (ma, comb.source_a, comb.operand_a, shift_a))):
+        if not live[g]:
+            continue
+        sig = _sum_signature(mode, srcs, ops, _n_args(mode, env_mode), unit, first, g == 0)
+        if sig is not None:
+            consumer = "sat" if (one and shift_rgb == 0) or shift == 0 else ("mul", shift)
+            out.append((g, mode in _SIGNED, sig, consumer))
+    return out
+
+
+def _folds_from(mine, uses):
+    """(fold_rgb, fold_a) of one unit's signed groups ``mine``, given every live sum use ``uses`` of the shader."""
+    inner, outer = {}, {}
+    for _, signed, sig, consumer in uses:
+        # a signed group uses its inner sum once, through the outer sum (the same node for all of them)
+        inner.setdefault(sig, set()).add("outer" if signed else consumer)
+        if signed:
+            outer.setdefault(sig, set()).add(consumer)
+    folds = [2, 2]
+    for g, signed, sig, _ in mine:
+        if signed:
+            folds[g] = 0 if len(inner[sig]) > 1 else (2 if len(outer[sig]) == 1 else 1)
+    return tuple(folds)
+
+
+def _signed_folds(comb, unit, first, env_mode):
+    """:func:`plan_folds` for one unit on its own (sums shared with other units not looked at)."""
+    mine = _sum_uses(comb, unit, first, env_mode)
+    return _folds_from(mine, mine)
+
+
+#: legacy environments: which channels of the previous colour (rgb, alpha) each output group reads
+def _legacy_reads(mode, base):
+    alpha_tex, rgb_like = base == GL_ALPHA, base in _RGB_LIKE
+    rgb = not ((mode == GL_REPLACE and not alpha_tex) or (mode == GL_DECAL and base in (GL_RGB, GL_RG, GL_RED)))
+    a = not (mode == GL_REPLACE and not rgb_like)
+    return ((rgb, False), (False, a))
+
+
+def _combine_reads(comb, env_mode):
+    """Which channels of PREVIOUS (rgb, alpha) each group (rgb, alpha) of a combiner reads."""
+    reads = []
+    dot3a = comb.mode_rgb in (GL_DOT3_RGBA, GL_DOT3_RGBA_EXT)
+    for g, (mode, srcs, ops) in enumerate(((comb.mode_rgb, comb.source_rgb, comb.operand_rgb),
+                                           (comb.mode_a, comb.source_a, comb.operand_a))):
+        if g == 1 and dot3a:  # the dot product is the alpha too
+            mode, srcs, ops = comb.mode_rgb, comb.source_rgb, comb.operand_rgb
+        n = _n_args(mode, env_mode)
+        prev = [ops[i] for i in range(n) if srcs[i] == GL_PREVIOUS]
+        reads.append((any(op in (GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR) for op in prev),
+                      any(op in (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) for op in prev)))
+    return reads
+
+
+def plan_folds(chain) -> dict:
+    """How NIR folds the signed sums of a whole fixed-function fragment shader.
+
+    nir_opt_algebraic moves the -0.5 of ``(s0 + s1) + -0.5`` into the sum
+    only when both fadds are used once (:func:`_signed_sum`). After
+    ``nir_lower_alu_to_scalar``, ``nir_opt_dce`` and ``nir_opt_cse``, which
+    run before it in ``gl_nir_opts``, a sum has two uses when two live
+    groups, of one unit or of two, compute the same scalar sum (the rgb
+    group is a scalar when all its operands are alpha operands; TEXTURE of
+    unit n is TEXTUREn, PREVIOUS of the first unit the primary colour):
+
+    * the same signed sum consumed differently (``x * 4`` and ``sat(x)``):
+      the outer sum has two uses;
+    * a signed sum whose inner sum is another group's unsigned one (ADD
+      against ADD_SIGNED, MODULATE_ADD_ATI against
+      MODULATE_SIGNED_ADD_ATI): the inner sum has two uses.
+
+    A group is live when the shader's output depends on it (the last unit;
+    an earlier unit's rgb / alpha when the next one reads PREVIOUS's).
+    Measured on RGBA32F render targets (``tests/test_pipeline_combine.py``).
+
+    Parameters
+    ----------
+    chain : list
+        The units with a texture, in order: (unit, env mode, Combine or
+        None, base format of a legacy environment's texture).
+
+    Returns
+    -------
+    dict
+        unit -> (fold_rgb, fold_a) for :func:`apply_combine`'s ``folds``.
+    """
+    live = [(True, True)] * len(chain)
+    for k in range(len(chain) - 2, -1, -1):
+        _, mode, comb, base = chain[k + 1]
+        reads = _combine_reads(comb, mode) if mode in (GL_COMBINE, GL_COMBINE4_NV) else _legacy_reads(mode, base)
+        nxt = live[k + 1]
+        live[k] = (any(nxt[g] and reads[g][0] for g in (0, 1)), any(nxt[g] and reads[g][1] for g in (0, 1)))
+    per_unit, uses = {}, []
+    for k, (unit, mode, comb, _) in enumerate(chain):
+        if mode in (GL_COMBINE, GL_COMBINE4_NV):
+            per_unit[unit] = _sum_uses(comb, unit, k == 0, mode, live[k])
+            uses += per_unit[unit]
+    return {unit: _folds_from(mine, uses) for unit, mine in per_unit.items()}
 
 
 def _one_minus(a: _Arg):
@@ -263,12 +438,13 @@ def _one_minus(a: _Arg):
     return a.x if a.x is not None else (F32(1) - a.v).astype(F32)
 
 
-def _combine(mode, args, env_mode):
+def _combine(mode, args, env_mode, fold=2):
     """One combiner function over the operands ``args``: (float32 values, each operation rounded, kind).
 
     Constant folding as NIR does it on the generated shader (llvmpipe runs
-    nir_opt_algebraic, no fused multiply-add): see :func:`_signed_sum`; in
-    INTERPOLATE ``1 - s2`` of a ``1 - x`` operand is ``x``.
+    nir_opt_algebraic, no fused multiply-add): see :func:`_signed_sum`
+    (``fold``: whether its signed sum may be reassociated); in INTERPOLATE
+    ``1 - s2`` of a ``1 - x`` operand is ``x``.
     """
     s = [a.v for a in args]
     if mode == GL_REPLACE:
@@ -278,6 +454,8 @@ def _combine(mode, args, env_mode):
         # product: (s0*s1 + -0.5) + s2*s3 (nir_opt_algebraic's fmul-chain reassociation)
         p01, p23 = (s[0] * s[1]).astype(F32), (s[2] * s[3]).astype(F32)
         if mode == GL_ADD_SIGNED:
+            if fold == 0:  # two fmuls: the inner sum used once is enough
+                return ((p01 + p23).astype(F32) - F32(0.5)).astype(F32), LEAF
             return ((p01 - F32(0.5)).astype(F32) + p23).astype(F32), LEAF
         # a factor common to both products: a*b + a*c -> a*(b + c)
         for i, j in ((0, 2), (0, 3), (1, 2), (1, 3)):
@@ -289,7 +467,7 @@ def _combine(mode, args, env_mode):
     if mode == GL_ADD:
         return (s[0] + s[1]).astype(F32), LEAF
     if mode == GL_ADD_SIGNED:
-        return _signed_sum(args[0], args[1]), LEAF
+        return _signed_sum(args[0], args[1], fold), LEAF
     if mode == GL_INTERPOLATE:
         return _interpolate(args), LEAF
     if mode == GL_SUBTRACT:
@@ -304,14 +482,15 @@ def _combine(mode, args, env_mode):
     if mode == GL_MODULATE_ADD_ATI:
         return (prod.v + s[1]).astype(F32), LEAF
     if mode == GL_MODULATE_SIGNED_ADD_ATI:
-        return _signed_sum(prod, args[1]), LEAF
+        return _signed_sum(prod, args[1], fold), LEAF
     if mode == GL_MODULATE_SUBTRACT_ATI:
         return (prod.v - s[1]).astype(F32), LEAF
     raise NotImplementedError(f"combine mode 0x{mode:04X}")
 
 
 def apply_combine(comb, unit: int, texels: dict, prev, primary: np.ndarray,
-                  env_color=(0.0, 0.0, 0.0, 0.0), env_mode: int = 0x8570, first: bool = False) -> Value:
+                  env_color=(0.0, 0.0, 0.0, 0.0), env_mode: int = 0x8570, first: bool = False,
+                  folds=None) -> Value:
     """Unit ``unit``'s GL_COMBINE environment: a :class:`Value` ((N, 4) float32 in ``.v``).
 
     Parameters
@@ -326,6 +505,9 @@ def apply_combine(comb, unit: int, texels: dict, prev, primary: np.ndarray,
         The primary colour, (N, 4) float32.
     first : bool
         Whether this is the first unit with a texture (its PREVIOUS is the primary colour itself).
+    folds : tuple, optional
+        (fold_rgb, fold_a) from :func:`plan_folds` over the whole unit chain;
+        by default this unit's own groups alone decide.
     """
     if not isinstance(prev, Value):
         prev = Value(np.asarray(prev, F32))
@@ -347,13 +529,14 @@ def apply_combine(comb, unit: int, texels: dict, prev, primary: np.ndarray,
             out.append(a)
         return out
 
+    fold_rgb, fold_a = _signed_folds(comb, unit, first, env_mode) if folds is None else folds
     with np.errstate(all="ignore"):
-        rgb, k_rgb = _combine(mode_rgb, args(comb.source_rgb, comb.operand_rgb, mode_rgb), env_mode)
+        rgb, k_rgb = _combine(mode_rgb, args(comb.source_rgb, comb.operand_rgb, mode_rgb), env_mode, fold_rgb)
         if mode_rgb in (GL_DOT3_RGBA, GL_DOT3_RGBA_EXT):
             alpha, k_a = rgb[:, 3], LEAF
             mode_a_eff = mode_rgb
         else:
-            a4, k_a = _combine(mode_a, args(comb.source_a, comb.operand_a, mode_a), env_mode)
+            a4, k_a = _combine(mode_a, args(comb.source_a, comb.operand_a, mode_a), env_mode, fold_a)
             alpha = a4[:, 3]
             mode_a_eff = mode_a
         out = np.empty((n, 4), F32)

@@ -34,7 +34,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .state import CLAMP, CLAMP_TO_BORDER, LINEAR, REPEAT, SamplerParams, image_filter, mip_filter
+from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, REPEAT, SamplerParams, image_filter, mip_filter
 
 F32 = np.float32
 
@@ -90,6 +90,23 @@ class SamplerPlan:
     convert: str | None
     border: bool
     fast_2d: bool
+
+    def quad_local(self, unit_bias: float = 0.0) -> bool:
+        """Whether ``texture()`` (:meth:`sample` with an implicit LOD) gives each 2x2 quad what the quad alone gives.
+
+        True on the paths that decide per quad or per sample: no LOD stage
+        with one 2D RGBA8 filter (:func:`.sample2d.sample_2d`, no vector), or
+        the 8-bit ``texture()`` path with REPEAT / CLAMP_TO_EDGE wraps
+        (:func:`.sample2d.sample_2d_implicit`: a LOD per quad, the min / mag
+        choice per quad). The float path decides min / mag per 8-wide
+        vector, so there a quad's neighbours matter (False).
+        """
+        if self.profile != "llvmpipe" or not self.fast_2d or self.compare_func is not None or self.aniso:
+            return False
+        if self.lod == "none":
+            return True
+        simple = (REPEAT, CLAMP_TO_EDGE)
+        return unit_bias == 0.0 and self.params.wrap_s in simple and self.params.wrap_t in simple
 
     def stages(self) -> list[str]:
         """The stages a sample goes through, in order, for reports and teaching."""
