@@ -94,6 +94,27 @@ def run_readpixels(long: bool) -> FamilyResult:
     return result
 
 
+def run_pipeline_bench(repeat: int) -> list:
+    """The pipeline benchmarks (conformance/bench_pipeline.py): 512x512 frames on both devices in the same run.
+
+    One family row each: the per-frame medians of draw + glReadPixels, their
+    ratio, and the comparison of the last frames (a fast wrong image is
+    worthless, so the frames must be equal).
+    """
+    from . import bench_pipeline as P
+
+    out = []
+    for name, fig in P.run(repeat).items():
+        r = FamilyResult(f"bench:{name}", cases=repeat, compared=fig["pixels"], agreed=fig["exact"],
+                         soft_seconds=fig["soft_ms"] / 1e3, mesa_seconds=fig["mesa_ms"] / 1e3)
+        r.notes = (f"median of {repeat} frames: pygl_soft {fig['soft_ms']:.1f} ms, Mesa {fig['mesa_ms']:.1f} ms, "
+                   f"ratio {fig['ratio']:.1f}x (goal 10x); max diff {fig['max_diff']}")
+        if fig["exact"] != fig["pixels"]:
+            r.mismatches.append((name, f"{fig['exact']}/{fig['pixels']} exact, max diff {fig['max_diff']}", "NEW"))
+        out.append(r)
+    return out
+
+
 #: sampler cases run by ``--quick`` when ``--sampler-cases`` is not given
 QUICK_SAMPLER_CASES = 300
 
@@ -216,7 +237,8 @@ def main(argv=None) -> int:
     if not args.sampler_only:
         results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
                    run_readpixels(not args.quick),
-                   run_mipmaps(not args.quick), sampler_result, *run_gl_scenes(not args.quick, Path(args.report))]
+                   run_mipmaps(not args.quick), sampler_result, *run_gl_scenes(not args.quick, Path(args.report)),
+                   *run_pipeline_bench(3 if args.quick else 11)]
     print(table(results))
     print(sampler_table(sampler_rows))
     from pygl_soft.reference import open_mesa
