@@ -203,7 +203,8 @@ def run_gl_scenes(long: bool, report: Path | None = None) -> list:
     stiff geometry / culling / clip planes, points, lines and polygon modes, the stencil test (colour, stencil
     and depth), framebuffer objects (render to texture), the named scenes of issue 4."""
     from . import (scenes_arrays as A, scenes_fragment as F, scenes_geometry as G, scenes_lines as L,
-                   scenes_fbo as B, scenes_named as N, scenes_quads as Q, scenes_stencil as S, scenes_texgen as T)
+                   scenes_fbo as B, scenes_named as N, scenes_quads as Q, scenes_stencil as S, scenes_texgen as T,
+                   scenes_window as W)
 
     quads = Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long)
     return [run_scenes("gl-api-textured-quads", Q, quads, long, report),
@@ -214,7 +215,8 @@ def run_gl_scenes(long: bool, report: Path | None = None) -> list:
             run_scenes("gl-points-lines", L, sorted(L.cases()), long, report),
             run_scenes("gl-stencil", S, S.cases(long), long, report),
             run_scenes("gl-framebuffer-objects", B, B.cases(), long, report),
-            run_scenes("gl-named-scenes", N, N.cases(), long, report)]
+            run_scenes("gl-named-scenes", N, N.cases(), long, report),
+            run_scenes("gl-window-y-inverted", W, W.cases(long), long, report)]
 
 
 def main(argv=None) -> int:

@@ -54,7 +54,7 @@ def compare_buffers(ctx, gl):
     st = np.frombuffer(gl.glReadPixels(0, 0, W, H, E.GL_STENCIL_INDEX, E.GL_UNSIGNED_BYTE), np.uint8).reshape(H, W)
     depth = np.frombuffer(gl.glReadPixels(0, 0, W, H, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT),
                           np.uint32).reshape(H, W) >> 8
-    ours_st, ours_depth = ctx.window.stencil, ctx.window.depth
+    ours_st, ours_depth = ctx.window.gl_rows(ctx.window.stencil), ctx.window.gl_rows(ctx.window.depth)
     d_st = np.abs(st.astype(np.int64) - ours_st)
     d_z = np.abs(depth.astype(np.int64) - ours_depth)
     return st.size + depth.size, int((d_st == 0).sum() + (d_z == 0).sum()), int(max(d_st.max(), d_z.max()))

@@ -16,27 +16,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 CORPUS = ROOT / "examples" / "tutorials"
 
-#: window-system framebuffers are drawn y-inverted by Mesa (st_atom_viewport: Y_0_TOP), pygl_soft's
-#: window is not yet: the rasterisation differs where a sample lies on an edge or texel boundary
-_FLIP = "Mesa draws into a window-system framebuffer y-inverted (Y_0_TOP); pygl_soft's window does not yet"
-
 #: known inexact cases: id -> (figures, reason)
-EXPECTED_FAILURES = {
-    'checkerboard@1': ('12168/12288 pixels exact, max diff 215', _FLIP),
-    'two_textures@4': ('15999/16000 pixels exact, max diff 1', _FLIP),
-    'mipmap_levels@1': ('14922/16384 pixels exact, max diff 10', _FLIP),
-    'mipmap_levels@3': ('14916/16384 pixels exact, max diff 10', _FLIP),
-    'mipmap_levels@12': ('14930/16384 pixels exact, max diff 10', _FLIP),
-    'filters_keys@3+2:f,4:f': ('12266/12288 pixels exact, max diff 1', _FLIP),
-    'filters_keys@5+2:f,4:f': ('12269/12288 pixels exact, max diff 1', _FLIP),
-    'fog_floor@5+2:m,4:m': ('13822/13824 pixels exact, max diff 1', _FLIP),
-    'display_lists@1': ('15276/15360 pixels exact, max diff 2', _FLIP),
-    'display_lists@3': ('15269/15360 pixels exact, max diff 2', _FLIP),
-    'display_lists@8': ('15262/15360 pixels exact, max diff 2', _FLIP),
-    'multitexture_lightmap@1': ('12184/12288 pixels exact, max diff 1', _FLIP),
-    'multitexture_lightmap@3': ('12191/12288 pixels exact, max diff 1', _FLIP),
-    'cubemap_reflection@3': ('12542/12544 pixels exact, max diff 1', _FLIP),
-}
+EXPECTED_FAILURES: dict = {}
 
 
 @dataclass(frozen=True)

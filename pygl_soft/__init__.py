@@ -14,13 +14,16 @@ __all__ = ["create_context", "current_context", "Context", "explain_texture", "G
 __version__ = "0.1.0"
 
 
-def create_context(width: int, height: int) -> Context:
+def create_context(width: int, height: int, flip_y: bool = False) -> Context:
     """Create a headless GL context and make it current.
 
     Parameters
     ----------
     width, height : int
         Size of the default framebuffer (RGBA8 colour, 24-bit depth).
+    flip_y : bool
+        Draw the window y-inverted as Mesa draws a real window (Y_0_TOP):
+        what ``pygl-soft run`` uses, so that frames equal a Mesa window's.
 
     Returns
     -------
@@ -29,7 +32,7 @@ def create_context(width: int, height: int) -> Context:
     """
     from . import soft
 
-    ctx = Context(width, height, device=soft.DEVICE)
+    ctx = Context(width, height, device=soft.DEVICE, flip_y=flip_y)
     make_current(ctx)
     return ctx
 

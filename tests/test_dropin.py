@@ -59,8 +59,18 @@ def test_compare_command_exit_status(tmp_path):
     good = _cli("compare", ROOT / "examples/tutorials/checkerboard.py", "--frame", 5, "--output", tmp_path / "a")
     assert good.returncode == 0, good.stdout + good.stderr
     assert "12288/12288 pixels exact" in good.stdout
-    bad = _cli("compare", ROOT / "examples/tutorials/checkerboard.py", "--frame", 1, "--output", tmp_path / "b")
-    assert bad.returncode == 1 and "PSNR" in bad.stdout
+    static = _program(tmp_path, HEADER + """
+    def display():
+        glClear(GL_COLOR_BUFFER_BIT)
+        glutSwapBuffers()
+    glutInit(sys.argv)
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGBA)
+    glutCreateWindow(b"s")
+    glutDisplayFunc(display)
+    glutMainLoop()
+    """)
+    bad = _cli("compare", static, "--frame", 3, "--output", tmp_path / "b")  # never drawn: nothing to compare
+    assert bad.returncode == 1 and "not compared" in bad.stdout, bad.stdout + bad.stderr
 
 
 def test_run_writes_png_and_honours_size(tmp_path):

@@ -30,9 +30,14 @@ class Context:
         The pixel device: an object with the device operations
         (``generate_mipmaps``); :func:`pygl_soft.create_context` passes the
         software device.
+    flip_y : bool
+        Draw the window as Mesa draws a window-system framebuffer, y-inverted
+        (``Y_0_TOP``; :class:`pygl_soft.core.surfaces.Surfaces`). Off by
+        default: the conformance suite's reference window is a framebuffer
+        object.
     """
 
-    def __init__(self, width: int, height: int, device=None):
+    def __init__(self, width: int, height: int, device=None, flip_y: bool = False):
         if int(width) <= 0 or int(height) <= 0:
             raise ValueError(f"framebuffer size must be positive, got {width}x{height}")
         width, height = int(width), int(height)
@@ -64,7 +69,7 @@ class Context:
 
         #: The window's colour, depth and stencil buffers (core/surfaces.py); a draw
         #: writes ``draw_surfaces`` and a read reads ``read_surfaces`` (framebuffer objects).
-        self.window = window_surfaces(width, height)
+        self.window = window_surfaces(width, height, flip_y)
         self.draw_surfaces = self.window
         self.read_surfaces = self.window
         from ..pipeline.stencil import StencilState

@@ -99,7 +99,7 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
     if is_depth:
         region = np.zeros((height, width), dtype=np.uint32)
         if x1 > x0 and y1 > y0:
-            region[y0 - y:y1 - y, x0 - x:x1 - x] = src.depth[y0:y1, x0:x1]
+            region[y0 - y:y1 - y, x0 - x:x1 - x] = src.gl_rows(src.depth)[y0:y1, x0:x1]
         # llvmpipe copies depth with a blit: the Z24 value is read as the
         # sampler reads it, fl(z * fl(1 / 0xffffff)), and stored into the
         # texture's format from that float (measured on Z16, Z24, Z32, Z32F,
@@ -124,7 +124,7 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
     else:
         region = np.zeros((height, width, 4), dtype=np.uint8)
         if x1 > x0 and y1 > y0:
-            region[y0 - y:y1 - y, x0 - x:x1 - x] = src.color[y0:y1, x0:x1]
+            region[y0 - y:y1 - y, x0 - x:x1 - x] = src.gl_rows(src.color)[y0:y1, x0:x1]
         stored = convert.to_storage(fmt, region.reshape(-1, 4), E.GL_RGBA, E.GL_UNSIGNED_BYTE)
     if x1 > x0 and y1 > y0:
         inside[y0 - y:y1 - y, x0 - x:x1 - x] = True

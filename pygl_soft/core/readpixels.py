@@ -498,17 +498,18 @@ def _tight(src, kind, format, type, x, y, w, h, store):
     ``swapped``: SWAP_BYTES is already applied to ``tight`` (pack unswapped).
     """
     swap = bool(store.swap_bytes)
+    rows = src.gl_rows  # a y-inverted window stores its top row first
     if kind == "color":
-        rgba = np.ascontiguousarray(src.color[y:y + h, x:x + w]).reshape(-1, 4)
+        rgba = np.ascontiguousarray(rows(src.color)[y:y + h, x:x + w]).reshape(-1, 4)
         folded = type in (_MEMCPY_SWAPPED if swap else _MEMCPY).get(format, ())
         return _color_bytes(rgba, format, type, _color_format(src)), folded, False
     if format == E.GL_STENCIL_INDEX:
-        s = np.ascontiguousarray(src.stencil[y:y + h, x:x + w]).reshape(-1)
+        s = np.ascontiguousarray(rows(src.stencil)[y:y + h, x:x + w]).reshape(-1)
         return _stencil_bytes(s, type), True, False
-    z = np.ascontiguousarray(src.depth[y:y + h, x:x + w]).reshape(-1).astype(np.int64) & 0xFFFFFF
+    z = np.ascontiguousarray(rows(src.depth)[y:y + h, x:x + w]).reshape(-1).astype(np.int64) & 0xFFFFFF
     if format == E.GL_DEPTH_COMPONENT:
         return _depth_bytes(z, type, swap), True, False
-    s = np.ascontiguousarray(src.stencil[y:y + h, x:x + w]).reshape(-1)
+    s = np.ascontiguousarray(rows(src.stencil)[y:y + h, x:x + w]).reshape(-1)
     return _depth_stencil_bytes(z, s, type, swap, w), True, type == E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV
 
 

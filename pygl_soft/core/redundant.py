@@ -94,7 +94,7 @@ def _hint(ctx, target, mode):
 
 def _geom(field: str):
     def check(ctx, mode):
-        from ..pipeline.geomstate import geom_state
+        from ..pipeline.geomstate import stored_geom_state as geom_state
 
         return getattr(geom_state(ctx), field) == int(mode)
 
@@ -102,7 +102,7 @@ def _geom(field: str):
 
 
 def _polygon_offset(ctx, factor, units):
-    from ..pipeline.geomstate import geom_state
+    from ..pipeline.geomstate import stored_geom_state as geom_state
 
     g = geom_state(ctx)
     return (g.offset_factor, g.offset_units) == tuple(_f32([factor, units]))

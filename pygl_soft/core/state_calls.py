@@ -41,7 +41,7 @@ from .entry import entry
 from .combine_calls import COMBINE_PNAMES as _COMBINE_PNAMES, get_combine, set_combine
 from .errors import invalid_enum, invalid_operation, invalid_value
 from ..pipeline.fragstate import fragment_state
-from ..pipeline.geomstate import MAX_CLIP_PLANES, geom_state
+from ..pipeline.geomstate import MAX_CLIP_PLANES, stored_geom_state as geom_state
 from ..pipeline.state import MAX_TEXTURE_COORDS
 
 F32 = np.float32

@@ -33,19 +33,33 @@ class Surfaces:
         ``(height, width)`` uint32 holding 24-bit depth values, or None.
     stencil : numpy.ndarray or None
         ``(height, width)`` uint8, or None.
+    flip_y : bool
+        Mesa's ``FlipY``: a window-system framebuffer, drawn y-inverted
+        (``Y_0_TOP``): the arrays' row 0 is the window's top row, the
+        viewport and scissor are flipped, the front face and the fill
+        convention's horizontal-edge rule inverted (st_atom_viewport.c,
+        st_atom_scissor.c, st_atom_rasterizer.c). A framebuffer object is
+        never flipped: row 0 is its bottom row.
     """
 
-    def __init__(self, width: int, height: int, color=None, depth=None, stencil=None):
+    flip_y = False
+
+    def __init__(self, width: int, height: int, color=None, depth=None, stencil=None, flip_y: bool = False):
         self.width, self.height = int(width), int(height)
         self.color, self.depth, self.stencil = color, depth, stencil
+        self.flip_y = bool(flip_y)
+
+    def gl_rows(self, array):
+        """``array`` (rows first) with its rows in GL's order, bottom to top (a view)."""
+        return array[::-1] if self.flip_y else array
 
     def written(self) -> None:
         """Called after a draw or clear changed the arrays (an object's hook: store into attachments)."""
 
 
-def window_surfaces(width: int, height: int) -> Surfaces:
+def window_surfaces(width: int, height: int, flip_y: bool = False) -> Surfaces:
     """The window's buffers: RGBA8 cleared to 0, depth to 1.0 (0xFFFFFF), stencil to 0."""
     return Surfaces(width, height,
                     color=np.zeros((height, width, 4), dtype=np.uint8),
                     depth=np.full((height, width), 0xFFFFFF, dtype=np.uint32),
-                    stencil=np.zeros((height, width), dtype=np.uint8))
+                    stencil=np.zeros((height, width), dtype=np.uint8), flip_y=flip_y)

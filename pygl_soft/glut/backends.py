@@ -27,7 +27,8 @@ class SoftBackend:
     def create_window(self, width: int, height: int, double_buffered: bool) -> None:
         import pygl_soft
 
-        self.ctx = pygl_soft.create_context(width, height)
+        # a real window: Mesa draws window-system framebuffers y-inverted (Y_0_TOP)
+        self.ctx = pygl_soft.create_context(width, height, flip_y=True)
 
     def make_current(self) -> None:
         import pygl_soft
@@ -39,7 +40,8 @@ class SoftBackend:
         from ..core.immediate_calls import flush_vertices
 
         flush_vertices(self.ctx)  # primitives glEnd held back are part of the frame
-        return self.ctx.window.color.copy()
+        window = self.ctx.window
+        return window.gl_rows(window.color).copy()  # the window is y-inverted as Mesa's is
 
 
 class MesaBackend:

@@ -156,7 +156,8 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
     units = [(u, unit_texture(ctx, u)) for u in range(MAX_TEXTURE_UNITS)]
     units = [(u, found) for u, found in units if found is not None]
     clip = transform.transform_points(mvp.m, positions)
-    scale, translate = transform.viewport_xform(ff.viewport, ff.depth_range)
+    flip = ctx.height if ctx.draw_surfaces.flip_y else None  # a window-system framebuffer: Y_0_TOP
+    scale, translate = transform.viewport_xform(ff.viewport, ff.depth_range, flip)
     win = transform.to_window(clip, scale, translate)
     # colours are clamped to [0, 1] at the vertex (GL_CLAMP_VERTEX_COLOR is TRUE); a NaN
     # component becomes 1 (measured: NaN in r, g or a draws as 1.0 exactly)
@@ -389,7 +390,7 @@ def _shaded_groups(s: raster.Setup):
 
 
 def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(None, {})):
-    s = raster.setup_triangle(win, t, ctx.width, ctx.height)
+    s = raster.setup_triangle(win, t, ctx.width, ctx.height, bottom_edge=ctx.draw_surfaces.flip_y)
     if s is None:
         return
     if E.GL_CULL_FACE in ctx.ff.enables:

@@ -12,11 +12,12 @@ first use); the entry points are in ``core/state_calls.py``. The draw
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-__all__ = ["GeomState", "geom_state", "is_front", "culled", "user_clip_planes", "MAX_CLIP_PLANES"]
+__all__ = ["GeomState", "geom_state", "stored_geom_state", "is_front", "culled", "user_clip_planes",
+           "MAX_CLIP_PLANES"]
 
 #: GL_MAX_CLIP_PLANES of llvmpipe (measured: 8)
 MAX_CLIP_PLANES = 8
@@ -43,13 +44,30 @@ class GeomState:
     eye_planes: np.ndarray = field(default_factory=lambda: np.zeros((MAX_CLIP_PLANES, 4), np.float32))
 
 
-def geom_state(ctx) -> GeomState:
-    """The context's :class:`GeomState` (created with the window-sized scissor box)."""
+def stored_geom_state(ctx) -> GeomState:
+    """The context's :class:`GeomState` as GL sets and queries it (created with the window-sized scissor box)."""
     g = getattr(ctx.ff, "geom", None)
     if g is None:
         g = GeomState(scissor=(0, 0, int(ctx.width), int(ctx.height)))
         ctx.ff.geom = g
     return g
+
+
+def geom_state(ctx) -> GeomState:
+    """The state as the rasteriser sees it on the draw framebuffer.
+
+    The stored state itself, except on a y-inverted (window-system)
+    framebuffer, where a copy has the front face inverted
+    (st_atom_rasterizer.c ``front_ccw``) and the scissor box flipped
+    (st_atom_scissor.c: rows ``H - (y + h) .. H - y``).
+    """
+    g = stored_geom_state(ctx)
+    surfaces = getattr(ctx, "draw_surfaces", None)
+    if surfaces is None or not surfaces.flip_y:
+        return g
+    x, y, w, h = g.scissor
+    return replace(g, front_face=GL_CW if g.front_face == GL_CCW else GL_CCW,
+                   scissor=(x, int(surfaces.height) - (y + h), w, h))
 
 
 def is_front(area_negative: bool, front_face: int) -> bool:

@@ -73,7 +73,7 @@ def _fracf(f):
     return F32(f - F32(np.floor(f)))
 
 
-def setup_line(win: np.ndarray, i1: int, i2: int, width: float, fb_w: int, fb_h: int):
+def setup_line(win: np.ndarray, i1: int, i2: int, width: float, fb_w: int, fb_h: int, bottom_edge: bool = False):
     """Set up the line from vertex ``i1`` to ``i2``; returns (Prim, bbox, planes) or None when culled.
 
     ``planes`` is (c, dcdx, dcdy), each (4,) int64, for :func:`coverage`.
@@ -186,9 +186,10 @@ def setup_line(win: np.ndarray, i1: int, i2: int, width: float, fb_w: int, fb_h:
             ya, yb = sx(a[1], yo), sx(b[1], yoe)
             X = [xa - hw, xb - hw, xb + hw, xa + hw]
             Y = [ya, yb, yb, ya]
-    # bounding box (bottom_edge_rule 0: adj = 0)
+    # bounding box (lp_setup_line.c: adj = 1 under a y-inverted window's bottom_edge_rule)
+    adj = 1 if bottom_edge else 0
     x0, x1 = (min(X) + 255) >> 8, ((max(X) + 255) >> 8) - 1
-    y0, y1 = (min(Y) + 255) >> 8, ((max(Y) + 255) >> 8) - 1
+    y0, y1 = (min(Y) + 255 + adj) >> 8, ((max(Y) + 255 + adj) >> 8) - 1
     x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, fb_w - 1), min(y1, fb_h - 1)
     if x1 < x0 or y1 < y0:
         return None
@@ -196,7 +197,7 @@ def setup_line(win: np.ndarray, i1: int, i2: int, width: float, fb_w: int, fb_h:
     nxt = [1, 2, 3, 0]
     dcdy, dcdx = X - X[nxt], Y - Y[nxt]
     c = dcdx * X - dcdy * Y
-    c = c + ((dcdx < 0) | ((dcdx == 0) & (dcdy > 0))).astype(np.int64)
+    c = c + ((dcdx < 0) | ((dcdx == 0) & ((dcdy < 0) if bottom_edge else (dcdy > 0)))).astype(np.int64)
     x1c, y1c = F32(p1[0] - half), F32(p1[1] - half)
 
     def coef(vals):
@@ -302,7 +303,7 @@ def draw_lines(ctx, mode, clip, win, colors, tc, units, flat, extras, masks, sca
         draw_aa_lines(ctx, pairs, win, colors, tc, units, flat, extras, width, const)
         return
     for i1, i2 in pairs:
-        found = setup_line(win, i1, i2, width, ctx.width, ctx.height)
+        found = setup_line(win, i1, i2, width, ctx.width, ctx.height, ctx.draw_surfaces.flip_y)
         if found is None:
             continue
         prim, bbox, planes = found

@@ -34,9 +34,12 @@ F32 = np.float32
 __all__ = ["point_box", "draw_points", "attenuated_sizes", "size_extra", "sprite_rect", "sprite_planes"]
 
 
-def point_box(x: float, y: float, size: float):
-    """The inclusive pixel box (x0, y0, x1, y1) of a legacy point, before the framebuffer clip."""
-    x0, y0 = iround(F32(256) * F32(x)), iround(F32(256) * F32(y))
+def point_box(x: float, y: float, size: float, bottom_edge: bool = False):
+    """The inclusive pixel box (x0, y0, x1, y1) of a legacy point, before the framebuffer clip.
+
+    ``bottom_edge``: a y-inverted window's ``bottom_edge_rule`` (lp_setup_point.c: ``y0 - adj``).
+    """
+    x0, y0 = iround(F32(256) * F32(x)), iround(F32(256) * F32(y)) - (1 if bottom_edge else 0)
     w = max(256, (iround(F32(256) * F32(size)) + 127) & ~255) >> 8
     if w == 1:
         bx, by = x0 >> 8, y0 >> 8
@@ -181,7 +184,8 @@ def draw_points(ctx, win, colors, tc, units, flat, extras, masks, size, const=(N
         from .fragstate import fragment_state
 
         replace = fragment_state(ctx).coord_replace
-        upper_left = raster_state(ctx).sprite_origin == E.GL_LOWER_LEFT  # the target's flip
+        # st_atom_rasterizer.c: UPPER_LEFT ^ Y_0_BOTTOM (a framebuffer object; a y-inverted window is Y_0_TOP)
+        upper_left = (raster_state(ctx).sprite_origin == E.GL_UPPER_LEFT) ^ (not ctx.draw_surfaces.flip_y)
         replaced = [u for u, _ in units if replace >> u & 1]
     for i in np.flatnonzero(np.asarray(masks) == 0):
         p = win[i]
@@ -191,21 +195,26 @@ def draw_points(ctx, win, colors, tc, units, flat, extras, masks, size, const=(N
         s = F32(255) if s > 255 else s
         if sprite:
             X0, Y0, X1, Y1, fw = sprite_rect(p[0], p[1], s)
-            bx0, by0 = max(X0 >> 8, 0), max(Y0 >> 8, 0)
-            bx1, by1 = min(((X1 + 255) >> 8) - 1, ctx.width - 1), min(((Y1 + 255) >> 8) - 1, ctx.height - 1)
+            # a y-inverted window's bottom_edge_rule: the box rounded with adj = 1, and the fill rule's
+            # +1 on the bottom edge (plane[3]) instead of the top (plane[2]): Y0 < 256*py <= Y1
+            bottom = ctx.draw_surfaces.flip_y
+            adj = 1 if bottom else 0
+            bx0, by0 = max(X0 >> 8, 0), max((Y0 + adj) >> 8, 0)
+            bx1, by1 = min(((X1 + 255) >> 8) - 1, ctx.width - 1), min(((Y1 + 255 + adj) >> 8) - 1, ctx.height - 1)
             if bx1 < bx0 or by1 < by0:
                 continue
 
-            def inside(x, y, r=(X0, Y0, X1, Y1)):
+            def inside(x, y, r=(X0, Y0, X1, Y1), bottom=bottom):
                 x, y = np.asarray(x, np.int64) * 256, np.asarray(y, np.int64) * 256
-                return (x >= r[0]) & (x < r[2]) & (y >= r[1]) & (y < r[3])
+                rows = ((y > r[1]) & (y <= r[3])) if bottom else ((y >= r[1]) & (y < r[3]))
+                return (x >= r[0]) & (x < r[2]) & rows
 
             xs, ys, cov = pixel_groups((bx0, by0, bx1, by1), inside)
             planes = {u: sprite_planes(p, fw, upper_left) for u in replaced}
             shade(ctx, Prim((int(i),), int(i), _constant), xs, ys, cov, win, colors, tc, units, flat, extras,
                   const, planes)
             continue
-        bx0, by0, bx1, by1 = point_box(p[0], p[1], s)
+        bx0, by0, bx1, by1 = point_box(p[0], p[1], s, ctx.draw_surfaces.flip_y)
         bx0, by0 = max(bx0, 0), max(by0, 0)
         bx1, by1 = min(bx1, ctx.width - 1), min(by1, ctx.height - 1)
         if bx1 < bx0 or by1 < by0:

@@ -460,7 +460,7 @@ def _run_ops(ctx, st, ops, win, colors, tc, extras, psize, d, flat_keys, const):
                 draw_aa_lines(ctx, pairs, lw, lc, lt, d.units, d.flat, le, width, const)
                 pairs = []
             for i1, i2 in pairs:
-                found = setup_line(lw, i1, i2, width, ctx.width, ctx.height)
+                found = setup_line(lw, i1, i2, width, ctx.width, ctx.height, ctx.draw_surfaces.flip_y)
                 if found is None:
                     continue
                 prim, bbox, planes = found

@@ -48,11 +48,24 @@ def _snap(v: np.ndarray) -> np.ndarray:
         return np.where(ok, np.where(ok, r, 0).astype(np.int64), -(2 ** 31))
 
 
-def setup_triangle(win: np.ndarray, idx, width: int, height: int):
+def _edge_bias(dcdx, dcdy, bottom_edge: bool):
+    """The fill convention's +1 on edge constants: left edges, and horizontal top (or bottom) edges.
+
+    ``bottom_edge``: llvmpipe's ``bottom_edge_rule``, set for a window-system
+    framebuffer (Y_0_TOP, ``st_atom_rasterizer.c``); ``lp_setup_tri.c``.
+    """
+    horizontal = (dcdy < 0) if bottom_edge else (dcdy > 0)
+    return ((dcdx < 0) | ((dcdx == 0) & horizontal)).astype(np.int64)
+
+
+def setup_triangle(win: np.ndarray, idx, width: int, height: int, bottom_edge: bool = False):
     """Set up the triangle ``idx`` (three vertex indices) of window positions ``win`` (N, >=2).
 
     Returns a :class:`Setup`, or None when the triangle is culled (zero
     area, NaN positions, or no pixel box inside the framebuffer).
+    ``bottom_edge``: the bottom-left fill convention of a y-inverted
+    window (horizontal bottom edges own their pixels; the box's rows
+    rounded with ``adj = 1``).
     """
     i0, i1, i2 = (int(i) for i in idx)
     X = _snap(win[[i0, i1, i2], 0])
@@ -73,9 +86,10 @@ def setup_triangle(win: np.ndarray, idx, width: int, height: int):
     dcdx = Y - Y[nxt]
     dcdy = X - X[nxt]
     c = dcdx * X - dcdy * Y
-    c = c + ((dcdx < 0) | ((dcdx == 0) & (dcdy > 0))).astype(np.int64)
+    c = c + _edge_bias(dcdx, dcdy, bottom_edge)
+    adj = 1 if bottom_edge else 0
     x0, x1 = int(X.min()) >> 8, (int(X.max()) - 1) >> 8
-    y0, y1 = int(Y.min()) >> 8, (int(Y.max()) - 1) >> 8
+    y0, y1 = (int(Y.min()) + adj) >> 8, (int(Y.max()) - 1 + adj) >> 8
     x0, y0 = max(x0, 0), max(y0, 0)
     x1, y1 = min(x1, width - 1), min(y1, height - 1)
     if x1 < x0 or y1 < y0:
@@ -114,7 +128,7 @@ class Setups:
         return Setups(*(getattr(self, f)[sel] for f in self.__dataclass_fields__))
 
 
-def setup_triangles(win: np.ndarray, tris: np.ndarray, width: int, height: int) -> Setups:
+def setup_triangles(win: np.ndarray, tris: np.ndarray, width: int, height: int, bottom_edge: bool = False) -> Setups:
     """:func:`setup_triangle` for every row of ``tris`` ((T, 3) vertex indices); the culled ones are left out."""
     tris = np.asarray(tris, np.int64).reshape(-1, 3)
     xy = win[:, :2][tris]                                   # (T, 3, 2)
@@ -130,13 +144,14 @@ def setup_triangles(win: np.ndarray, tris: np.ndarray, width: int, height: int) 
     nxt = [1, 2, 0]
     dcdx = Y - Y[:, nxt]
     dcdy = X - X[:, nxt]
-    c = dcdx * X - dcdy * Y + ((dcdx < 0) | ((dcdx == 0) & (dcdy > 0)))
+    c = dcdx * X - dcdy * Y + _edge_bias(dcdx, dcdy, bottom_edge)
     lo = lambda A: np.minimum(np.minimum(A[:, 0], A[:, 1]), A[:, 2])  # noqa: E731
     hi = lambda A: np.maximum(np.maximum(A[:, 0], A[:, 1]), A[:, 2])  # noqa: E731
     x0 = np.maximum(lo(X) >> 8, 0)
     x1 = np.minimum((hi(X) - 1) >> 8, width - 1)
-    y0 = np.maximum(lo(Y) >> 8, 0)
-    y1 = np.minimum((hi(Y) - 1) >> 8, height - 1)
+    adj = 1 if bottom_edge else 0
+    y0 = np.maximum((lo(Y) + adj) >> 8, 0)
+    y1 = np.minimum((hi(Y) - 1 + adj) >> 8, height - 1)
     ok &= (x1 >= x0) & (y1 >= y0)
     keep = np.nonzero(ok)[0]
     return Setups(keep, order[keep], swapped[keep], c[keep], dcdx[keep], dcdy[keep],

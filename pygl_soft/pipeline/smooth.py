@@ -114,7 +114,7 @@ def _shaded_groups(s):
 
 def _draw_aa_triangle(ctx, t, win, colors, tc, aa, units, flat, extras, const, coverage):
     """One aaline / aapoint triangle through llvmpipe's triangle setup and the lowered fragment shader."""
-    s = raster.setup_triangle(win, t, ctx.width, ctx.height)
+    s = raster.setup_triangle(win, t, ctx.width, ctx.height, bottom_edge=ctx.draw_surfaces.flip_y)
     if s is None:
         return
     xs, ys, cov = _shaded_groups(s)

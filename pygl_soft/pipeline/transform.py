@@ -43,13 +43,21 @@ def transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
     return out.astype(F32)
 
 
-def viewport_xform(viewport, depth_range):
-    """(scale, translate), each (3,) float32, from glViewport / glDepthRange."""
+def viewport_xform(viewport, depth_range, flip_height: int | None = None):
+    """(scale, translate), each (3,) float32, from glViewport / glDepthRange.
+
+    ``flip_height``: the height of a y-inverted (window-system) framebuffer;
+    st_atom_viewport.c then negates the y scale and takes ``translate_y =
+    fb_height - translate_y`` (float32), so window y runs top to bottom.
+    """
     x, y, w, h = (F32(v) for v in viewport)
     hw, hh = F32(F32(0.5) * w), F32(F32(0.5) * h)
     n, f = float(depth_range[0]), float(depth_range[1])
     scale = np.array([hw, hh, F32(0.5 * (f - n))], F32)
     translate = np.array([F32(hw + x), F32(hh + y), F32(0.5 * (n + f))], F32)
+    if flip_height is not None:
+        scale[1] = -scale[1]
+        translate[1] = F32(F32(flip_height) - translate[1])
     return scale, translate
 
 

@@ -146,7 +146,7 @@ def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(
     if tris.shape[0] == 0:
         return
     win = np.asarray(win, F32)
-    s = raster.setup_triangles(win, tris, ctx.width, ctx.height)
+    s = raster.setup_triangles(win, tris, ctx.width, ctx.height, bottom_edge=ctx.draw_surfaces.flip_y)
     enables = ctx.ff.enables
     g = geom_state(ctx)
     front = _fronts(s.swapped, g.front_face)
