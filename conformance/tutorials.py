@@ -48,6 +48,7 @@ PROGRAMS = {
     "display_lists.py": ((1, 3, 8), None),
     "multitexture_lightmap.py": ((1, 3), None),
     "cubemap_reflection.py": ((1, 3), None),
+    "sphere_map_quadrics.py": ((1, 6), None),
 }
 
 
