@@ -94,6 +94,26 @@ def run_readpixels(long: bool) -> FamilyResult:
     return result
 
 
+def run_tutorials() -> FamilyResult:
+    """The tutorial corpus (conformance/tutorials.py): unmodified GLUT programs, pygl_soft against PyOpenGL + Mesa."""
+    from . import tutorials as T
+
+    result = FamilyResult("tutorial-programs")
+    for case in T.cases():
+        fig = T.run_case(case)
+        result.cases += 1
+        result.compared += fig.pixels
+        result.agreed += fig.exact
+        result.soft_seconds += fig.soft_seconds if fig.soft_seconds == fig.soft_seconds else 0.0
+        result.mesa_seconds += fig.mesa_seconds if fig.mesa_seconds == fig.mesa_seconds else 0.0
+        if not fig.identical:
+            known = case.id in T.EXPECTED_FAILURES
+            result.mismatches.append((case.id, str(fig), "expected failure" if known else "NEW"))
+    result.notes = (f"{len(T.PROGRAMS)} programs of examples/tutorials/, each run in its own process on both sides "
+                    "(times: the program's run up to the frame)")
+    return result
+
+
 def run_pipeline_bench(repeat: int) -> list:
     """The pipeline benchmarks (conformance/bench_pipeline.py): 512x512 frames on both devices in the same run.
 
@@ -240,7 +260,7 @@ def main(argv=None) -> int:
         results = [run_state_fuzz(args.fuzz_sequences, args.fuzz_length, args.seed), *run_format_sweeps(),
                    run_readpixels(not args.quick),
                    run_mipmaps(not args.quick), sampler_result, *run_gl_scenes(not args.quick, Path(args.report)),
-                   *run_pipeline_bench(3 if args.quick else 11)]
+                   run_tutorials(), *run_pipeline_bench(3 if args.quick else 11)]
     print(table(results))
     print(sampler_table(sampler_rows))
     from pygl_soft.reference import open_mesa
