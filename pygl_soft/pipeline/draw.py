@@ -59,9 +59,9 @@ from . import interp, raster, transform
 from .clip import clip_masks, clip_triangle, pipeline_triangles
 from .geomstate import culled, geom_state, is_front, user_clip_planes
 from .fragment import (FLAT_EXTRAS, FRAGMENT_CAPS, alpha_passes, apply_units, color_ops, interpolate_extras,
-                       sample_unit, unit_texture, vertex_extras, write_colors)
+                       sample_unit, unit_texture, vertex_extras)
 from .primitives import triangle_indices
-from .stencil import stencil_depth
+from .depthstore import depth_values, store
 from .texgen import generate
 from .state import MAX_TEXTURE_UNITS
 from .validate import update_state
@@ -89,11 +89,6 @@ _OFFSET_CAPS = {E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON
 #: draw a draw's triangles together (:func:`.tribatch.draw_triangles`); False: one by one
 #: (:func:`_draw_triangle`, the reference the batched path is tested against)
 TRIANGLE_BATCH = True
-
-_DEPTH_TESTS = {
-    E.GL_NEVER: lambda a, b: np.zeros(a.shape, bool), E.GL_LESS: np.less, E.GL_EQUAL: np.equal,
-    E.GL_LEQUAL: np.less_equal, E.GL_GREATER: np.greater, E.GL_NOTEQUAL: np.not_equal,
-    E.GL_GEQUAL: np.greater_equal, E.GL_ALWAYS: lambda a, b: np.ones(a.shape, bool)}
 
 
 def _check_supported(ctx):
@@ -451,26 +446,7 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
         if _OFFSET_CAPS & ctx.ff.enables:
             with np.errstate(all="ignore"):
                 z = (z + polygon_offset(geom_state(ctx), p)).astype(F32)
-        with np.errstate(invalid="ignore"):
-            z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
-            zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)
-    if E.GL_STENCIL_TEST in ctx.ff.enables and ctx.stencil is not None:  # no stencil buffer: no test
-        # pipeline/stencil.py: the stencil test, then the depth test on what passes it; the
-        # back-face state for back-facing triangles (the facing as culling reads it)
-        g = geom_state(ctx)
-        face = 0 if is_front(s.order[0] != int(t[0]), g.front_face) else 1
-        test = None if zi is None else (
-            lambda sel: _DEPTH_TESTS[ctx.ff.depth_func](zi[sel], ctx.depth[py[sel], px[sel]]))
-        s_pass, z_pass = stencil_depth(ctx, face, px, py, test)
-        passed = s_pass & z_pass
-        px, py, out = px[passed], py[passed], out[passed]
-        if zi is not None:
-            zi = zi[passed]
-            if ctx.ff.depth_mask:
-                ctx.depth[py, px] = zi
-    elif zi is not None:
-        passed = _DEPTH_TESTS[ctx.ff.depth_func](zi, ctx.depth[py, px])
-        px, py, out, zi = px[passed], py[passed], out[passed], zi[passed]
-        if ctx.ff.depth_mask:
-            ctx.depth[py, px] = zi
-    ctx.color[py, px] = write_colors(ctx, out, ctx.color[py, px])
+        zi = depth_values(z)
+    # the back-face stencil state for back-facing triangles (the facing as culling reads it)
+    face = 0 if is_front(s.order[0] != int(t[0]), geom_state(ctx).front_face) else 1
+    store(ctx, face, px, py, zi, out)

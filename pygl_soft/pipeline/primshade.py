@@ -19,17 +19,12 @@ import numpy as np
 
 from ..core import enums as E
 from . import interp
-from .fragment import FLAT_EXTRAS, alpha_passes, apply_units, color_ops, sample_unit, write_colors
-from .stencil import stencil_depth
+from .depthstore import depth_values, store
+from .fragment import FLAT_EXTRAS, alpha_passes, apply_units, color_ops, sample_unit
 
 F32 = np.float32
 
 __all__ = ["Prim", "pixel_groups", "shade"]
-
-_DEPTH_TESTS = {
-    E.GL_NEVER: lambda a, b: np.zeros(a.shape, bool), E.GL_LESS: np.less, E.GL_EQUAL: np.equal,
-    E.GL_LEQUAL: np.less_equal, E.GL_GREATER: np.greater, E.GL_NOTEQUAL: np.not_equal,
-    E.GL_GEQUAL: np.greater_equal, E.GL_ALWAYS: lambda a, b: np.ones(a.shape, bool)}
 
 
 @dataclass
@@ -119,25 +114,8 @@ def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extr
     if E.GL_DEPTH_TEST in ctx.ff.enables and ctx.depth is not None:  # no depth buffer: no test
         # the position's z is a linear plane; lp_bld_depth: clamp to [0, 1], rint(z * 16777215)
         z = interp.evaluate(prim.coef(win[v, 2:3].astype(F32)), px, py)[:, 0]
-        with np.errstate(invalid="ignore"):
-            z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
-            zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)
-    if E.GL_STENCIL_TEST in ctx.ff.enables and ctx.stencil is not None:  # no stencil buffer: no test
-        # pipeline/stencil.py, the front state: llvmpipe's point and line setup pass
-        # frontfacing = TRUE (no face slot in a fixed-function fragment shader), so even the
-        # edges of a back-facing glPolygonMode(GL_LINE) polygon use it (measured)
-        test = None if zi is None else (
-            lambda sel: _DEPTH_TESTS[ctx.ff.depth_func](zi[sel], ctx.depth[py[sel], px[sel]]))
-        s_pass, z_pass = stencil_depth(ctx, 0, px, py, test)
-        passed = s_pass & z_pass
-        px, py, out = px[passed], py[passed], out[passed]
-        if zi is not None:
-            zi = zi[passed]
-            if ctx.ff.depth_mask:
-                ctx.depth[py, px] = zi
-    elif zi is not None:
-        passed = _DEPTH_TESTS[ctx.ff.depth_func](zi, ctx.depth[py, px])
-        px, py, out, zi = px[passed], py[passed], out[passed], zi[passed]
-        if ctx.ff.depth_mask:
-            ctx.depth[py, px] = zi
-    ctx.color[py, px] = write_colors(ctx, out, ctx.color[py, px])
+        zi = depth_values(z)
+    # the front stencil state: llvmpipe's point and line setup pass frontfacing = TRUE (no face
+    # slot in a fixed-function fragment shader), so even the edges of a back-facing
+    # glPolygonMode(GL_LINE) polygon use it (measured)
+    store(ctx, 0, px, py, zi, out)

@@ -33,9 +33,9 @@ import numpy as np
 
 from ..core import enums as E
 from . import interp, raster
-from .fragment import alpha_passes, apply_units, color_ops, interpolate_extras, sample_unit, write_colors
+from .depthstore import depth_values, store
+from .fragment import alpha_passes, apply_units, color_ops, interpolate_extras, sample_unit
 from .geomstate import geom_state, is_front
-from .stencil import stencil_depth
 
 F32 = np.float32
 
@@ -46,11 +46,6 @@ for _name in ("atan2f", "cosf", "sinf", "sqrtf"):
     getattr(_libm, _name).restype = ctypes.c_float
 _libm.atan2f.argtypes = [ctypes.c_float, ctypes.c_float]
 _libm.cosf.argtypes = _libm.sinf.argtypes = _libm.sqrtf.argtypes = [ctypes.c_float]
-
-_DEPTH_TESTS = {
-    E.GL_NEVER: lambda a, b: np.zeros(a.shape, bool), E.GL_LESS: np.less, E.GL_EQUAL: np.equal,
-    E.GL_LEQUAL: np.less_equal, E.GL_GREATER: np.greater, E.GL_NOTEQUAL: np.not_equal,
-    E.GL_GEQUAL: np.greater_equal, E.GL_ALWAYS: lambda a, b: np.ones(a.shape, bool)}
 
 
 def _f(x) -> np.float32:
@@ -161,27 +156,9 @@ def _draw_aa_triangle(ctx, t, win, colors, tc, aa, units, flat, extras, const, c
     zi = None
     if E.GL_DEPTH_TEST in ctx.ff.enables and ctx.depth is not None:
         z = interp.evaluate(interp.planes(terms, p[:, 2:3]), px, py)[:, 0]
-        with np.errstate(invalid="ignore"):
-            z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
-            zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)
-    if E.GL_STENCIL_TEST in ctx.ff.enables and ctx.stencil is not None:
-        # the no-cull rasteriser's front_ccw = 1 (no framebuffer flip): GL_CW's reading of the area
-        face = 0 if is_front(s.order[0] != int(t[0]), E.GL_CW) else 1
-        test = None if zi is None else (
-            lambda sel: _DEPTH_TESTS[ctx.ff.depth_func](zi[sel], ctx.depth[py[sel], px[sel]]))
-        s_pass, z_pass = stencil_depth(ctx, face, px, py, test)
-        passed = s_pass & z_pass
-        px, py, out = px[passed], py[passed], out[passed]
-        if zi is not None:
-            zi = zi[passed]
-            if ctx.ff.depth_mask:
-                ctx.depth[py, px] = zi
-    elif zi is not None:
-        passed = _DEPTH_TESTS[ctx.ff.depth_func](zi, ctx.depth[py, px])
-        px, py, out, zi = px[passed], py[passed], out[passed], zi[passed]
-        if ctx.ff.depth_mask:
-            ctx.depth[py, px] = zi
-    ctx.color[py, px] = write_colors(ctx, out, ctx.color[py, px])
+        zi = depth_values(z)
+    # the no-cull rasteriser's front_ccw = 1 (no framebuffer flip): GL_CW's reading of the area
+    store(ctx, 0 if is_front(s.order[0] != int(t[0]), E.GL_CW) else 1, px, py, zi, out)
 
 
 def _emit(ctx, src, pos, var, tris, win, colors, tc, units, flat, extras, const, coverage):

@@ -47,6 +47,7 @@ from . import interp, raster
 from .fragment import (FLAT_EXTRAS, TARGET_NAMES, alpha_passes, apply_units, color_ops, sample_unit,
                        unit_quad_local, write_colors)
 from .geomstate import culled, geom_state, is_front
+from .depthstore import DEPTH_TESTS, depth_values
 from .stencil import stencil_depth
 
 F32 = np.float32
@@ -60,11 +61,6 @@ CHUNK_GROUPS = 1 << 17
 _FRAGMENT_EXTRAS = {"secondary": 3, "fog": 1}
 
 _OFFSET_CAPS = {E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT}
-
-_DEPTH_TESTS = {
-    E.GL_NEVER: lambda a, b: np.zeros(a.shape, bool), E.GL_LESS: np.less, E.GL_EQUAL: np.equal,
-    E.GL_LEQUAL: np.less_equal, E.GL_GREATER: np.greater, E.GL_NOTEQUAL: np.not_equal,
-    E.GL_GEQUAL: np.greater_equal, E.GL_ALWAYS: lambda a, b: np.ones(a.shape, bool)}
 
 
 def _fronts(swapped: np.ndarray, front_face: int) -> np.ndarray:
@@ -340,11 +336,10 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
         else:
             py, px = np.divmod(lin, fb_w)
         z = interp.evaluate_at(interp.planes_batch(terms, p[:, :, 2:3]), ftri, px, py)[:, 0]
-        with np.errstate(all="ignore"):
-            if _OFFSET_CAPS & enables:
+        if _OFFSET_CAPS & enables:
+            with np.errstate(all="ignore"):
                 z = (z + polygon_offsets(g, p)[ftri]).astype(F32)
-            z = np.clip(np.nan_to_num(z, nan=0.0), F32(0), F32(1)).astype(F32)
-            zi = np.rint((z * F32(16777215)).astype(F32)).astype(np.uint32)
+        zi = depth_values(z)
     stencil = E.GL_STENCIL_TEST in enables and ctx.stencil is not None  # no stencil buffer: no test
     face = np.where(front[ftri], 0, 1) if stencil else None
     if not stencil and E.GL_BLEND not in enables and s.order.shape[0] > 1 and _resolve_last(ctx, lin, out, zi):
@@ -407,7 +402,7 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
             once = True  # one winner per pixel left
         else:
             won = None
-        passed = _DEPTH_TESTS[ctx.ff.depth_func](zi, old)
+        passed = DEPTH_TESTS[ctx.ff.depth_func](zi, old)
         keep = passed if won is None else passed & won
         lin, out, zi, idx = lin[keep], out[keep], zi[keep], idx[keep]
         if ctx.ff.depth_mask:
@@ -443,11 +438,11 @@ def _resolve(ctx, idx, lin, out, zi, face) -> None:
         py, px = np.divmod(lin, ctx.width)
         # pipeline/stencil.py: the stencil test, then the depth test on what passes it
         test = None if zi is None else (
-            lambda m: _DEPTH_TESTS[ctx.ff.depth_func](zi[m], ctx.depth[py[m], px[m]]))
+            lambda m: DEPTH_TESTS[ctx.ff.depth_func](zi[m], ctx.depth[py[m], px[m]]))
         s_pass, z_pass = stencil_depth(ctx, face, px, py, test)
         passed = s_pass & z_pass
     elif zi is not None:
-        passed = _DEPTH_TESTS[ctx.ff.depth_func](
+        passed = DEPTH_TESTS[ctx.ff.depth_func](
             zi, ctx.depth[lin // ctx.width, lin % ctx.width] if depth is None else depth[lin])
     else:
         passed = None
