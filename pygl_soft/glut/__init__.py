@@ -249,7 +249,6 @@ def glutGet(state) -> int:
     """Window, screen and clock state, as freeglut's glutGet answers it (-1 for what it does not know)."""
     state = int(state)
     win = GLUT.window
-    mode = win.mode if win is not None else GLUT.init_mode
     C = _C
     table = {
         C.GLUT_ELAPSED_TIME: GLUT.loop.now_ms,
@@ -272,5 +271,4 @@ def glutGet(state) -> int:
             C.GLUT_WINDOW_NUM_SAMPLES: 0, C.GLUT_WINDOW_STEREO: 0, C.GLUT_WINDOW_PARENT: 0,
             C.GLUT_WINDOW_NUM_CHILDREN: 0, C.GLUT_WINDOW_CURSOR: 0, C.GLUT_WINDOW_FORMAT_ID: 0,
         })
-    del mode
     return int(table.get(state, -1))
