@@ -405,7 +405,8 @@ def guard(fn):
             ctx.call_log.append((name, tuple(_snapshot(a) for a in args)))
             ctx.record_error(E.GL_INVALID_OPERATION, f"{name}: not allowed between glBegin and glEnd")
             return 0
-        if not _keeps_batch(ctx, name, args):
+        # only a held primitive needs the check (flush_vertices does nothing otherwise)
+        if getattr(ctx.ff.immediate, "pending", None) is not None and not _keeps_batch(ctx, name, args):
             flush_vertices(ctx)
         unit = ctx.active_unit
         result = fn(*args)

@@ -57,7 +57,7 @@ import numpy as np
 from ..core import enums as E
 from . import interp, raster, transform
 from .clip import clip_masks, clip_triangle, pipeline_triangles
-from .geomstate import culled, geom_state, is_front, user_clip_planes
+from .geomstate import culled, geom_state, is_front, scissored, user_clip_planes
 from .fragment import (FLAT_EXTRAS, FRAGMENT_CAPS, alpha_passes, apply_units, color_ops, interpolate_extras,
                        sample_unit, unit_texture, vertex_extras)
 from .primitives import triangle_indices
@@ -394,9 +394,7 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
         if culled(g, is_front(s.order[0] != int(t[0]), g.front_face)):
             return
     xs, ys, cov = _shaded_groups(s)
-    if E.GL_SCISSOR_TEST in ctx.ff.enables:
-        sx, sy, sw, sh = geom_state(ctx).scissor
-        cov = cov & (xs >= sx) & (xs < sx + sw) & (ys >= sy) & (ys < sy + sh)
+    cov = scissored(ctx, xs, ys, cov)
     if not cov.any():
         return
     order = list(s.order)

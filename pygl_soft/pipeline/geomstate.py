@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-__all__ = ["GeomState", "geom_state", "stored_geom_state", "is_front", "culled", "user_clip_planes",
+__all__ = ["GeomState", "geom_state", "stored_geom_state", "scissored", "is_front", "culled", "user_clip_planes",
            "MAX_CLIP_PLANES"]
 
 #: GL_MAX_CLIP_PLANES of llvmpipe (measured: 8)
@@ -26,6 +26,7 @@ GL_CLIP_PLANE0 = 0x3000
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 GL_CW, GL_CCW = 0x0900, 0x0901
 GL_FILL = 0x1B02
+GL_SCISSOR_TEST = 0x0C11
 
 
 @dataclass
@@ -68,6 +69,14 @@ def geom_state(ctx) -> GeomState:
     x, y, w, h = g.scissor
     return replace(g, front_face=GL_CW if g.front_face == GL_CCW else GL_CCW,
                    scissor=(x, int(surfaces.height) - (y + h), w, h))
+
+
+def scissored(ctx, xs: np.ndarray, ys: np.ndarray, cov: np.ndarray) -> np.ndarray:
+    """``cov`` limited to the scissor box (as the rasteriser sees it) when GL_SCISSOR_TEST is enabled."""
+    if GL_SCISSOR_TEST not in ctx.ff.enables:
+        return cov
+    sx, sy, sw, sh = geom_state(ctx).scissor
+    return cov & (xs >= sx) & (xs < sx + sw) & (ys >= sy) & (ys < sy + sh)
 
 
 def is_front(area_negative: bool, front_face: int) -> bool:

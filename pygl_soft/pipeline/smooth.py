@@ -35,7 +35,7 @@ from ..core import enums as E
 from . import interp, raster
 from .depthstore import depth_values, store
 from .fragment import alpha_passes, apply_units, color_ops, interpolate_extras, sample_unit
-from .geomstate import geom_state, is_front
+from .geomstate import is_front, scissored
 
 F32 = np.float32
 
@@ -113,9 +113,7 @@ def _draw_aa_triangle(ctx, t, win, colors, tc, aa, units, flat, extras, const, c
     if s is None:
         return
     xs, ys, cov = _shaded_groups(s)
-    if E.GL_SCISSOR_TEST in ctx.ff.enables:
-        sx, sy, sw, sh = geom_state(ctx).scissor
-        cov = cov & (xs >= sx) & (xs < sx + sw) & (ys >= sy) & (ys < sy + sh)
+    cov = scissored(ctx, xs, ys, cov)
     if not cov.any():
         return
     order = list(s.order)
