@@ -991,6 +991,37 @@ def compare_buffers(ctx, gl):
     return st.size + depth.size, int((d_st == 0).sum() + (d_z == 0).sum()), int(max(d_st.max(), d_z.max()))
 
 
+def case_scissor(g, prim: str):
+    """The scissor box on points, wide points, sprites, lines, stippled lines and GL_LINE polygons."""
+    g.glEnable(E.GL_SCISSOR_TEST)
+    g.glScissor(9, 13, 37, 29)
+    if prim == "points":
+        g.glPointSize(5.0)
+    elif prim == "sprites":
+        g.glEnable(E.GL_POINT_SPRITE)
+        g.glPointSize(6.5)
+    elif prim == "stipple":
+        g.glEnable(E.GL_LINE_STIPPLE)
+        g.glLineStipple(2, 0x3C5A)
+    elif prim == "polygon-line":
+        g.glPolygonMode(E.GL_FRONT_AND_BACK, E.GL_LINE)
+    if prim == "polygon-line":
+        g.glBegin(E.GL_TRIANGLES)
+        for k in range(4):
+            for a in (0.0, 2.1, 4.2):
+                g.glColor3f(0.2 + 0.2 * k, 1.0 - 0.2 * k, a / 4.2)
+                g.glVertex2f(0.9 * np.cos(a + k) * (1 - 0.2 * k), 0.9 * np.sin(a + k) * (1 - 0.2 * k))
+        g.glEnd()
+        return _read(g)
+    mode = E.GL_POINTS if prim in ("points", "sprites") else E.GL_LINES
+    g.glBegin(mode)
+    for k in range(24):
+        g.glColor3f(k / 23.0, 1.0 - k / 23.0, 0.5)
+        g.glVertex2f(-0.95 + 0.08 * k, 0.9 * np.sin(0.7 * k))
+    g.glEnd()
+    return _read(g)
+
+
 def cases() -> dict:
     """id -> a function of ``g`` drawing the scene and returning the read-back."""
     c = {
@@ -1017,6 +1048,8 @@ def cases() -> dict:
     for width in (1.5, 2.0, 2.5, 3.0, 4.0, 7.5):
         c[f"star-wide-{width:g}"] = (lambda w: lambda g: case_star(g, width=w))(width)
     c["textured-wide-3"] = lambda g: case_textured(g, 3.0)
+    for prim in ("points", "sprites", "lines", "stipple", "polygon-line"):
+        c[f"scissor-{prim}"] = (lambda p: lambda g: case_scissor(g, p))(prim)
     c["clipped-wide-4"] = lambda g: case_clipped(g, width=4.0)
     for size in (1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 9.5):
         c[f"points-{size:g}"] = (lambda s: lambda g: case_points(g, s))(size)

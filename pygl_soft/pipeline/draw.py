@@ -76,7 +76,7 @@ _HARMLESS = {E.GL_DITHER, E.GL_MULTISAMPLE, E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL
              E.GL_STENCIL_TEST,  # triangles: pipeline/stencil.py (points and lines: not yet)
              E.GL_NORMALIZE, E.GL_RESCALE_NORMAL,  # normals: pipeline/normals.py (texgen)
              E.GL_LINE_STIPPLE,  # pipeline/lines.py (stipple_lines); polygons ignore it
-             E.GL_CULL_FACE, E.GL_SCISSOR_TEST,  # triangles: pipeline/geomstate.py
+             E.GL_CULL_FACE, E.GL_SCISSOR_TEST,  # pipeline/geomstate.py (the scissor: every primitive)
              *range(0x3000, 0x3008),  # GL_CLIP_PLANE0..7: pipeline/clip.py
              E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT,
              E.GL_POINT_SPRITE,  # pipeline/points.py (sprite quads, GL_COORD_REPLACE)

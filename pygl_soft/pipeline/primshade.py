@@ -20,6 +20,7 @@ import numpy as np
 from ..core import enums as E
 from . import interp
 from .depthstore import depth_values, store
+from .geomstate import scissored
 from .fragment import FLAT_EXTRAS, alpha_passes, apply_units, color_ops, sample_unit
 
 F32 = np.float32
@@ -73,6 +74,7 @@ def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extr
     units' coordinates (point sprites' GL_COORD_REPLACE, :func:`.points.sprite_planes`).
     """
     tc_planes = tc_planes or {}
+    cov = scissored(ctx, xs, ys, cov)  # the scissor box masks points' and lines' pixels as triangles'
     if not cov.any():
         return
     v = list(prim.verts)
