@@ -18,7 +18,17 @@ rendering, LINEAR_MIPMAP_LINEAR), render into cube-map faces, depth and
 stencil in the framebuffer, no depth buffer, glCopyTexSubImage2D and
 glReadPixels from a framebuffer, colour formats with fewer channels, draw
 and read buffers, deleting what is bound, and the error cases (incomplete
-framebuffers, bad attachments, every status).
+framebuffers, bad attachments, every status). Attachment formats: every
+depth format, texture and renderbuffer (``depth-*``: a clear, a depth-tested
+scene and a polygon-offset ladder, depth read back in four types, copied
+into Z24 and Z32F textures), shadow maps rendered into each depth texture
+format and compared through the texture matrix (``shadow-*``, with and
+without polygon offset: ``shadow-acne-*``), float colour formats
+(``format-rgba32f`` ... : the fragment colour read back unquantised, clears
+out of range, scissored and channel-masked), the other unorm widths
+(``format-scene-*``, and blending into RGB565 / RGBA4 / RGB5_A1) and several
+draw buffers of mixed formats (``draw-buffers-*``, with glDrawBuffers'
+errors).
 
 Run as a script for the table: ``python -m conformance.scenes_fbo``.
 """
@@ -483,8 +493,9 @@ def _read_from_fbo(g):
     g.glGetError()
 
 
-def _format_case(internal):
-    """Blend into a texture of ``internal`` (dst colour and alpha read back), then show it."""
+def _format_case(internal, copy=True):
+    """Blend into a texture of ``internal`` (dst colour and alpha read back), then show it
+    (``copy``: glCopyTexImage2D from it too)."""
     def body(g):
         tex = _color_texture(g, 32, 32, internal)
         g.glTexSubImage2D(E.GL_TEXTURE_2D, 0, 0, 0, 32, 32, E.GL_RGBA, E.GL_UNSIGNED_BYTE,
@@ -503,10 +514,11 @@ def _format_case(internal):
         g.glDisable(E.GL_BLEND)
         g.glReadPixels(0, 0, 32, 32, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
         g.glReadPixels(3, 5, 7, 4, E.GL_RGBA, E.GL_FLOAT)
-        copy = g.glGenTextures(1)  # name 2
-        g.glBindTexture(E.GL_TEXTURE_2D, copy)
-        g.glCopyTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 0, 0, 32, 32, 0)
-        g.glGetError()
+        if copy:
+            copied = g.glGenTextures(1)  # name 2
+            g.glBindTexture(E.GL_TEXTURE_2D, copied)
+            g.glCopyTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 0, 0, 32, 32, 0)
+            g.glGetError()
         _show(g, tex, SIZE, filt=E.GL_NEAREST)
     return body
 
@@ -1029,6 +1041,397 @@ def _lines_points(g):
     _show(g, tex, SIZE, filt=E.GL_NEAREST)
 
 
+# ----------------------------------------------------------------------------------------------
+# depth formats (FBO-format helper): every depth format a program can ask for, texture and renderbuffer
+
+#: (id, internal format, texture upload (format, type) or None for a renderbuffer, attachment point)
+DEPTH_FORMATS = (
+    ("z16-tex", E.GL_DEPTH_COMPONENT16, (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_SHORT), E.GL_DEPTH_ATTACHMENT),
+    ("z16-rb", E.GL_DEPTH_COMPONENT16, None, E.GL_DEPTH_ATTACHMENT),
+    ("z24-tex", E.GL_DEPTH_COMPONENT24, (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT), E.GL_DEPTH_ATTACHMENT),
+    ("z24-rb", E.GL_DEPTH_COMPONENT24, None, E.GL_DEPTH_ATTACHMENT),
+    ("z32-tex", E.GL_DEPTH_COMPONENT32, (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT), E.GL_DEPTH_ATTACHMENT),
+    ("z32-rb", E.GL_DEPTH_COMPONENT32, None, E.GL_DEPTH_ATTACHMENT),
+    ("z32f-tex", E.GL_DEPTH_COMPONENT32F, (E.GL_DEPTH_COMPONENT, E.GL_FLOAT), E.GL_DEPTH_ATTACHMENT),
+    ("z32f-rb", E.GL_DEPTH_COMPONENT32F, None, E.GL_DEPTH_ATTACHMENT),
+    ("depth-uint-tex", E.GL_DEPTH_COMPONENT, (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT), E.GL_DEPTH_ATTACHMENT),
+    ("depth-float-tex", E.GL_DEPTH_COMPONENT, (E.GL_DEPTH_COMPONENT, E.GL_FLOAT), E.GL_DEPTH_ATTACHMENT),
+    ("depth-rb", E.GL_DEPTH_COMPONENT, None, E.GL_DEPTH_ATTACHMENT),
+    ("d24s8-tex", E.GL_DEPTH24_STENCIL8, (E.GL_DEPTH_STENCIL, E.GL_UNSIGNED_INT_24_8), E.GL_DEPTH_STENCIL_ATTACHMENT),
+    ("d24s8-rb", E.GL_DEPTH24_STENCIL8, None, E.GL_DEPTH_STENCIL_ATTACHMENT),
+    ("d32fs8-tex", E.GL_DEPTH32F_STENCIL8, (E.GL_DEPTH_STENCIL, E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV),
+     E.GL_DEPTH_STENCIL_ATTACHMENT),
+    ("d32fs8-rb", E.GL_DEPTH32F_STENCIL8, None, E.GL_DEPTH_STENCIL_ATTACHMENT),
+)
+#: the read-backs each depth case records: (format, type)
+DEPTH_READS = ((E.GL_DEPTH_COMPONENT, E.GL_FLOAT), (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT),
+               (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_SHORT), (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_BYTE))
+
+
+def _depth_fbo(g, internal, upload, point, size, color=True):
+    """A framebuffer with an RGBA8 colour texture (name returned) and a depth attachment of ``internal``.
+
+    Returns (fbo, colour texture or 0, depth texture or renderbuffer name).
+    """
+    tex = _color_texture(g, size, size) if color else 0
+    if upload is None:
+        depth = _renderbuffer(g, internal, size, size)
+        g.glGetRenderbufferParameteriv(E.GL_RENDERBUFFER, E.GL_RENDERBUFFER_DEPTH_SIZE)
+        g.glGetRenderbufferParameteriv(E.GL_RENDERBUFFER, E.GL_RENDERBUFFER_STENCIL_SIZE)
+    else:
+        depth = g.glGenTextures(1)
+        g.glBindTexture(E.GL_TEXTURE_2D, depth)
+        g.glTexImage2D(E.GL_TEXTURE_2D, 0, internal, size, size, 0, upload[0], upload[1], None)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MAG_FILTER, E.GL_NEAREST)
+    fbo = g.glGenFramebuffers(1)
+    g.glBindFramebuffer(E.GL_FRAMEBUFFER, fbo)
+    if color:
+        g.glFramebufferTexture2D(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0, E.GL_TEXTURE_2D, tex, 0)
+    else:
+        g.glDrawBuffer(E.GL_NONE)
+        g.glReadBuffer(E.GL_NONE)
+    if upload is None:
+        g.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, point, E.GL_RENDERBUFFER, depth)
+    else:
+        g.glFramebufferTexture2D(E.GL_FRAMEBUFFER, point, E.GL_TEXTURE_2D, depth, 0)
+    g.glCheckFramebufferStatus(E.GL_FRAMEBUFFER)
+    for pname in (E.GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, E.GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
+                  E.GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE):
+        g.glGetFramebufferAttachmentParameteriv(E.GL_FRAMEBUFFER, E.GL_DEPTH_ATTACHMENT, pname)
+    return fbo, tex, depth
+
+
+def _offset_ladder(g, func=E.GL_LESS):
+    """Coplanar sloped quads redrawn with growing polygon offsets (units and factor): what passes shows the mrd."""
+    g.glEnable(E.GL_DEPTH_TEST)
+    g.glDepthFunc(func)
+    _perspective(g, rotate=25.0)
+    base = ((-1.4, -1.1, -2.5), (1.3, -1.2, -3.5), (1.2, 1.1, -6.0), (-1.1, 1.3, -4.0))
+    _quad(g, base, color=(0.2, 0.2, 0.9, 1.0))
+    g.glEnable(E.GL_POLYGON_OFFSET_FILL)
+    for k, (factor, units) in enumerate(((0.0, -0.5), (0.0, -1.0), (0.0, -2.0), (-0.25, -1.0), (-1.0, 0.0))):
+        g.glPolygonOffset(factor, units)
+        x0 = -1.0 + 0.4 * k
+        part = ((x0, -1.0, -3.0), (x0 + 0.35, -1.0, -3.2), (x0 + 0.35, 1.0, -4.8), (x0, 1.0, -4.6))
+        g.glDepthFunc(func)
+        # the same plane as ``base``: drawn on the base quad's plane by interpolating its corners
+        g.glColor4f(0.9, 0.3 + 0.15 * k, 0.1, 1.0)
+        g.glBegin(E.GL_QUADS)
+        for (x, y, _z) in part:
+            u, v = (x + 1.4) / 2.7, (y + 1.2) / 2.5
+            p = [(1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d
+                 for a, b, c, d in zip(base[0], base[1], base[2], base[3])]
+            g.glVertex3f(x, y, p[2])
+        g.glEnd()
+    g.glDisable(E.GL_POLYGON_OFFSET_FILL)
+    g.glPolygonOffset(0.0, 0.0)
+    g.glDepthFunc(E.GL_LESS)
+
+
+def _depth_format_case(internal, upload, point, clear=0.6180339887):
+    """Clear, a depth-tested scene and a polygon-offset ladder into a depth attachment of ``internal``;
+    depth read back in four types, copied into a Z24 and a Z32F texture, then the colour shown."""
+    def body(g):
+        copies = g.glGenTextures(2)  # names 1, 2
+        fbo, tex, depth = _depth_fbo(g, internal, upload, point, 32)
+        g.glClearDepth(clear)
+        g.glViewport(0, 0, 32, 32)
+        g.glClearColor(0.1, 0.2, 0.3, 0.4)
+        g.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT)
+        for fmt, typ in DEPTH_READS:
+            g.glReadPixels(0, 0, 4, 4, fmt, typ)
+        g.glEnable(E.GL_DEPTH_TEST)
+        _perspective(g, rotate=20.0)
+        _quad(g, ((-1.5, -1.2, -3.0), (1.2, -1.0, -2.0), (1.0, 1.3, -4.5), (-1.3, 1.0, -5.0)),
+              color=(1.0, 0.8, 0.6, 0.9))
+        _quad(g, ((-1.4, 0.9, -2.2), (1.3, 1.2, -4.8), (1.1, -1.3, -4.0), (-1.2, -1.1, -2.1)),
+              color=(0.5, 1.0, 0.7, 1.0))
+        g.glDepthFunc(E.GL_GREATER)
+        _quad(g, ((-0.4, -0.4, -2.6), (0.5, -0.4, -2.6), (0.5, 0.5, -9.0), (-0.4, 0.5, -9.0)),
+              color=(0.0, 0.0, 1.0, 1.0))
+        g.glDepthFunc(E.GL_LESS)
+        g.glClearDepth(1.0)
+        g.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT)
+        _offset_ladder(g)
+        g.glDisable(E.GL_DEPTH_TEST)
+        for fmt, typ in DEPTH_READS:
+            g.glReadPixels(0, 0, 32, 32, fmt, typ)
+        g.glGetError()
+        for name, dst in zip(copies, (E.GL_DEPTH_COMPONENT24, E.GL_DEPTH_COMPONENT32F)):
+            g.glBindTexture(E.GL_TEXTURE_2D, name)
+            g.glCopyTexImage2D(E.GL_TEXTURE_2D, 0, dst, 1, 2, 28, 27, 0)
+        g.glGetError()
+        _show(g, tex, SIZE, filt=E.GL_NEAREST)
+    return body
+
+
+def _depth_format_cases() -> list:
+    out = []
+    for cid, internal, upload, point in DEPTH_FORMATS:
+        textures = [(E.GL_TEXTURE_2D, 1, 0, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT),
+                    (E.GL_TEXTURE_2D, 2, 0, E.GL_DEPTH_COMPONENT, E.GL_FLOAT)]
+        if upload is not None:  # the attached depth texture itself: 4 (after the colour texture 3)
+            textures.append((E.GL_TEXTURE_2D, 4, 0, E.GL_DEPTH_COMPONENT, E.GL_FLOAT))
+        out.append(Case(f"depth-{cid}", _depth_format_case(internal, upload, point), textures=tuple(textures)))
+    return out
+
+
+def _shadow_case(internal, upload, point, filt=E.GL_NEAREST, func=E.GL_LEQUAL, offset=(1.1, 2.0)):
+    """Shadow mapping: depth rendered from the light into a depth texture of ``internal``, then the scene
+    drawn in the window with the texture compared (COMPARE_REF_TO_TEXTURE) through the texture matrix."""
+    def body(g):
+        fbo, _, depth = _depth_fbo(g, internal, upload, point, 32, color=False)
+        g.glViewport(0, 0, 32, 32)
+        g.glClearDepth(1.0)
+        g.glClear(E.GL_DEPTH_BUFFER_BIT)
+        g.glEnable(E.GL_DEPTH_TEST)
+        g.glEnable(E.GL_POLYGON_OFFSET_FILL)
+        g.glPolygonOffset(*offset)  # (0, 0): self-shadowing acne, the most precision-sensitive image
+        _perspective(g, rotate=15.0)  # the light's view
+        _quad(g, ((-0.6, -0.5, -2.8), (0.5, -0.6, -3.0), (0.6, 0.5, -3.4), (-0.5, 0.6, -3.2)))
+        _floor(g, y=-1.0, z0=-1.5, z1=-9.0)
+        g.glDisable(E.GL_POLYGON_OFFSET_FILL)
+        g.glPolygonOffset(0.0, 0.0)
+        g.glBindFramebuffer(E.GL_FRAMEBUFFER, 0)
+        g.glViewport(0, 0, SIZE, SIZE)
+        g.glClearColor(0.0, 0.0, 0.0, 0.0)
+        g.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT)
+        g.glBindTexture(E.GL_TEXTURE_2D, depth)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, filt)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MAG_FILTER, filt)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_WRAP_S, E.GL_CLAMP_TO_EDGE)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_WRAP_T, E.GL_CLAMP_TO_EDGE)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_COMPARE_MODE, E.GL_COMPARE_REF_TO_TEXTURE)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_COMPARE_FUNC, func)
+        g.glEnable(E.GL_TEXTURE_2D)
+        g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_MODULATE)
+        # texture matrix: bias * the light's projection * the light's view (the object coordinates are
+        # passed as texture coordinates, so the texture matrix maps them into the light's clip space)
+        g.glMatrixMode(E.GL_TEXTURE)
+        g.glLoadIdentity()
+        g.glTranslatef(0.5, 0.5, 0.5)
+        g.glScalef(0.5, 0.5, 0.5)
+        g.glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 20.0)
+        g.glRotatef(15.0, 0.3, 1.0, 0.1)
+        _perspective(g, rotate=0.0)  # the eye's view: above and beside the light
+        g.glTranslatef(0.0, -0.4, -0.6)
+        g.glRotatef(22.0, 1.0, 0.0, 0.0)
+        g.glRotatef(-18.0, 0.0, 1.0, 0.0)
+        g.glTranslatef(0.3, 0.0, 0.6)
+        g.glColor4f(1.0, 0.9, 0.7, 1.0)
+        for quad in (((-0.6, -0.5, -2.8), (0.5, -0.6, -3.0), (0.6, 0.5, -3.4), (-0.5, 0.6, -3.2)),
+                     ((-2.5, -1.0, -1.5), (2.5, -1.0, -1.5), (2.5, -1.0, -9.0), (-2.5, -1.0, -9.0))):
+            g.glBegin(E.GL_QUADS)
+            for v in quad:
+                g.glTexCoord4f(v[0], v[1], v[2], 1.0)
+                g.glVertex3f(*v)
+            g.glEnd()
+        g.glMatrixMode(E.GL_TEXTURE)
+        g.glLoadIdentity()
+        g.glMatrixMode(E.GL_MODELVIEW)
+        g.glDisable(E.GL_TEXTURE_2D)
+        g.glDisable(E.GL_DEPTH_TEST)
+    return body
+
+
+def _shadow_cases() -> list:
+    out = []
+    for cid, internal, upload, point in DEPTH_FORMATS:
+        if upload is None or cid in ("z24-tex",):
+            continue
+        out.append(Case(f"shadow-{cid}", _shadow_case(internal, upload, point)))
+        out.append(Case(f"shadow-acne-{cid}", _shadow_case(internal, upload, point, offset=(0.0, 0.0))))
+    out.append(Case("shadow-z24-tex-linear", _shadow_case(E.GL_DEPTH_COMPONENT24, (E.GL_DEPTH_COMPONENT,
+                                                                              E.GL_UNSIGNED_INT),
+                                                       E.GL_DEPTH_ATTACHMENT, filt=E.GL_LINEAR)))
+    out.append(Case("shadow-z16-tex-linear-greater",
+                    _shadow_case(E.GL_DEPTH_COMPONENT16, (E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_SHORT),
+                                 E.GL_DEPTH_ATTACHMENT, filt=E.GL_LINEAR, func=E.GL_GREATER)))
+    out.append(Case("shadow-z32f-tex-linear",
+                    _shadow_case(E.GL_DEPTH_COMPONENT32F, (E.GL_DEPTH_COMPONENT, E.GL_FLOAT),
+                                 E.GL_DEPTH_ATTACHMENT, filt=E.GL_LINEAR)))
+    return out
+
+
+# ----------------------------------------------------------------------------------------------
+# float colour formats (FBO-format helper): the fragment colour stored unquantised
+
+FLOAT_FORMATS = (("rgba32f", E.GL_RGBA32F), ("rgba16f", E.GL_RGBA16F), ("rgb16f", E.GL_RGB16F),
+                 ("rgb32f", E.GL_RGB32F), ("rg16f", E.GL_RG16F), ("r32f", E.GL_R32F), ("r16f", E.GL_R16F),
+                 ("r11f-g11f-b10f", E.GL_R11F_G11F_B10F))
+
+
+def _float_format_case(internal, depth=False):
+    """A smooth-shaded, textured, fogged scene into a float texture of ``internal``; the floats read back
+    (every bit of the fragment colour), clears (out-of-range, scissored, channel-masked), then shown."""
+    def body(g):
+        tex = g.glGenTextures(1)  # name 1
+        g.glBindTexture(E.GL_TEXTURE_2D, tex)
+        g.glTexImage2D(E.GL_TEXTURE_2D, 0, internal, 32, 32, 0, E.GL_RGBA, E.GL_FLOAT, None)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST)
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MAG_FILTER, E.GL_NEAREST)
+        fbo = g.glGenFramebuffers(1)
+        g.glBindFramebuffer(E.GL_FRAMEBUFFER, fbo)
+        g.glFramebufferTexture2D(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0, E.GL_TEXTURE_2D, tex, 0)
+        if depth:
+            rb = _renderbuffer(g, E.GL_DEPTH_COMPONENT32F, 32, 32)
+            g.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_DEPTH_ATTACHMENT, E.GL_RENDERBUFFER, rb)
+        g.glCheckFramebufferStatus(E.GL_FRAMEBUFFER)
+        g.glGetFramebufferAttachmentParameteriv(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0,
+                                                E.GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE)
+        g.glGetFramebufferAttachmentParameteriv(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0,
+                                                E.GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE)
+        g.glViewport(0, 0, 32, 32)
+        g.glClearColor(1.7, -0.3, 0.3, 70000.0)  # unclamped in a float buffer; 16-bit: to nearest even
+        g.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT)
+        g.glReadPixels(0, 0, 2, 2, E.GL_RGBA, E.GL_FLOAT)
+        g.glReadPixels(0, 0, 2, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+        g.glEnable(E.GL_SCISSOR_TEST)  # a scissored clear: a quad, stored by the fragment path
+        g.glScissor(20, 0, 12, 32)
+        g.glClearColor(0.3, 0.7, -2.5, 0.1)
+        g.glClear(E.GL_COLOR_BUFFER_BIT)
+        g.glDisable(E.GL_SCISSOR_TEST)
+        g.glColorMask(1, 0, 1, 1)  # a channel-masked clear: a quad too
+        g.glClearColor(0.6, 0.6, 0.9, 0.45)
+        g.glClear(E.GL_COLOR_BUFFER_BIT)
+        g.glColorMask(1, 1, 1, 1)
+        g.glReadPixels(0, 0, 32, 32, E.GL_RGBA, E.GL_FLOAT)
+        g.glClearColor(0.05, 0.1, 0.15, 0.2)
+        g.glClear(E.GL_COLOR_BUFFER_BIT)
+        _source_texture(g)
+        g.glEnable(E.GL_TEXTURE_2D)
+        g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_MODULATE)
+        g.glEnable(E.GL_FOG)
+        g.glFogi(E.GL_FOG_MODE, E.GL_LINEAR)
+        g.glFogf(E.GL_FOG_START, 1.0)
+        g.glFogf(E.GL_FOG_END, 8.0)
+        g.glFogfv(E.GL_FOG_COLOR, (0.3, 0.4, 0.5, 1.0))
+        if depth:
+            g.glEnable(E.GL_DEPTH_TEST)
+        _perspective(g, rotate=20.0)
+        g.glShadeModel(E.GL_SMOOTH)
+        g.glBegin(E.GL_TRIANGLES)
+        for color, vertex, tc in (((1.0, 0.2, 0.1, 0.9), (-1.5, -1.2, -3.0), (0, 0)),
+                                  ((0.1, 0.9, 0.3, 0.6), (1.3, -1.0, -2.0), (2, 0)),
+                                  ((0.2, 0.4, 1.0, 0.3), (0.2, 1.3, -6.5), (1, 2))):
+            g.glColor4f(*color)
+            g.glTexCoord2f(*tc)
+            g.glVertex3f(*vertex)
+        g.glEnd()
+        g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_ADD)  # sums past 1: saturated?
+        _quad(g, ((-1.4, 0.9, -2.2), (1.3, 1.2, -4.8), (1.1, -1.3, -4.0), (-1.2, -1.1, -2.1)),
+              color=(0.5, 0.9, 0.7, 0.8))
+        g.glDisable(E.GL_FOG)
+        g.glDisable(E.GL_TEXTURE_2D)
+        g.glDisable(E.GL_DEPTH_TEST)
+        g.glBindTexture(E.GL_TEXTURE_2D, 0)
+        g.glReadPixels(0, 0, 32, 32, E.GL_RGBA, E.GL_FLOAT)
+        g.glReadPixels(0, 0, 32, 32, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+        g.glReadPixels(0, 0, 32, 32, E.GL_RED, E.GL_HALF_FLOAT)
+        _show(g, tex, SIZE, filt=E.GL_NEAREST)
+    return body
+
+
+def _float_format_cases() -> list:
+    out = [Case(f"format-{name}", _float_format_case(internal),
+                textures=((E.GL_TEXTURE_2D, 1, 0, E.GL_RGBA, E.GL_FLOAT),)) for name, internal in FLOAT_FORMATS]
+    out.append(Case("format-rgba16f-z32f", _float_format_case(E.GL_RGBA16F, depth=True),
+                    textures=((E.GL_TEXTURE_2D, 1, 0, E.GL_RGBA, E.GL_FLOAT),)))
+    # unorm formats of other widths: the same scene (no blending), and for the 8-bit blend types the
+    # blending case of the 8-bit formats
+    for name, internal in UNORM_FORMATS:
+        out.append(Case(f"format-scene-{name}", _float_format_case(internal),
+                        textures=((E.GL_TEXTURE_2D, 1, 0, E.GL_RGBA, E.GL_FLOAT),)))
+    for name, internal in UNORM_FORMATS[:3]:
+        out.append(Case(f"format-{name}", _format_case(internal, copy=False), textures=((E.GL_TEXTURE_2D, 1, 0),)))
+    return out
+
+
+UNORM_FORMATS = (("rgb565", E.GL_RGB565), ("rgba4", E.GL_RGBA4), ("rgb5-a1", E.GL_RGB5_A1),
+                 ("rgb10-a2", E.GL_RGB10_A2), ("rgba16", E.GL_RGBA16))
+
+
+# ----------------------------------------------------------------------------------------------
+# several draw buffers (glDrawBuffers)
+
+def _draw_buffers_case(formats, blend):
+    """glDrawBuffers over colour attachments of ``formats`` (None: an empty point, named GL_NONE in the
+    list): a clear, a scene (blended or not) into every buffer, each read back in its own format."""
+    def body(g):
+        fbo = g.glGenFramebuffers(1)
+        g.glBindFramebuffer(E.GL_FRAMEBUFFER, fbo)
+        textures = []
+        for i, internal in enumerate(formats):
+            if internal is None:
+                continue
+            tex = g.glGenTextures(1)
+            textures.append(tex)
+            g.glBindTexture(E.GL_TEXTURE_2D, tex)
+            g.glTexImage2D(E.GL_TEXTURE_2D, 0, internal, 32, 32, 0, E.GL_RGBA, E.GL_FLOAT, None)
+            g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST)
+            g.glFramebufferTexture2D(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0 + i, E.GL_TEXTURE_2D, tex, 0)
+        depth = _renderbuffer(g, E.GL_DEPTH_COMPONENT24, 32, 32)
+        g.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_DEPTH_ATTACHMENT, E.GL_RENDERBUFFER, depth)
+        bufs = [E.GL_NONE if f is None else E.GL_COLOR_ATTACHMENT0 + i for i, f in enumerate(formats)]
+        # errors first: nothing changes
+        for bad in ([E.GL_BACK], [E.GL_FRONT_LEFT], [E.GL_COLOR_ATTACHMENT0, E.GL_COLOR_ATTACHMENT0],
+                    [E.GL_COLOR_ATTACHMENT0 + 8], [0x1234], [E.GL_COLOR_ATTACHMENT1, E.GL_FRONT_AND_BACK],
+                    [E.GL_AUX0]):
+            g.glDrawBuffers(len(bad), bad)
+            g.glGetError()
+        g.glDrawBuffers(9, [E.GL_NONE] * 9)
+        g.glGetError()
+        g.glDrawBuffers(len(bufs), bufs)
+        g.glGetError()
+        for i in range(8):
+            g.glGetIntegerv(E.GL_DRAW_BUFFER0 + i)
+        g.glGetIntegerv(E.GL_DRAW_BUFFER)
+        g.glCheckFramebufferStatus(E.GL_FRAMEBUFFER)
+        g.glViewport(0, 0, 32, 32)
+        g.glClearColor(0.2, 0.4, 0.6, 0.8)
+        g.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT)
+        g.glEnable(E.GL_SCISSOR_TEST)
+        g.glScissor(0, 20, 32, 12)
+        g.glClearColor(0.9, 0.1, 0.3, 0.35)
+        g.glClear(E.GL_COLOR_BUFFER_BIT)
+        g.glDisable(E.GL_SCISSOR_TEST)
+        _source_texture(g)
+        g.glEnable(E.GL_TEXTURE_2D)
+        g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_MODULATE)
+        g.glEnable(E.GL_DEPTH_TEST)
+        if blend:
+            g.glEnable(E.GL_BLEND)
+            g.glBlendFunc(E.GL_SRC_ALPHA, E.GL_ONE_MINUS_DST_COLOR)
+        _perspective(g, rotate=20.0)
+        _quad(g, ((-1.5, -1.2, -3.0), (1.2, -1.0, -2.0), (1.0, 1.3, -4.5), (-1.3, 1.0, -5.0)),
+              color=(1.0, 0.8, 0.6, 0.7))
+        _quad(g, ((-1.4, 0.9, -2.2), (1.3, 1.2, -4.8), (1.1, -1.3, -4.0), (-1.2, -1.1, -2.1)),
+              color=(0.5, 1.0, 0.7, 0.6), tc=((0, 0), (2, 0), (2, 2), (0, 2)))
+        g.glDisable(E.GL_BLEND)
+        g.glDisable(E.GL_TEXTURE_2D)
+        g.glDisable(E.GL_DEPTH_TEST)
+        g.glBindTexture(E.GL_TEXTURE_2D, 0)
+        for i, internal in enumerate(formats):
+            if internal is None:
+                continue
+            g.glReadBuffer(E.GL_COLOR_ATTACHMENT0 + i)
+            g.glReadPixels(0, 0, 32, 32, E.GL_RGBA, E.GL_FLOAT)
+        # glDrawBuffer (one buffer) again: DRAW_BUFFER1.. read NONE
+        g.glDrawBuffer(E.GL_COLOR_ATTACHMENT0 + next(i for i, f in enumerate(formats) if f is not None))
+        g.glGetIntegerv(E.GL_DRAW_BUFFER1)
+        _show(g, textures[-1], SIZE, filt=E.GL_NEAREST)
+    return body
+
+
+def _draw_buffers_cases() -> list:
+    rows = (("draw-buffers-rgba8-565-none-4444", (E.GL_RGBA8, E.GL_RGB565, None, E.GL_RGBA4), True),
+            ("draw-buffers-rgba8-16f-32f-1010102", (E.GL_RGBA8, None, E.GL_RGBA16F, E.GL_RGBA32F, E.GL_RGB10_A2),
+             False),
+            ("draw-buffers-none-first", (None, E.GL_RGBA8, E.GL_RG8, E.GL_RGB5_A1), True))
+    return [Case(cid, _draw_buffers_case(formats, blend)) for cid, formats, blend in rows]
+
+
 def cases() -> list:
     """Every case, in a fixed order."""
     out = [Case("rtt-mipmap-64", _rtt_mipmap), Case("rtt-texsubimage-blend", _rtt_twice),
@@ -1052,6 +1455,7 @@ def cases() -> list:
                            (E.GL_LUMINANCE8_ALPHA8, "luminance8-alpha8"), (E.GL_INTENSITY8, "intensity8"),
                            (E.GL_SRGB8_ALPHA8, "srgb8-alpha8"), (E.GL_SRGB8, "srgb8")):
         out.append(Case(f"format-{name}", _format_case(internal), textures=((E.GL_TEXTURE_2D, 2, 0),)))
+    out += _depth_format_cases() + _shadow_cases() + _float_format_cases() + _draw_buffers_cases()
     return out
 
 

@@ -49,6 +49,9 @@ PROGRAMS = {
     "multitexture_lightmap.py": ((1, 3), None),
     "cubemap_reflection.py": ((1, 3), None),
     "sphere_map_quadrics.py": ((1, 6), None),
+    "glut_shapes.py": ((1, 3), None),
+    "lit_textured_cube.py": ((1, 5, 12), None),
+    "bitmap_font.py": ((1, 4), None),
 }
 
 

@@ -26,11 +26,17 @@ from .core import secondary_calls as _secondary_calls
 from .core import raster_calls as _raster_calls
 from .core import stencil_calls as _stencil_calls
 from .core import fbo_calls as _fbo_calls
+from .core import light_calls as _light_calls
+from .core import attrib_calls as _attrib_calls
+from .core import rasterpos_calls as _rasterpos_calls
+from .core import pixeltransfer as _pixeltransfer
+from .pipeline import pixelrect as _pixelrect
 
 _MODULES = (_textures, _pixelstore, _texparam, _samplers, _teximage, _queries, _mipmap, _framebuffer, _readpixels,
             _matrix_calls, _immediate_calls, _state_calls, _texgen_calls, _fog_calls, _blend_calls,
             _array_calls, _buffer_calls, _list_calls, _secondary_calls, _raster_calls,
-            _stencil_calls, _fbo_calls)
+            _stencil_calls, _fbo_calls, _light_calls, _attrib_calls,
+            _rasterpos_calls, _pixeltransfer, _pixelrect)
 for _module in _MODULES:
     for _name in _module.__all__:
         # between glBegin and glEnd most entry points are GL_INVALID_OPERATION; between

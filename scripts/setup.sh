@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 
 need=()
 # libglu1-mesa: the reference GLU (libGLU) that pygl_soft.GLU is compared with
-for pkg in libegl1 libegl-mesa0 libgl1-mesa-dri libglu1-mesa python3-venv; do
+# libglut3.12: freeglut 3.4.0, the reference for pygl_soft.glut's shapes and fonts (tests/test_glut_*.py)
+for pkg in libegl1 libegl-mesa0 libgl1-mesa-dri libglu1-mesa libglut3.12 python3-venv; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need+=("$pkg")
 done
 if [ ${#need[@]} -gt 0 ]; then

@@ -248,8 +248,8 @@ def _fbo_with(g, internalformat, point=E.GL_COLOR_ATTACHMENT0, texture=True):
     assert g.glCheckFramebufferStatus(E.GL_FRAMEBUFFER) == E.GL_FRAMEBUFFER_COMPLETE
 
 
-@pytest.mark.parametrize("fmt", [E.GL_RGBA16F, E.GL_RGB565, E.GL_RGBA4, E.GL_RGB5_A1, E.GL_RGB10_A2,
-                                 E.GL_RGBA16, E.GL_R32F, E.GL_RGBA8UI, E.GL_RGBA8_SNORM, E.GL_R11F_G11F_B10F])
+@pytest.mark.parametrize("fmt", [E.GL_RGBA8UI, E.GL_RGBA8_SNORM, E.GL_RGB16, E.GL_RG16,
+                                 E.GL_RGBA16_SNORM])  # (float, 565/4444/5551, 10_10_10_2, RGBA16: modelled now)
 def test_unmodelled_colour_formats_raise(soft, fmt):
     _fbo_with(soft, fmt)
     with pytest.raises(NotImplementedError, match="not modelled"):
@@ -257,17 +257,17 @@ def test_unmodelled_colour_formats_raise(soft, fmt):
 
 
 @pytest.mark.parametrize("fmt", [E.GL_DEPTH_COMPONENT16, E.GL_DEPTH_COMPONENT32, E.GL_DEPTH_COMPONENT32F])
-def test_unmodelled_depth_formats_raise(soft, fmt):
+def test_other_depth_formats_draw(soft, fmt):
+    """Z16, Z32 and Z32F are modelled now (tests/test_pipeline_fbo_formats.py compares them with Mesa)."""
     _fbo_with(soft, fmt, E.GL_DEPTH_ATTACHMENT, texture=False)
-    soft.glClear(E.GL_COLOR_BUFFER_BIT)  # the depth buffer is not touched: fine
+    soft.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT)
     soft.glEnable(E.GL_DEPTH_TEST)
-    with pytest.raises(NotImplementedError, match="not modelled"):
-        soft.glBegin(E.GL_TRIANGLES)
-        soft.glVertex2f(-1, -1)
-        soft.glVertex2f(1, -1)
-        soft.glVertex2f(0, 1)
-        soft.glEnd()
-        soft.glClear(E.GL_COLOR_BUFFER_BIT)  # draws what glEnd held back
+    soft.glBegin(E.GL_TRIANGLES)
+    soft.glVertex2f(-1, -1)
+    soft.glVertex2f(1, -1)
+    soft.glVertex2f(0, 1)
+    soft.glEnd()
+    assert soft.glGetError() == E.GL_NO_ERROR
 
 
 def test_texture_image_is_the_source_of_truth(soft):

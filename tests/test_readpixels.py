@@ -298,7 +298,8 @@ def test_colour_buffer_formats(mesa_clean, internal):
 
 
 def test_pixel_transfer_defaults_only(mesa_clean):
-    """glPixelTransfer: defaults accepted, a bad pname GL_INVALID_ENUM (as Mesa); other values not modelled."""
+    """glPixelTransfer: a bad pname GL_INVALID_ENUM (as Mesa); maps and index shift/offset not modelled;
+    scale/bias stored (core/pixeltransfer.py) but a read under them not modelled."""
     gl = mesa_clean
     pygl_soft.create_context(8, 6)
     from pygl_soft import GL as soft
@@ -310,10 +311,13 @@ def test_pixel_transfer_defaults_only(mesa_clean):
         getattr(soft, name)(pname, value)
         getattr(gl, name)(pname, value)
         assert int(soft.glGetError()) == int(gl.glGetError()), (name, hex(pname))
-    for name, pname, value in [("glPixelTransferf", E.GL_RED_SCALE, 2.0), ("glPixelTransferi", E.GL_MAP_STENCIL, 1),
-                               ("glPixelTransferi", E.GL_INDEX_OFFSET, -1)]:
+    for name, pname, value in [("glPixelTransferi", E.GL_MAP_STENCIL, 1), ("glPixelTransferi", E.GL_INDEX_OFFSET, -1)]:
         with pytest.raises(NotImplementedError):
             getattr(soft, name)(pname, value)
+    soft.glPixelTransferf(E.GL_RED_SCALE, 2.0)
+    with pytest.raises(NotImplementedError):
+        soft.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+    soft.glPixelTransferf(E.GL_RED_SCALE, 1.0)
     with pytest.raises(NotImplementedError):
         soft.glPixelMapfv(E.GL_PIXEL_MAP_I_TO_R, 1, np.zeros(1, np.float32))
     assert int(soft.glGetError()) == 0

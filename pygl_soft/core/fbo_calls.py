@@ -40,7 +40,8 @@ __all__ = ["glGenFramebuffers", "glDeleteFramebuffers", "glIsFramebuffer", "glBi
            "glFramebufferTexture1D", "glFramebufferTexture2D", "glFramebufferTexture3D", "glFramebufferTextureLayer",
            "glGenRenderbuffers", "glDeleteRenderbuffers", "glIsRenderbuffer", "glBindRenderbuffer",
            "glRenderbufferStorage", "glFramebufferRenderbuffer", "glCheckFramebufferStatus",
-           "glGetFramebufferAttachmentParameteriv", "glGetRenderbufferParameteriv", "glDrawBuffer", "glReadBuffer"]
+           "glGetFramebufferAttachmentParameteriv", "glGetRenderbufferParameteriv", "glDrawBuffer", "glDrawBuffers",
+           "glReadBuffer"]
 
 _FB_TARGETS = (E.GL_FRAMEBUFFER, E.GL_DRAW_FRAMEBUFFER, E.GL_READ_FRAMEBUFFER)
 
@@ -590,6 +591,69 @@ def glDrawBuffer(ctx, buf):
     refresh_bindings(ctx)
 
 
+#: glDrawBuffers' names that may mean several buffers (buffers.c draw_buffers: INVALID_ENUM; GL_BACK is
+#: allowed on the window alone, with n = 1)
+_MULTIPLE = {E.GL_FRONT, E.GL_LEFT, E.GL_RIGHT, E.GL_FRONT_AND_BACK, E.GL_BACK}
+#: draw_buffer_enum_to_bitmask's names (others: BAD_MASK, INVALID_ENUM); AUXi and COLOR_ATTACHMENT8-31 are
+#: known but never supported (INVALID_OPERATION)
+_DRAW_NAMES = _KNOWN_BUFFERS
+
+
+@entry()
+def glDrawBuffers(ctx, *args):
+    """Choose the colour buffers draws write: ``glDrawBuffers(n, bufs)`` or ``glDrawBuffers(bufs)``.
+
+    Mesa's ``draw_buffers`` (buffers.c), output by output: n < 0 or n > MAX_DRAW_BUFFERS
+    INVALID_VALUE; FRONT, LEFT, RIGHT, FRONT_AND_BACK (and BACK but on the window with n = 1)
+    INVALID_ENUM; an unknown name INVALID_ENUM; COLOR_ATTACHMENTm, m >= 8, INVALID_OPERATION; a
+    buffer the framebuffer lacks INVALID_OPERATION; a buffer named twice INVALID_OPERATION.
+    """
+    if len(args) == 2:
+        n = int(args[0])
+        bufs = [int(b) for b in np.asarray(args[1], dtype=np.int64).reshape(-1)[:max(n, 0)]]
+    elif len(args) == 1:
+        bufs = [int(b) for b in np.asarray(args[0], dtype=np.int64).reshape(-1)]
+        n = len(bufs)
+    else:
+        raise TypeError("glDrawBuffers(n, bufs) or glDrawBuffers(bufs)")
+    if n < 0:
+        raise invalid_value("glDrawBuffers(n < 0)")
+    if n > MAX_COLOR_ATTACHMENTS:
+        raise invalid_value("glDrawBuffers(n > maximum number of draw buffers)")
+    if len(bufs) < n:
+        raise ValueError(f"glDrawBuffers: {n} buffers asked for, {len(bufs)} given")
+    st = fbo_state(ctx)
+    fb = st.draw
+    used = set()
+    for buf in bufs:
+        if buf == E.GL_BACK and fb is None:
+            if n != 1:
+                raise invalid_operation("glDrawBuffers(with GL_BACK n must be 1)")
+        elif buf in _MULTIPLE:
+            raise invalid_enum(f"glDrawBuffers(invalid buffer 0x{buf:04X})")
+        if buf != E.GL_NONE and buf not in _DRAW_NAMES:
+            raise invalid_enum(f"glDrawBuffers(invalid buffer 0x{buf:04X})")
+        if buf == E.GL_NONE:
+            continue
+        if fb is not None and buf >= E.GL_COLOR_ATTACHMENT0 + MAX_COLOR_ATTACHMENTS:
+            raise invalid_operation("glDrawBuffers(buffer >= maximum number of draw buffers)")
+        # the window (a single-buffered pbuffer) has the front-left buffer; BACK / BACK_LEFT name it too
+        supported = buf in COLOR_POINTS if fb is not None else buf in (E.GL_BACK, E.GL_FRONT_LEFT, E.GL_BACK_LEFT)
+        if not supported:
+            raise invalid_operation(f"glDrawBuffers(unsupported buffer 0x{buf:04X})")
+        if buf in used:
+            raise invalid_operation(f"glDrawBuffers(duplicated buffer 0x{buf:04X})")
+        used.add(buf)
+    if fb is None:
+        if n > 1 and sum(b != E.GL_NONE for b in bufs) > 1:
+            raise NotImplementedError("glDrawBuffers with several of the window's buffers is not modelled")
+        st.window_draw_buffer = next((b for b in bufs if b != E.GL_NONE), E.GL_NONE)
+    else:
+        fb.draw_buffers = tuple(bufs)
+    st.version += 1
+    refresh_bindings(ctx)
+
+
 @entry()
 def glReadBuffer(ctx, mode):
     """Choose the colour buffer glReadPixels and glCopyTex* read."""
@@ -607,6 +671,14 @@ def glReadBuffer(ctx, mode):
 def _draw_buffer(ctx) -> int:
     st = fbo_state(ctx)
     return st.window_draw_buffer if st.draw is None else st.draw.draw_buffer
+
+
+def _draw_buffer_i(ctx, i: int) -> int:
+    """GL_DRAW_BUFFERi: ColorDrawBuffer[i] (GL_NONE past the buffers glDrawBuffers named)."""
+    fb = fbo_state(ctx).draw
+    if fb is None:
+        return E.GL_NONE
+    return fb.draw_buffers[i] if i < len(fb.draw_buffers) else E.GL_NONE
 
 
 def _read_buffer(ctx) -> int:
@@ -644,7 +716,7 @@ def _register() -> None:
     queries.register(E.GL_DRAW_BUFFER, lambda ctx: [_draw_buffer(ctx)])
     queries.register(E.GL_DRAW_BUFFER0, lambda ctx: [_draw_buffer(ctx)])
     for i in range(1, MAX_COLOR_ATTACHMENTS):
-        queries.register(E.GL_DRAW_BUFFER0 + i, lambda ctx: [E.GL_NONE])
+        queries.register(E.GL_DRAW_BUFFER0 + i, lambda ctx, i=i: [_draw_buffer_i(ctx, i)])
     queries.register(E.GL_READ_BUFFER, lambda ctx: [_read_buffer(ctx)])
     queries.register(E.GL_MAX_COLOR_ATTACHMENTS, lambda ctx: [MAX_COLOR_ATTACHMENTS])
     queries.register(E.GL_MAX_DRAW_BUFFERS, lambda ctx: [MAX_COLOR_ATTACHMENTS])

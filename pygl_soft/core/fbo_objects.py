@@ -14,12 +14,22 @@ stay the source of truth: the working arrays are (re)built from them when
 anything changed (any texture image, any attachment; one global version
 counter), and :meth:`FramebufferSurfaces.written` stores them back into the
 attached images after each draw or clear, converted to the image's format.
-Only formats whose store is exact are modelled (8-bit unorm colour formats,
-24-bit depth, 8-bit stencil); a draw, clear or read that would touch any
-other format raises NotImplementedError.
+Only formats whose store is exact are modelled: 8-bit unorm colour formats
+(working arrays RGBA8), float colour formats (16- and 32-bit RGBA / RGB / RG
+/ R and R11F_G11F_B10F: working arrays float32 RGBA holding the stored
+values), RGB565 / RGBA4 / RGB5_A1 (RGBA8 working arrays holding the stored
+bits expanded) and RGB10_A2 / RGBA16 (float32, ``v / (2^b - 1)``) -- see
+:class:`..pipeline.depthstore.ColorCodec` --, every depth format (Z16, Z24,
+Z32 unorm, Z32F, with or without stencil: a uint32 working array in every
+format, :data:`..pipeline.depthstore.DEPTH_KINDS`) and 8-bit stencil; a
+draw, clear or read that would touch any other format raises
+NotImplementedError. glDrawBuffers' several buffers are written one after
+the other (:func:`..pipeline.depthstore.write_all_buffers`), each in its own
+format.
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,6 +37,8 @@ import numpy as np
 from . import enums as E
 from .names import NameTable
 from .surfaces import Surfaces
+from ..pipeline.depthstore import (DEPTH_KINDS, ColorCodec, from_working, r11g11b10_pack, r11g11b10_unpack,
+                                   to_working)
 
 __all__ = ["Renderbuffer", "Attachment", "Framebuffer", "FBOState", "fbo_state", "COLOR_POINTS",
            "MAX_COLOR_ATTACHMENTS", "MAX_RENDERBUFFER_SIZE", "framebuffer_status", "check_draw_complete",
@@ -97,8 +109,8 @@ class Framebuffer:
         self.name = name
         self.bound = False
         self.attachments = {p: Attachment() for p in POINTS}
-        #: glDrawBuffer / glReadBuffer state of the object (initially COLOR_ATTACHMENT0)
-        self.draw_buffer = E.GL_COLOR_ATTACHMENT0
+        #: glDrawBuffers / glReadBuffer state of the object (ColorDrawBuffer[i]; initially COLOR_ATTACHMENT0)
+        self.draw_buffers = (E.GL_COLOR_ATTACHMENT0,)
         self.read_buffer = E.GL_COLOR_ATTACHMENT0
         self.draw_view = FramebufferSurfaces(self, "draw")
         self.read_view = FramebufferSurfaces(self, "read")
@@ -107,6 +119,16 @@ class Framebuffer:
         self.cache_version = -1
         self.cache_size = (0, 0)
         self.context = None
+
+    @property
+    def draw_buffer(self) -> int:
+        """ColorDrawBuffer[0] (GL_DRAW_BUFFER): the buffer a draw's colour goes to first (GL_NONE: none)."""
+        return self.draw_buffers[0] if self.draw_buffers else E.GL_NONE
+
+    @draw_buffer.setter
+    def draw_buffer(self, buf: int) -> None:
+        # glDrawBuffer: _mesa_drawbuffers with one buffer, the others GL_NONE
+        self.draw_buffers = (buf,)
 
 
 class FBOState:
@@ -282,12 +304,36 @@ def _color_plan(fmt):
     return [_CHANNEL_PLAN[n] for n in fmt.channel_names]
 
 
+#: float colour formats (RGBA / RGB / RG / R, 16- and 32-bit): working arrays float32 (H, W, 4)
+_FLOAT_KINDS = ("float", "half")
+
+
+def _float_plan(fmt):
+    """The RGBA component of each stored channel of a float colour format, or None if not one."""
+    if fmt.kind not in _FLOAT_KINDS or not set(fmt.channel_names) <= set("RGBA"):
+        return None
+    return ["RGBA".index(n) for n in fmt.channel_names]
+
+
+#: unorm colour formats of other widths, stored as llvmpipe's blend and store do (depthstore.ColorCodec;
+#: measured: tests/test_pipeline_fbo_formats.py)
+#: util_format_is_rgba8_variant: four 8-bit unorm (or padding) channels
+_RGBA8_VARIANT = re.compile(r"^([RGBAX]8){4}_(UNORM|SRGB)$")
+_CODEC_PIPES = {"B5G6R5_UNORM", "B4G4R4A4_UNORM", "B5G5R5A1_UNORM", "R10G10B10A2_UNORM", "R16G16B16A16_UNORM"}
+
+
+def _codec(fmt):
+    """The :class:`~pygl_soft.pipeline.depthstore.ColorCodec` of ``fmt``, or None for any other format."""
+    return ColorCodec(fmt) if fmt.pipe in _CODEC_PIPES else None
+
+
 def _unsupported(what: str, fmt) -> NotImplementedError:
     return NotImplementedError(
         f"rendering into a {what} attachment of internal format 0x{fmt.enum:04X} "
         f"(stored as {fmt.pipe}) is not modelled: only 8-bit unorm colour (RGBA, RGB, RG, R, ALPHA, LUMINANCE, "
-        "LUMINANCE_ALPHA, INTENSITY, and sRGB with GL_FRAMEBUFFER_SRGB disabled), "
-        "24-bit depth and 8-bit stencil are stored exactly as llvmpipe stores them")
+        "LUMINANCE_ALPHA, INTENSITY, and sRGB with GL_FRAMEBUFFER_SRGB disabled), 16- and 32-bit float RGBA, RGB, "
+        "RG and R, R11F_G11F_B10F, RGB565, RGBA4, RGB5_A1, RGB10_A2 and RGBA16, "
+        "every depth format and 8-bit stencil are stored exactly as llvmpipe stores them")
 
 
 def _plane(att: Attachment, img):
@@ -300,6 +346,21 @@ def _plane(att: Attachment, img):
 
 
 def _load_color(fmt, plane) -> np.ndarray:
+    if fmt.pipe == "R11G11B10_FLOAT":
+        h, w = plane.shape[:2]
+        out = np.ones((h, w, 4), np.float32)
+        out[..., :3] = r11g11b10_unpack(plane[..., 0])
+        return out
+    if fmt.pipe in _CODEC_PIPES:
+        return _codec(fmt).from_stored(plane)
+    fplan = _float_plan(fmt)
+    if fplan is not None:
+        h, w = plane.shape[:2]
+        out = np.zeros((h, w, 4), np.float32)
+        out[..., 3] = 1.0
+        for k, comp in enumerate(fplan):
+            out[..., comp] = plane[..., k]
+        return out
     plan = _color_plan(fmt)
     if plan is None:
         raise _unsupported("colour", fmt)
@@ -314,6 +375,18 @@ def _load_color(fmt, plane) -> np.ndarray:
 
 def _store_color(fmt, plane, work) -> None:
     h, w = work.shape[:2]
+    if fmt.pipe == "R11G11B10_FLOAT":
+        plane[:h, :w, 0] = r11g11b10_pack(work[..., :3])
+        return
+    if fmt.pipe in _CODEC_PIPES:
+        plane[:h, :w] = _codec(fmt).to_stored(work).astype(plane.dtype)
+        return
+    fplan = _float_plan(fmt)
+    if fplan is not None:
+        # the working values are already what the format holds (depthstore.write_float_colors)
+        for k, comp in enumerate(fplan):
+            plane[:h, :w, k] = work[..., comp].astype(plane.dtype)
+        return
     for k, (src, _) in enumerate(_color_plan(fmt)):
         plane[:h, :w, k] = work[..., "RGBA".index(src)]
 
@@ -332,6 +405,31 @@ class FramebufferSurfaces(Surfaces):
 
     def __init__(self, fbo: Framebuffer, role: str):  # noqa: D107 - no Surfaces.__init__: properties
         self.fbo, self.role = fbo, role
+        #: the draw buffer being written while several are (glDrawBuffers; None: the first)
+        self.active = None
+
+    def draw_points(self) -> list:
+        """The attachment points of the enabled draw buffers that hold an image, in glDrawBuffers order."""
+        atts = self.fbo.attachments
+        return [p for p in self.fbo.draw_buffers if p in COLOR_POINTS and atts[p].image() is not None]
+
+    @property
+    def extra_draw_points(self) -> list:
+        """The draw points after the first (glDrawBuffers with several buffers), or [] (the usual case)."""
+        if self.role != "draw" or len(self.fbo.draw_buffers) < 2:
+            return []
+        return self.draw_points()[1:]
+
+    def _point(self) -> int:
+        """The colour point the role addresses now (a draw: the active one of several, else the first)."""
+        if self.role == "read":
+            return self.fbo.read_buffer
+        if self.active is not None:
+            return self.active
+        if len(self.fbo.draw_buffers) > 1:
+            points = self.draw_points()
+            return points[0] if points else E.GL_NONE
+        return self.fbo.draw_buffer
 
     def _size(self):
         """The smallest width and height of the attached images (``fb->Width`` / ``Height``).
@@ -392,11 +490,11 @@ class FramebufferSurfaces(Surfaces):
             if kind == "color":
                 work = _load_color(fmt, plane)
             elif kind == "depth":
-                if fmt.pipe not in _Z24:
+                if fmt.pipe not in DEPTH_KINDS:
                     raise _unsupported("depth", fmt)
-                work = np.ascontiguousarray(plane[..., 0]).astype(np.uint32)
+                work = to_working(DEPTH_KINDS[fmt.pipe], plane[..., 0])
             else:
-                if fmt.pipe not in _Z24 | {"S8_UINT"}:
+                if fmt.pipe not in _Z24 | {"S8_UINT", "Z32_FLOAT_S8X24_UINT"}:
                     raise _unsupported("stencil", fmt)
                 work = np.ascontiguousarray(plane[..., fmt.channel_names.index("S")]).astype(np.uint8)
             entry[2] = work
@@ -406,7 +504,7 @@ class FramebufferSurfaces(Surfaces):
     def color(self):
         """The role's RGBA8 working colour array (draw: a discarded scratch array without one)."""
         fbo = self.fbo
-        point = fbo.draw_buffer if self.role == "draw" else fbo.read_buffer
+        point = self._point()
         work = self._work(point) if point in COLOR_POINTS else None
         if work is not None and self.role == "draw" and fbo.cache[point][1].is_srgb \
                 and E.GL_FRAMEBUFFER_SRGB in getattr(getattr(fbo.context, "ff", None), "enables", ()):
@@ -426,8 +524,14 @@ class FramebufferSurfaces(Surfaces):
 
     @property
     def depth(self):
-        """The Z24 working depth array, or None without a depth attachment."""
+        """The working depth array (uint32, encoded as :data:`.depthstore.DEPTH_KINDS`), or None."""
         return self._work(E.GL_DEPTH_ATTACHMENT)
+
+    @property
+    def depth_kind(self) -> str:
+        """The depth attachment's encoding ('z16', 'z24', 'z32', 'z32f'; 'z24' without one)."""
+        img = self.fbo.attachments[E.GL_DEPTH_ATTACHMENT].image()
+        return DEPTH_KINDS.get(img.fmt.pipe, "z24") if img is not None else "z24"
 
     @property
     def stencil(self):
@@ -445,15 +549,41 @@ class FramebufferSurfaces(Surfaces):
         return self.fbo.read_buffer if self.role == "read" else self.fbo.draw_buffer
 
     @property
+    def alpha_in_float(self) -> bool:
+        """Whether the alpha test compares in float: colour buffer 0 (ColorDrawBuffer[0]'s image) is not
+        an RGBA8 variant, or is missing (lp_bld_alpha.c: ``util_format_is_rgba8_variant``)."""
+        img = self.fbo.attachments[self.fbo.draw_buffer].image() if self.fbo.draw_buffer in COLOR_POINTS else None
+        return img is None or _RGBA8_VARIANT.match(img.fmt.pipe) is None
+
+    @property
+    def color_codec(self):
+        """The draw (or read) colour attachment's :class:`~pygl_soft.pipeline.depthstore.ColorCodec`, or None."""
+        point = self._point()
+        entry = self._sync().get(point) if point in COLOR_POINTS else None
+        if entry is None or entry[1].pipe not in _CODEC_PIPES:
+            return None
+        cached = getattr(self, "_codec_cache", None)  # (the cache entry it was made for, the codec)
+        if cached is None or cached[0] is not entry:
+            cached = self._codec_cache = (entry, _codec(entry[1]))
+        return cached[1]
+
+    @property
+    def color_format(self):
+        """The :class:`~pygl_soft.formats.internal.InternalFormat` of the role's colour attachment, or None."""
+        point = self._point()
+        img = self.fbo.attachments[point].image() if point in COLOR_POINTS else None
+        return img.fmt if img is not None else None
+
+    @property
     def color_base_format(self) -> int:
         """The base format of the role's colour attachment (GL_RGBA without one)."""
-        point = self.fbo.draw_buffer if self.role == "draw" else self.fbo.read_buffer
+        point = self._point()
         img = self.fbo.attachments[point].image() if point in COLOR_POINTS else None
         return img.fmt.base_format if img is not None else E.GL_RGBA
 
     def has_color(self) -> bool:
         """Whether the role's colour buffer is an attached image."""
-        point = self.fbo.draw_buffer if self.role == "draw" else self.fbo.read_buffer
+        point = self._point()
         return point in COLOR_POINTS and self.fbo.attachments[point].image() is not None
 
     def written(self) -> None:
@@ -466,16 +596,16 @@ class FramebufferSurfaces(Surfaces):
         touched = []
         for point, entry in fbo.cache.items():
             kind, fmt, work = entry
-            if work is None or (kind == "color" and point != fbo.draw_buffer):
+            if work is None or (kind == "color" and point not in fbo.draw_buffers):
                 continue
             plane = self._plane(point)
             if kind == "color":
                 _store_color(fmt, plane, work)
-                if fmt.channel_names != ("R", "G", "B", "A"):
+                if fmt.channel_names != ("R", "G", "B", "A") or fmt.pipe in _CODEC_PIPES:
                     # the next draw reads back what the format kept (missing: 0, 0, 0, 1)
                     entry[2] = _load_color(fmt, plane)
             elif kind == "depth":
-                plane[..., 0] = work.astype(plane.dtype)
+                plane[..., 0] = from_working(DEPTH_KINDS[fmt.pipe], work, plane.dtype)
             else:
                 plane[..., fmt.channel_names.index("S")] = work.astype(plane.dtype)
             att = fbo.attachments[point]

@@ -52,6 +52,10 @@ def glClear(ctx, mask):
     from .fbo_objects import check_draw_complete
 
     check_draw_complete(ctx, "glClear")  # clear.c: after the mask check
+    if getattr(getattr(ctx, "ff", None), "bitmap_cache", None) is not None:
+        from ..pipeline.pixelrect import flush_bitmap_cache
+
+        flush_bitmap_cache(ctx)  # st_Clear: batched glBitmap calls are drawn first
     ff = getattr(ctx, "ff", None)
     region = (slice(None), slice(None))
     if ff is not None and E.GL_SCISSOR_TEST in ff.enables:
@@ -59,20 +63,29 @@ def glClear(ctx, mask):
         x, y, w, h = geom_state(ctx).scissor
         region = (slice(max(y, 0), max(y + h, 0)), slice(max(x, 0), max(x + w, 0)))
     if mask & E.GL_COLOR_BUFFER_BIT:
-        rgba = np.clip(np.array(getattr(ctx, "clear_color", (0.0, 0.0, 0.0, 0.0)), dtype=np.float32), 0, 1)
-        rgba = np.nan_to_num(rgba, nan=0.0)
-        value = np.rint(rgba * np.float32(255)).astype(np.uint8)
-        channels = [0, 1, 2, 3]
-        if ff is not None:
-            from ..pipeline.fragstate import fragment_state
-            channels = [k for k, on in enumerate(fragment_state(ctx).blend.color_mask) if on]
-        for k in channels:
-            ctx.color[region + (k,)] = value[k]
+        surfaces = ctx.draw_surfaces
+        if getattr(surfaces, "extra_draw_points", None):  # glDrawBuffers: every buffer, each in its format
+            try:
+                for point in surfaces.draw_points():
+                    surfaces.active = point
+                    _clear_color(ctx, ff, region)
+            finally:
+                surfaces.active = None
+        else:
+            _clear_color(ctx, ff, region)
     if mask & E.GL_DEPTH_BUFFER_BIT and (ff is None or ff.depth_mask) and ctx.depth is not None:
-        # util_pack_z for Z24: lrint(double(depth) * 0xffffff), in double
-        # (measured: a float32 product differs on ~21% of random depths)
+        # util_pack_z: for Z24 lrint(double(depth) * 0xffffff), in double (measured: a float32
+        # product differs on ~21% of random depths); every depth format: depthstore.clear_value
+        from ..pipeline.depthstore import clear_value, depth_kind, depth_values
         depth = float(getattr(ctx, "clear_depth", 1.0))
-        ctx.depth[region] = np.uint32(np.rint(depth * 16777215.0))
+        if _depth_clear_by_quad(ctx, mask, region):
+            # st_cb_clear.c clear_with_quad: a quad at ndc z = (float)(Clear * 2.0 - 1.0) (double
+            # arithmetic), viewport z * 0.5 + 0.5, stored by the fragment path (lp_bld_depth's conversion)
+            ndc = np.float32(depth * 2.0 - 1.0)
+            win = np.float32(np.float32(ndc * np.float32(0.5)) + np.float32(0.5))
+            ctx.depth[region] = depth_values(np.array([win], np.float32), ctx)[0]
+        else:
+            ctx.depth[region] = clear_value(depth_kind(ctx.draw_surfaces), depth)
     stencil = getattr(ctx, "stencil", None)
     if mask & E.GL_STENCIL_BUFFER_BIT and stencil is not None:
         # the clear value's low 8 bits through the front write mask (st_Clear; measured:
@@ -86,12 +99,64 @@ def glClear(ctx, mask):
     ctx.draw_surfaces.written()
 
 
+def _clear_color(ctx, ff, region) -> None:
+    """Clear the colour buffer ``ctx.color`` addresses (glClearColor through glColorMask, in the scissor box)."""
+    color = ctx.color
+    channels = [0, 1, 2, 3]
+    if ff is not None:
+        from ..pipeline.fragstate import fragment_state
+        channels = [k for k, on in enumerate(fragment_state(ctx).blend.color_mask) if on]
+    codec = getattr(ctx.draw_surfaces, "color_codec", None)
+    if color.dtype != np.uint8 or codec is not None:
+        # a float or other unorm colour buffer (depthstore.float_clear_values / ColorCodec); a
+        # scissored or channel-masked clear is st_Clear's quad (the fragment path's conversion)
+        from ..pipeline.depthstore import float_clear_values
+        fmt = ctx.draw_surfaces.color_format
+        surf = {"RGBA".index(c) for c in "".join(fmt.channel_names)}
+        by_quad = _partial(ctx, region) or not surf <= set(channels)
+        clear = getattr(ctx, "clear_color", (0.0, 0.0, 0.0, 0.0))
+        value = codec.clear_values(clear, by_quad) if codec is not None else \
+            float_clear_values(ctx, clear, by_quad)
+    else:
+        rgba = np.clip(np.array(getattr(ctx, "clear_color", (0.0, 0.0, 0.0, 0.0)), dtype=np.float32), 0, 1)
+        rgba = np.nan_to_num(rgba, nan=0.0)
+        value = np.rint(rgba * np.float32(255)).astype(np.uint8)
+    for k in channels:
+        color[region + (k,)] = value[k]
+
+
+def _partial(ctx, region) -> bool:
+    """``is_scissor_enabled`` (st_cb_clear.c): the scissor box leaves part of the buffer out."""
+    ys, xs = region
+    return ((xs.start or 0) > 0 or (ys.start or 0) > 0 or (xs.stop is not None and xs.stop < ctx.width)
+            or (ys.stop is not None and ys.stop < ctx.height))
+
+
+def _depth_clear_by_quad(ctx, mask: int, region) -> bool:
+    """Whether st_Clear clears the depth buffer with a quad (st_cb_clear.c) rather than ``pipe->clear``.
+
+    llvmpipe lacks PIPE_CAP_CLEAR_SCISSORED: a scissor box that leaves part of the buffer out draws a
+    quad (``is_scissor_enabled``); depth and stencil are always cleared together, so a stencil clear
+    through a partial write mask (``is_stencil_masked``) takes the depth clear along with it.
+    """
+    if _partial(ctx, region):
+        return True
+    if mask & E.GL_STENCIL_BUFFER_BIT and getattr(ctx, "stencil", None) is not None:
+        from ..pipeline.stencil import stencil_state
+        wm = stencil_state(ctx).write_mask[0] & 0xFF
+        return wm not in (0, 0xFF)
+    return False
+
+
 # --------------------------------------------------------------------------
 # Copies from the framebuffer into textures
 
 
 def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
     """The source rectangle converted to ``fmt``, and the mask of texels inside the framebuffer."""
+    from .pixeltransfer import require_default
+
+    require_default(ctx, "glCopyTex(Sub)Image")  # scale/bias on copies: not modelled (core/pixeltransfer.py)
     src = ctx.read_surfaces
     inside = np.zeros((height, width), dtype=bool)
     x0, y0 = max(x, 0), max(y, 0)
@@ -108,20 +173,28 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
         # Z24 the value itself (the round trip is exact), Z32 unorm as
         # lp_build_clamped_float_to_unsigned_norm's widest case: r = fptoui(z * 2^31),
         # then (r << 1) - (r >> 31) mod 2^32 (1.0 -> 0xffffffff), float depth z
+        # (the source in any depth format: read as the sampler reads it, depthstore.sampled_depth)
+        from ..pipeline.depthstore import depth_kind, sampled_depth
+        kind = depth_kind(src)
         raw = region.reshape(-1, 1)
-        z = (raw.astype(np.float32) * np.float32(1.0 / 16777215.0)).astype(np.float32)
+        z = sampled_depth(kind, raw)
         stored = convert.to_storage(fmt, z, E.GL_DEPTH_COMPONENT, E.GL_FLOAT)
         if fmt.kind in ("depth", "depth_stencil") and fmt.bits[0] != 32 or fmt.pipe == "Z32_UNORM":
             bits = fmt.bits[0]
             if bits == 16:
                 d = np.rint(z * np.float32(65535))
-            elif bits == 24:
+            elif bits == 24 and kind == "z24":
                 d = raw
+            elif bits == 24:
+                d = np.rint(z * np.float32(16777215))
             else:
                 r = (z * np.float32(2.0 ** 31)).astype(np.float64).astype(np.uint64)
                 d = ((r << np.uint64(1)) - (r >> np.uint64(31))) & np.uint64(0xFFFFFFFF)
             stored[:, :1] = d.astype(stored.dtype)
     else:
+        if src.color is not None and (src.color.dtype != np.uint8 or getattr(src, "color_codec", None) is not None):
+            raise NotImplementedError("glCopyTexImage from a float, RGB565, RGBA4, RGB5_A1, RGB10_A2 or RGBA16 "
+                                      "colour buffer is not modelled")
         region = np.zeros((height, width, 4), dtype=np.uint8)
         if x1 > x0 and y1 > y0:
             region[y0 - y:y1 - y, x0 - x:x1 - x] = src.gl_rows(src.color)[y0:y1, x0:x1]

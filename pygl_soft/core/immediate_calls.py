@@ -88,6 +88,17 @@ def note_attribute(ctx, key, size: int) -> None:
     _upgrade(ctx, key, int(size))
 
 
+def note_material(ctx, attribs) -> None:
+    """glMaterial of the MAT_ATTRIB indices ``attribs``: vertex attributes of Mesa's vbo (``MAT_ATTR``).
+
+    A new attribute draws what the buffer holds first (as for glColor); a
+    glMaterial between glBegin and glEnd makes the primitive's materials
+    per-vertex values (``materials`` of :func:`pygl_soft.pipeline.draw.prepare`).
+    """
+    for a in attribs:
+        _upgrade(ctx, f"mat{int(a)}", 4)
+
+
 def flush_vertices(ctx) -> None:
     """``FLUSH_VERTICES``: draw the primitives glEnd held back and reset the vertex format.
 
@@ -203,6 +214,10 @@ def _vertex(ctx, values):
     imm.texcoords.append(ctx.ff.texcoord.copy())
     imm.normals = getattr(imm, "normals", [])
     imm.normals.append(current_normal(ctx).copy())
+    light = getattr(ctx.ff, "light", None)
+    if light is not None:  # glMaterial between glBegin and glEnd: per-vertex materials (pipeline/lighting.py)
+        imm.materials = getattr(imm, "materials", [])
+        imm.materials.append(light.material.copy())
 
 
 def _make(name, n_args, t, vector, action, leading=0):
@@ -266,6 +281,11 @@ def _set_color(ctx, values, t):
     vals = [_color_float(v, t) for v in values]
     _upgrade(ctx, "color", len(vals))
     ctx.ff.color = _pad(vals, (0, 0, 0, 1))
+    if E.GL_COLOR_MATERIAL in ctx.ff.enables:
+        # _mesa_update_color_material at the flush: the tracked material takes the current colour
+        from .light_calls import sync_color_material
+
+        sync_color_material(ctx)
 
 
 def _set_normal(ctx, values, t):
@@ -302,6 +322,7 @@ def glBegin(ctx, mode):
     imm.mode = mode
     imm.positions, imm.colors, imm.texcoords = [], [], []
     imm.normals = []
+    imm.materials = []
 
 
 @entry()
@@ -312,9 +333,11 @@ def glEnd(ctx):
         raise invalid_operation("glEnd")
     mode, pos, col, tc = imm.mode, imm.positions, imm.colors, imm.texcoords
     normals = getattr(imm, "normals", [])
+    materials = getattr(imm, "materials", [])
     imm.mode = None
     imm.positions, imm.colors, imm.texcoords = [], [], []
     imm.normals = []
+    imm.materials = []
     if not pos:
         return
     from ..pipeline.draw import merge, prepare
@@ -332,8 +355,12 @@ def glEnd(ctx):
         mode = E.GL_TRIANGLES  # vbo_try_prim_conversion
     elif mode == E.GL_LINE_STRIP and n == 2:
         mode = E.GL_LINES
+    mats = None
+    mat_keys = {int(k[3:]) for k in fmt if isinstance(k, str) and k.startswith("mat")}
+    if mat_keys and len(materials) == n:  # glMaterial given with the vertices: per-vertex materials
+        mats = (np.array(materials, F32), frozenset(mat_keys))
     d = prepare(ctx, mode, np.array(pos, F32), colors, tcs,
-                normals=np.array(normals, F32).reshape(-1, 3), varying=varying)
+                normals=np.array(normals, F32).reshape(-1, 3), varying=varying, materials=mats)
     lists = getattr(ctx, "lists", None)
     if lists is not None and (lists.replaying or lists.current is not None):
         # a display list's loopback draws at once (its state calls do not pass through guard)

@@ -445,6 +445,13 @@ def _compile_op(ctx, fn, name, args):
         if int(args[0]) in _PROXY_TARGETS:
             return None
         return _WithUnpack(fn, args, copy.deepcopy(ctx.unpack))
+    if name == "glBitmap":  # save_Bitmap: unpacked at compile time, drawn uncached (pipeline/pixelrect.py)
+        from ..pipeline.pixelrect import compile_bitmap
+
+        return compile_bitmap(ctx, args)
+    if name in ("glDrawPixels", "glPolygonStipple"):
+        # save_DrawPixels / save_PolygonStipple: the image unpacked with the compile-time state
+        return _WithUnpack(fn, args, copy.deepcopy(ctx.unpack))
     return _Call(fn, args)
 
 

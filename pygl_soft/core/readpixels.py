@@ -60,11 +60,9 @@ PACK_ALIGNMENT to 1, allocates a zeroed array and returns it (``bytes`` for
 GL_UNSIGNED_BYTE). With a pack buffer bound the ``array`` argument is the
 byte offset into it (an int or a ``ctypes.c_void_p``).
 
-The pixel-transfer state (glPixelTransfer, glPixelMap) is not modelled:
-glPixelTransfer accepts its default values (and rejects a bad pname with
-GL_INVALID_ENUM, as ``_mesa_PixelTransferf`` in ``pixel.c``); any other
-value, and every glPixelMap call, raises NotImplementedError, so the
-transfer operations stay the no-ops their defaults make them.
+The pixel-transfer state (glPixelTransfer, glPixelMap) lives in
+:mod:`.pixeltransfer`; a read under a non-default colour or depth
+scale/bias raises NotImplementedError (not modelled here).
 """
 from __future__ import annotations
 
@@ -83,8 +81,7 @@ from ..formats import numeric as N
 from ..formats.engine import format_convert
 from ..formats.mesa import ArrayFmt
 
-__all__ = ["glReadPixels", "glReadnPixels", "glPixelTransferf", "glPixelTransferi", "glPixelMapfv",
-           "glPixelMapuiv", "glPixelMapusv"]
+__all__ = ["glReadPixels", "glReadnPixels"]
 
 F32 = np.float32
 INT_MAX = 2 ** 31 - 1
@@ -158,68 +155,6 @@ def glReadnPixels(ctx, x, y, width, height, format, type, bufSize, data=None):
     """
     return _read_pixels(ctx, "glReadnPixels", x, y, width, height, format, type, int(bufSize), data,
                         owned=False)
-
-
-# --------------------------------------------------------------------------
-# Pixel transfer state (not modelled beyond its defaults)
-
-#: glPixelTransfer pnames (pixel.c ``_mesa_PixelTransferf``) and their defaults.
-_TRANSFER_DEFAULTS = {
-    E.GL_MAP_COLOR: 0, E.GL_MAP_STENCIL: 0, E.GL_INDEX_SHIFT: 0, E.GL_INDEX_OFFSET: 0,
-    E.GL_RED_SCALE: 1.0, E.GL_RED_BIAS: 0.0, E.GL_GREEN_SCALE: 1.0, E.GL_GREEN_BIAS: 0.0,
-    E.GL_BLUE_SCALE: 1.0, E.GL_BLUE_BIAS: 0.0, E.GL_ALPHA_SCALE: 1.0, E.GL_ALPHA_BIAS: 0.0,
-    E.GL_DEPTH_SCALE: 1.0, E.GL_DEPTH_BIAS: 0.0,
-}
-
-
-def _pixel_transfer(pname, param, name) -> None:
-    pname = int(pname)
-    if pname not in _TRANSFER_DEFAULTS:
-        raise invalid_enum(f"{name}(pname)")
-    value = float(np.float32(param))
-    if pname in (E.GL_MAP_COLOR, E.GL_MAP_STENCIL):
-        is_default = value == 0.0
-    elif pname in (E.GL_INDEX_SHIFT, E.GL_INDEX_OFFSET):
-        is_default = np.isfinite(value) and int(value) == 0  # (GLint) param
-    else:
-        is_default = value == _TRANSFER_DEFAULTS[pname]
-    if not is_default:
-        raise NotImplementedError(f"{name}(0x{pname:04X}, {param!r}): pixel transfer operations are not "
-                                  "modelled (only the default values are accepted)")
-
-
-@entry()
-def glPixelTransferf(ctx, pname, param):
-    """Accept a pixel-transfer parameter at its default value (others: NotImplementedError)."""
-    _pixel_transfer(pname, param, "glPixelTransferf")
-
-
-@entry()
-def glPixelTransferi(ctx, pname, param):
-    """As :func:`glPixelTransferf`, for an integer parameter."""
-    _pixel_transfer(pname, float(int(param)), "glPixelTransferi")
-
-
-def _pixel_map(name):
-    raise NotImplementedError(f"{name}: pixel maps are not modelled")
-
-
-@entry()
-def glPixelMapfv(ctx, map, mapsize, values=None):
-    """Not modelled: raises NotImplementedError."""
-    _pixel_map("glPixelMapfv")
-
-
-@entry()
-def glPixelMapuiv(ctx, map, mapsize, values=None):
-    """Not modelled: raises NotImplementedError."""
-    _pixel_map("glPixelMapuiv")
-
-
-@entry()
-def glPixelMapusv(ctx, map, mapsize, values=None):
-    """Not modelled: raises NotImplementedError."""
-    _pixel_map("glPixelMapusv")
 
 
 # --------------------------------------------------------------------------
@@ -386,8 +321,10 @@ def _read_pixels(ctx, name, x, y, width, height, format, type, buf_size, array, 
     the reset in place; a Python refusal (the read would overrun PyOpenGL's
     array) changes nothing.
     """
+    from .pixeltransfer import require_default
     from .teximage import _pyopengl_pack_defaults
 
+    require_default(ctx, name)  # scale/bias on reads: not modelled (core/pixeltransfer.py)
     x, y, width, height, format, type = (int(v) for v in (x, y, width, height, format, type))
     if not owned:
         return _read(ctx, ctx.pack, name, x, y, width, height, format, type, buf_size, array, False)
@@ -501,15 +438,26 @@ def _tight(src, kind, format, type, x, y, w, h, store):
     rows = src.gl_rows  # a y-inverted window stores its top row first
     if kind == "color":
         rgba = np.ascontiguousarray(rows(src.color)[y:y + h, x:x + w]).reshape(-1, 4)
+        if rgba.dtype != np.uint8 or getattr(src, "color_codec", None) is not None:
+            # a float or other unorm colour attachment (core/fbo_objects.py)
+            return _float_color_bytes(src, rgba, format, type, swap), True, False
         folded = type in (_MEMCPY_SWAPPED if swap else _MEMCPY).get(format, ())
         return _color_bytes(rgba, format, type, _color_format(src)), folded, False
     if format == E.GL_STENCIL_INDEX:
         s = np.ascontiguousarray(rows(src.stencil)[y:y + h, x:x + w]).reshape(-1)
         return _stencil_bytes(s, type), True, False
-    z = np.ascontiguousarray(rows(src.depth)[y:y + h, x:x + w]).reshape(-1).astype(np.int64) & 0xFFFFFF
+    from ..pipeline.depthstore import depth_kind
+
+    zkind = depth_kind(src)
+    z = np.ascontiguousarray(rows(src.depth)[y:y + h, x:x + w]).reshape(-1).astype(np.int64)
+    if zkind == "z24":
+        z &= 0xFFFFFF
     if format == E.GL_DEPTH_COMPONENT:
-        return _depth_bytes(z, type, swap), True, False
+        return _depth_bytes(z, type, swap, zkind), True, False
     s = np.ascontiguousarray(rows(src.stencil)[y:y + h, x:x + w]).reshape(-1)
+    if zkind != "z24":  # (DEPTH32F_STENCIL8: not measured yet)
+        raise NotImplementedError(f"glReadPixels(GL_DEPTH_STENCIL, 0x{type:04X}) from a {zkind} depth buffer "
+                                  "is not modelled")
     return _depth_stencil_bytes(z, s, type, swap, w), True, type == E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV
 
 
@@ -530,6 +478,24 @@ _BASE_STORAGE = {
 }
 #: The RGBA8 working component each stored channel is kept in (luminance and intensity: red).
 _CHANNEL_OF = {"R": 0, "G": 1, "B": 2, "A": 3, "L": 0, "I": 0}
+
+
+def _float_color_bytes(src, rgba: np.ndarray, format: int, type: int, swap: bool) -> bytes:
+    """``read_rgba_pixels`` from a float (or non-8-bit unorm) colour buffer: the stored channels converted as
+    ``_mesa_format_convert`` converts them (what glGetTexImage gives from the same image)."""
+    fmt = src.color_format
+    if swap or format in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
+        raise NotImplementedError("glReadPixels from a float colour buffer with SWAP_BYTES or into LUMINANCE "
+                                  "is not modelled")
+    codec = getattr(src, "color_codec", None)
+    if fmt.pipe == "R11G11B10_FLOAT":
+        from ..pipeline.depthstore import r11g11b10_pack
+        stored = r11g11b10_pack(rgba[:, :3])[:, None]
+    elif codec is not None:
+        stored = codec.to_stored(rgba).astype(fmt.dtype)
+    else:
+        stored = rgba[:, ["RGBA".index(c) for c in fmt.channel_names]].astype(fmt.dtype)
+    return convert.download_bytes(fmt, stored, format, type)
 
 
 def _color_format(src):
@@ -628,12 +594,21 @@ def _z_float(z: np.ndarray) -> np.ndarray:
     return (z.astype(np.float64) * (1.0 / 0xFFFFFF)).astype(F32)
 
 
-def _depth_bytes(z: np.ndarray, type: int, swap: bool) -> bytes:
-    """``read_depth_pixels`` of Z24 values."""
-    if type == E.GL_UNSIGNED_INT and not swap:
-        # read_uint_depth_pixels: z24_unorm_to_z32_unorm
-        return ((z << 8) | (z >> 16)).astype("<u4").tobytes()
-    return convert._pack_depth(_z_float(z), type)
+def _depth_bytes(z: np.ndarray, type: int, swap: bool, kind: str = "z24") -> bytes:
+    """``read_depth_pixels`` of depth values of ``kind`` (:data:`..pipeline.depthstore.DEPTH_KINDS`)."""
+    from ..pipeline import depthstore
+
+    if kind == "z24":
+        if type == E.GL_UNSIGNED_INT and not swap:
+            # read_uint_depth_pixels: z24_unorm_to_z32_unorm
+            return ((z << 8) | (z >> 16)).astype("<u4").tobytes()
+        return convert._pack_depth(_z_float(z), type)
+    if kind == "z16" and type == E.GL_UNSIGNED_SHORT and not swap:
+        return z.astype("<u2").tobytes()  # readpixels_memcpy: the format matches
+    if type == E.GL_UNSIGNED_INT and not swap and kind != "z32f":
+        # read_uint_depth_pixels (unorm buffers only): util_format_unpack_z_32unorm
+        return depthstore.unpack_uint(kind, z.astype(np.uint32)).astype("<u4").tobytes()
+    return convert._pack_depth(depthstore.unpack_float(kind, z.astype(np.uint32)), type)
 
 
 def _depth_stencil_bytes(z: np.ndarray, s: np.ndarray, type: int, swap: bool, width: int) -> bytes:

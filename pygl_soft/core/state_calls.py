@@ -92,12 +92,21 @@ def glViewport(ctx, x, y, width, height):
     ctx.ff.viewport = (float(x), float(y), float(min(width, _MAX_VIEWPORT)), float(min(height, _MAX_VIEWPORT)))
 
 
+def _flush_bitmaps(ctx):
+    """st_glFlush / st_glFinish: batched glBitmap calls are drawn (pipeline/pixelrect.py)."""
+    if getattr(ctx.ff, "bitmap_cache", None) is not None:
+        from ..pipeline.pixelrect import flush_bitmap_cache
+
+        flush_bitmap_cache(ctx)
+
+
 @entry()
 def glFlush(ctx):
     """Draw what is queued: the primitives glEnd held back (``FLUSH_VERTICES``); rendering is synchronous."""
     from .immediate_calls import flush_vertices
 
     flush_vertices(ctx)
+    _flush_bitmaps(ctx)
 
 
 @entry()
@@ -106,6 +115,7 @@ def glFinish(ctx):
     from .immediate_calls import flush_vertices
 
     flush_vertices(ctx)
+    _flush_bitmaps(ctx)
 
 
 @entry()

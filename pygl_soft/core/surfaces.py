@@ -30,7 +30,9 @@ class Surfaces:
     color : numpy.ndarray or None
         ``(height, width, 4)`` uint8, or None without a colour buffer.
     depth : numpy.ndarray or None
-        ``(height, width)`` uint32 holding 24-bit depth values, or None.
+        ``(height, width)`` uint32 holding 24-bit depth values, or None. (A framebuffer
+        object's depth attachment may hold another encoding: its ``depth_kind``,
+        :data:`pygl_soft.pipeline.depthstore.DEPTH_KINDS`; the window's is always 'z24'.)
     stencil : numpy.ndarray or None
         ``(height, width)`` uint8, or None.
     flip_y : bool

@@ -213,6 +213,9 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
         width, height, depth, unpack = _strip_border(target, width, height, depth, unpack)
     raw = None
     if pixels is not None and width * height * depth:
+        from .pixeltransfer import require_default
+
+        require_default(ctx, name)  # scale/bias on uploads: not modelled (core/pixeltransfer.py)
         # Read the client memory first: a short buffer raises before anything changes.
         raw = _client_values(pixels, format, type, width, height, depth, unpack, dims, name)
     img = new_image(tex, target, level, width, height, depth, internalformat, fmt)
@@ -277,6 +280,9 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
         raise invalid_operation(f"{name}(integer/non-integer format mismatch)")
     if width * height * depth == 0 or pixels is None:
         return
+    from .pixeltransfer import require_default
+
+    require_default(ctx, name)  # scale/bias on uploads: not modelled (core/pixeltransfer.py)
     raw = _client_values(pixels, format, type, width, height, depth, ctx.unpack, dims, name)
     _store(img.data[z:z + depth, y:y + height, x:x + width], img.fmt, raw, format, type)
     ctx.on_texture_changed(tex, face, level)

@@ -18,6 +18,10 @@ from .constants import *  # noqa: F401,F403
 from .loop import FrameCaptured, ProgramStalled, Timer
 from .loop import run as _run
 from .state import GLUT, Window
+from . import fonts as _fonts
+from . import shapes as _shapes
+from .fonts import *  # noqa: F401,F403
+from .shapes import *  # noqa: F401,F403
 
 __all__ = list(_C.__all__) + [
     "glutInit", "glutInitDisplayMode", "glutInitWindowSize", "glutInitWindowPosition", "glutCreateWindow",
@@ -30,7 +34,7 @@ __all__ = list(_C.__all__) + [
     "glutGetWindow", "glutSetWindow", "glutSetOption", "glutSetCursor", "glutWarpPointer",
     "glutIgnoreKeyRepeat", "glutSetKeyRepeat", "glutShowWindow", "glutHideWindow", "glutIconifyWindow",
     "glutDeviceGet", "glutExtensionSupported", "glutReportErrors",
-]
+] + list(_shapes.__all__) + list(_fonts.__all__)
 
 
 def _text(value) -> str:
@@ -197,6 +201,8 @@ def glutSetWindow(window) -> None:
 def glutSetOption(what, value) -> None:
     if int(what) == _C.GLUT_ACTION_ON_WINDOW_CLOSE:
         GLUT.action_on_close = int(value)
+    elif int(what) == _C.GLUT_STROKE_FONT_DRAW_JOIN_DOTS:
+        GLUT.stroke_join_dots = bool(value)  # fgState.StrokeFontDrawJoinDots (glutStrokeCharacter)
 
 
 def glutGetModifiers() -> int:

@@ -40,6 +40,9 @@ class SoftBackend:
         from ..core.immediate_calls import flush_vertices
 
         flush_vertices(self.ctx)  # primitives glEnd held back are part of the frame
+        from ..pipeline.pixelrect import flush_bitmap_cache
+
+        flush_bitmap_cache(self.ctx)  # and batched glBitmap calls (st_manager.c: the swap flushes them)
         window = self.ctx.window
         return window.gl_rows(window.color).copy()  # the window is y-inverted as Mesa's is
 

@@ -28,7 +28,7 @@ fragment stages (:mod:`.primshade`, the stencil test included). glPolygonMode
 GL_LINE / GL_POINT (and polygon offset while llvmpipe hands its rasteriser
 state to the draw module) runs the draw module's pipeline in :mod:`.polymode`.
 Smooth points and lines: :mod:`.smooth`. Not modelled yet (a draw using them
-raises NotImplementedError): logic ops, lighting.
+raises NotImplementedError): logic ops. Lighting: :mod:`.lighting`.
 
 Geometry state (:mod:`.geomstate`): user clip planes join the six view
 planes in the clip masks and the clipper (:mod:`.clip`); face culling
@@ -61,7 +61,7 @@ from .geomstate import culled, geom_state, is_front, scissored, user_clip_planes
 from .fragment import (FLAT_EXTRAS, FRAGMENT_CAPS, alpha_passes, apply_units, color_ops, interpolate_extras,
                        sample_unit, unit_texture, vertex_extras)
 from .primitives import triangle_indices
-from .depthstore import depth_values, store
+from .depthstore import depth_mrd, depth_values, float_depth_units, store
 from .texgen import generate
 from .state import MAX_TEXTURE_UNITS
 from .validate import update_state
@@ -80,7 +80,9 @@ _HARMLESS = {E.GL_DITHER, E.GL_MULTISAMPLE, E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL
              *range(0x3000, 0x3008),  # GL_CLIP_PLANE0..7: pipeline/clip.py
              E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT,
              E.GL_POINT_SPRITE,  # pipeline/points.py (sprite quads, GL_COORD_REPLACE)
-             E.GL_POINT_SMOOTH, E.GL_LINE_SMOOTH}  # pipeline/smooth.py (aapoint / aaline)
+             E.GL_POINT_SMOOTH, E.GL_LINE_SMOOTH,  # pipeline/smooth.py (aapoint / aaline)
+             E.GL_LIGHTING, E.GL_COLOR_MATERIAL, *range(0x4000, 0x4008),  # pipeline/lighting.py (GL_LIGHT0..7)
+             E.GL_POLYGON_STIPPLE}  # pipeline/stipple.py (filled triangles)
 
 #: st_atom_rasterizer.c passes glPolygonOffset's values when any of these is enabled, and
 #: llvmpipe's triangle setup applies them whenever they are nonzero (lp_state_setup.c)
@@ -120,6 +122,9 @@ class Prepared:
     translate: np.ndarray
     const_color: bool = False
     const_units: frozenset = frozenset()
+    #: two-sided lighting: the lit back colours (BFC0) and back secondary colours (BFC1), clamped
+    back_colors: np.ndarray | None = None
+    back_secondary: np.ndarray | None = None
 
     @property
     def count(self) -> int:
@@ -127,7 +132,7 @@ class Prepared:
 
 
 def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,
-            normals: np.ndarray | None = None, indexed: bool = False, varying=None) -> Prepared:
+            normals: np.ndarray | None = None, indexed: bool = False, varying=None, materials=None) -> Prepared:
     """Transform a draw's vertices (the vertex stage); see :func:`draw_arrays` for the arguments.
 
     ``varying`` is None (every attribute varies) or ``(color, units)``: whether
@@ -139,6 +144,11 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
     vertex carries one and neither texgen nor a texture matrix is enabled
     on u: the value is not interpolated (measured: a constant colour over a
     perspective floor, 100% with, 95.1% without).
+
+    With GL_LIGHTING the colours are :func:`.lighting.light_vertices`' lit
+    ones (``materials``: per-vertex glMaterial values, see there), clamped
+    to [0, 1]; separate specular gives the secondary colour, two-sided
+    lighting the back colours (:attr:`Prepared.back_colors`).
     """
     lists = getattr(ctx, "lists", None)
     indexed = indexed or bool(lists is not None and lists.replaying)
@@ -163,6 +173,12 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
         from .normals import current_normal
 
         normals = np.broadcast_to(current_normal(ctx), (n, 3))
+    lit = None
+    if E.GL_LIGHTING in ff.enables:  # pipeline/lighting.py; a draw without lighting pays nothing
+        from .lighting import clamp_lit, light_vertices
+
+        lit = light_vertices(ctx, positions, normals, raw, materials)
+        colors = clamp_lit(lit.front)
     # glTexGen on the units that sample (pipeline/texgen.py), then the texture matrix
     tc = generate(ctx, [u for u, _ in units], positions, normals, tc)
     for u in ff.matrices.texmat_enabled:
@@ -182,6 +198,15 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
     from .points import size_extra
 
     extras.update(size_extra(ctx, mode, positions))  # attenuated point sizes (pipeline/points.py)
+    back = back2 = None
+    if lit is not None:
+        from .lighting import clamp_lit
+
+        if lit.front_secondary is not None:  # separate specular: the colour sum adds it (fragment.py)
+            extras["secondary"] = clamp_lit(lit.front_secondary)
+        if lit.back is not None:
+            back = clamp_lit(lit.back)
+            back2 = clamp_lit(lit.back_secondary) if lit.back_secondary is not None else None
     const_color, const_units = False, frozenset()
     if varying is not None:
         has_color, has_units = varying
@@ -195,7 +220,7 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
         # there (measured), unlike a vertex's NaN (1); every vertex holds the same value
         colors = np.clip(np.nan_to_num(raw, nan=0.0), F32(0), F32(1)).astype(F32)
     return Prepared(mode, clip, win, colors, tc, extras, units, flat, indexed, scale, translate,
-                    const_color, const_units)
+                    const_color, const_units, back, back2)
 
 
 def _texgen_on(ctx, unit: int) -> bool:
@@ -219,9 +244,13 @@ def merge(a: Prepared, b: Prepared) -> Prepared | None:
     cat = lambda x, y: np.concatenate([x, y])  # noqa: E731
     if set(a.extras) != set(b.extras):
         return None
+    if (a.back_colors is None) != (b.back_colors is None) or (a.back_secondary is None) != (b.back_secondary is None):
+        return None
+    opt = lambda x, y: None if x is None else cat(x, y)  # noqa: E731
     return Prepared(a.mode, cat(a.clip, b.clip), cat(a.win, b.win), cat(a.colors, b.colors), cat(a.tc, b.tc),
                     {k: cat(a.extras[k], b.extras[k]) for k in a.extras}, a.units, a.flat, a.indexed,
-                    a.scale, a.translate, a.const_color, a.const_units)
+                    a.scale, a.translate, a.const_color, a.const_units,
+                    opt(a.back_colors, b.back_colors), opt(a.back_secondary, b.back_secondary))
 
 
 def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,
@@ -255,6 +284,10 @@ def render(ctx, d: Prepared) -> None:
     of its vertices is outside the view volume, all its primitives take
     the pipeline path (decomposition order and clipper of :mod:`.clip`).
     """
+    if getattr(ctx.ff, "polygon_stipple_version", 0) != getattr(ctx.ff, "polygon_stipple_handed", 0):
+        from .stipple import hand_over  # a new glPolygonStipple pattern goes to gallium (pipeline/stipple.py)
+
+        hand_over(ctx)
     if d.mode >= 0x4:  # unfilled polygons (and the draw module's offset): pipeline/polymode.py
         from .polymode import needs_pipeline, render_unfilled
 
@@ -269,11 +302,16 @@ def render(ctx, d: Prepared) -> None:
         _render_points_lines(ctx, d, masks & 63)  # user clip planes: triangles only so far
         ctx.draw_surfaces.written()
         return
+    back, back2 = d.back_colors, d.back_secondary
     if not masks.any():
         tris = triangle_indices(d.mode, d.count, flat=flat or d.indexed)
     else:
         verts = {"clip": list(d.clip), "win": list(win), "color": list(colors), "tc": list(tc)}
         verts.update({k: list(v) for k, v in extras.items()})
+        if back is not None:  # the clipper interpolates the back colours too
+            verts["bcolor"] = list(back)
+            if back2 is not None:
+                verts["bsecondary"] = list(back2)
         tris = []
         cull = geom_state(ctx) if E.GL_CULL_FACE in ctx.ff.enables else None
         for t in pipeline_triangles(d.mode, d.count):
@@ -286,6 +324,14 @@ def render(ctx, d: Prepared) -> None:
         colors = np.array(verts["color"], F32).reshape(-1, 4)
         tc = np.array(verts["tc"], F32).reshape(len(verts["tc"]), -1, 4)
         extras = {k: np.array(verts[k], F32).reshape(-1, 4) for k in extras}
+        if back is not None:
+            back = np.array(verts["bcolor"], F32).reshape(-1, 4)
+            back2 = np.array(verts["bsecondary"], F32).reshape(-1, 4) if back2 is not None else None
+    if back is not None:
+        # two-sided lighting without the draw module's pipeline: llvmpipe's setup picks the back
+        # colours (BFC0/BFC1) of back-facing triangles (lp_state_setup.c lp_twoside)
+        tris, win, colors, tc, extras = _twoside_direct(ctx, np.asarray(tris, np.int64).reshape(-1, 3), win, colors,
+                                                        tc, extras, back, back2)
     const = (d.colors[0] if d.const_color and d.count else None, {u: d.tc[0, u] for u in d.const_units})
     if TRIANGLE_BATCH:
         # every triangle at once, each pixel as if drawn one by one (pipeline/tribatch.py)
@@ -297,6 +343,29 @@ def render(ctx, d: Prepared) -> None:
         for t in tris:
             _draw_triangle(ctx, t, win, colors, tc, d.units, flat, extras, const)
     ctx.draw_surfaces.written()  # a framebuffer object stores into its attachments
+
+
+def _twoside_direct(ctx, tris, win, colors, tc, extras, back, back2):
+    """Each triangle's own copies of its vertices, with the back colours where it faces back.
+
+    The facing is llvmpipe setup's (the fixed-point area's sign, as culling and
+    the stencil test read it: :func:`.raster.setup_triangles`); a triangle that
+    setup drops keeps its front colours (it draws nothing).
+    """
+    if tris.shape[0] == 0:
+        return tris, win, colors, tc, extras
+    s = raster.setup_triangles(np.asarray(win, F32), tris, ctx.width, ctx.height,
+                               bottom_edge=ctx.draw_surfaces.flip_y)
+    g = geom_state(ctx)
+    backs = np.zeros(tris.shape[0], bool)
+    backs[s.index] = ~np.where(s.swapped, is_front(True, g.front_face), is_front(False, g.front_face))
+    idx = tris.reshape(-1)
+    sel = np.repeat(backs, 3)
+    colors = np.where(sel[:, None], back[idx], colors[idx]).astype(F32)
+    extras = {k: v[idx] for k, v in extras.items()}
+    if back2 is not None and "secondary" in extras:
+        extras["secondary"] = np.where(sel[:, None], back2[idx], extras["secondary"]).astype(F32)
+    return np.arange(idx.size, dtype=np.int64).reshape(-1, 3), win[idx], colors, tc[idx], extras
 
 
 def _render_points_lines(ctx, d: Prepared, masks) -> None:
@@ -340,7 +409,7 @@ def _pipe_culled(g, win, tri) -> bool:
     return culled(g, is_front(not det < 0, g.front_face))
 
 
-def polygon_offset(g, p) -> np.float32:
+def polygon_offset(g, p, mrd=1.0 / ((1 << 24) - 1)) -> np.float32:
     """llvmpipe's depth offset of one triangle (``lp_do_offset_tri``), float32, unfused.
 
     ``p`` holds the setup-order window positions. With ``d01 = v0 - v1``,
@@ -348,8 +417,11 @@ def polygon_offset(g, p) -> np.float32:
     ``dzdx = |(dz20*dy01 - dy20*dz01) * ooa|``, ``dzdy = |(dx20*dz01 -
     dz20*dx01) * ooa|``, ``offset = units' + max(dzdx, dzdy) * factor``
     (the max takes dzdx when unordered) with ``units' = (float)(units *
-    mrd * 2)`` in double, ``mrd = 1 / (2^24 - 1)`` for the 24-bit depth
-    buffer. The fragment's z is ``plane(z) + offset`` before the clamp.
+    mrd * 2)`` in double, ``mrd = 1 / (2^bits - 1)`` of the unorm depth
+    buffer (:func:`.depthstore.depth_mrd`); ``mrd`` None (float depth):
+    ``units' = units * 2^(exponent(max |z|) - 23)``
+    (:func:`.depthstore.float_depth_units`, lp_state_setup.c). The
+    fragment's z is ``plane(z) + offset`` before the clamp.
     """
     if g.offset_factor == 0.0 and g.offset_units == 0.0:
         return F32(0)
@@ -362,7 +434,10 @@ def polygon_offset(g, p) -> np.float32:
         res2 = F32(F32(d20[0] * d01[2]) - F32(d20[2] * d01[0]))
         dzdx, dzdy = abs(F32(res1 * ooa)), abs(F32(res2 * ooa))
         big = dzdx if not (dzdx <= dzdy) else dzdy  # LLVMRealUGT: unordered picks dzdx
-        units = F32(float(F32(g.offset_units)) * (1.0 / ((1 << 24) - 1)) * 2)
+        if mrd is None:
+            units = float_depth_units(g.offset_units, p[:, 2][None])[0]
+        else:
+            units = F32(float(F32(g.offset_units)) * mrd * 2)
         return F32(units + F32(big * F32(g.offset_factor)))
 
 
@@ -395,6 +470,10 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
             return
     xs, ys, cov = _shaded_groups(s)
     cov = scissored(ctx, xs, ys, cov)
+    if E.GL_POLYGON_STIPPLE in ctx.ff.enables:  # the stipple shader's kill (pipeline/stipple.py)
+        from .stipple import mask as stipple_mask
+
+        cov = cov & stipple_mask(ctx, xs, ys)
     if not cov.any():
         return
     order = list(s.order)
@@ -443,8 +522,8 @@ def _draw_triangle(ctx, t, win, colors, tc, units, flat, extras=None, const=(Non
         z = interp.evaluate(zp, px, py)[:, 0]
         if _OFFSET_CAPS & ctx.ff.enables:
             with np.errstate(all="ignore"):
-                z = (z + polygon_offset(geom_state(ctx), p)).astype(F32)
-        zi = depth_values(z)
+                z = (z + polygon_offset(geom_state(ctx), p, depth_mrd(ctx))).astype(F32)
+        zi = depth_values(z, ctx)
     # the back-face stencil state for back-facing triangles (the facing as culling reads it)
     face = 0 if is_front(s.order[0] != int(t[0]), geom_state(ctx).front_face) else 1
     store(ctx, face, px, py, zi, out)

@@ -329,6 +329,9 @@ def alpha_passes(ctx, color: np.ndarray):
     if GL_ALPHA_TEST not in ctx.ff.enables:
         return None
     b = fragment_state(ctx).blend
+    if getattr(ctx.draw_surfaces, "alpha_in_float", False):  # lp_bld_alpha: not an RGBA8 variant buffer 0
+        from .depthstore import alpha_test_float
+        return alpha_test_float(b.alpha_func, b.alpha_ref, np.asarray(color, F32)[:, 3])
     return alpha_test(b.alpha_func, b.alpha_ref, np.asarray(color, F32)[:, 3])
 
 
@@ -336,5 +339,10 @@ def write_colors(ctx, color: np.ndarray, dst: np.ndarray) -> np.ndarray:
     """(N, 4) uint8 to store: the colour as unorm8, blended with ``dst`` and masked."""
     from .blend import blend_colors
     from .fragstate import fragment_state
+
+    if dst.dtype != np.uint8 or getattr(ctx.draw_surfaces, "color_codec", None) is not None:
+        # a float, RGB565 / RGBA4 / RGB5_A1, RGB10_A2 / RGBA16 colour buffer (core/fbo_objects.py)
+        from .depthstore import write_other_colors
+        return write_other_colors(ctx, color, dst)
 
     return blend_colors(fragment_state(ctx).blend, to_unorm8(color), dst, GL_BLEND in ctx.ff.enables)

@@ -95,9 +95,13 @@ def needs_pipeline(ctx, d=None) -> bool:
     offsets filled triangles, not llvmpipe's setup); or line stipple on a
     draw that the clipper sends down the pipeline (a vertex outside), where
     each triangle passing the stipple stage zeroes its counter
-    (``stipple_reset_tri``).
+    (``stipple_reset_tri``); or GL_POLYGON_STIPPLE (llvmpipe leaves it to the
+    draw module's pstipple stage: the triangles take its decomposition,
+    culling and offset stages; measured with smooth GL_QUADS).
     """
     if any(m != E.GL_FILL for m in effective_modes(ctx)):
+        return True
+    if E.GL_POLYGON_STIPPLE in ctx.ff.enables:  # pipeline/stipple.py
         return True
     en = ctx.ff.enables
     stipple = False
@@ -262,6 +266,30 @@ def _front(g, det) -> bool:
     return bool(det < 0) == _front_ccw(g)
 
 
+def _twoside_keys(d) -> list:
+    """The (attribute, back values) pairs two-sided lighting swaps in: ``color`` (BFC0), ``secondary`` (BFC1)."""
+    if getattr(d, "back_colors", None) is None:
+        return []
+    out = [("color", d.back_colors)]
+    if d.back_secondary is not None and "secondary" in d.extras:
+        out.append(("secondary", d.back_secondary))
+    return out
+
+
+def _twoside_tri(verts, edge, tri, twoside):
+    """``draw_pipe_twoside.c``: a back-facing triangle (``det * sign < 0``, sign -1 when
+    ``front_ccw``) continues as duplicates of its vertices with the back colours copied
+    onto the front ones (``copy_bfc``)."""
+    out = []
+    for i in tri:
+        dup = _duplicate(verts, i)
+        edge.append(edge[i])
+        for k, _ in twoside:
+            verts[k][dup] = np.array(verts["b" + k][i], F32).copy()
+        out.append(dup)
+    return tuple(out)
+
+
 def _offset_params(ctx, g, det, modes):
     """``offset_first_tri``: (units, scale) for the draw, from its first triangle's fill mode; None for no offset."""
     if not any(c in ctx.ff.enables for c in _OFFSET_CAPS):
@@ -274,8 +302,14 @@ def _offset_params(ctx, g, det, modes):
            E.GL_POINT: E.GL_POLYGON_OFFSET_POINT}[fill]
     if cap not in ctx.ff.enables:
         return F32(0), F32(0)
-    # (float)(rast->offset_units * draw->mrd * 2): a float times a double
-    return F32(float(F32(g.offset_units)) * _MRD * 2), F32(g.offset_factor)
+    # (float)(rast->offset_units * draw->mrd * 2): a float times a double; mrd of the depth format
+    from .depthstore import depth_mrd
+
+    mrd = depth_mrd(ctx)
+    if mrd is None:
+        raise NotImplementedError("the draw module's polygon offset with a float depth buffer "
+                                  "(draw_pipe_offset.c: units scaled by max |z|'s exponent) is not modelled")
+    return F32(float(F32(g.offset_units)) * mrd * 2), F32(g.offset_factor)
 
 
 def _saturate(x):
@@ -331,8 +365,13 @@ def render_unfilled(ctx, d) -> None:
     extras = dict(d.extras)
     verts = {"clip": list(d.clip), "win": [w.copy() for w in d.win], "color": list(d.colors), "tc": list(d.tc)}
     verts.update({k: list(v) for k, v in extras.items()})
+    twoside = _twoside_keys(d)
+    for k, v in twoside:
+        verts["b" + k] = list(v)
     edge = [True] * d.count  # no edge flag array: every vertex's flag is 1 (draw_pt_post_vs.c)
     flat_keys = ("color",) + tuple(k for k in extras if k in FLAT_EXTRAS) if d.flat else ()
+    if flat_keys:
+        flat_keys += tuple("b" + k for k, _ in twoside)
     tris, flags = decompose(d.mode, d.count)
     ops = []  # ("tri", (i, j, k)) / ("line", i, j) / ("point", i) / ("reset",), in pipeline order
     first, offset = _inherited_offset(ctx, d.mode)
@@ -341,6 +380,8 @@ def render_unfilled(ctx, d) -> None:
             det = _det(verts["win"], tri)
             if _cull_drops(ctx, g, det):
                 continue
+            if twoside and F32(det * (F32(-1) if _front_ccw(g) else F32(1))) < 0:
+                tri = _twoside_tri(verts, edge, tri, twoside)
             if first:
                 offset = _offset_params(ctx, g, det, modes)
                 first = False
@@ -411,7 +452,18 @@ def _chain_offset(ctx, mode, first, offset):
 
 
 def _run_ops(ctx, st, ops, win, colors, tc, extras, psize, d, flat_keys, const):
-    """Draw the emitted triangles, lines and points in order (runs of lines share the stipple stage)."""
+    """Draw the emitted triangles, lines and points in order (runs of lines share the stipple stage).
+
+    With GL_POLYGON_STIPPLE and a filled triangle in the draw, its points and
+    lines are stippled too (pipeline/stipple.py).
+    """
+    from .stipple import points_lines_stippled
+
+    with points_lines_stippled(ctx, any(op[0] == "tri" for op in ops)):
+        _run_ops_inner(ctx, st, ops, win, colors, tc, extras, psize, d, flat_keys, const)
+
+
+def _run_ops_inner(ctx, st, ops, win, colors, tc, extras, psize, d, flat_keys, const):
     from .draw import _draw_triangle
     from .lines import coverage, setup_line, stipple_lines
     from .points import draw_points

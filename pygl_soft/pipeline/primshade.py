@@ -75,6 +75,10 @@ def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extr
     """
     tc_planes = tc_planes or {}
     cov = scissored(ctx, xs, ys, cov)  # the scissor box masks points' and lines' pixels as triangles'
+    if getattr(ctx.ff, "stipple_points_lines", False):  # a draw with a stippled filled face: pipeline/stipple.py
+        from .stipple import mask as stipple_mask
+
+        cov = cov & stipple_mask(ctx, xs, ys)
     if not cov.any():
         return
     v = list(prim.verts)
@@ -116,7 +120,7 @@ def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extr
     if E.GL_DEPTH_TEST in ctx.ff.enables and ctx.depth is not None:  # no depth buffer: no test
         # the position's z is a linear plane; lp_bld_depth: clamp to [0, 1], rint(z * 16777215)
         z = interp.evaluate(prim.coef(win[v, 2:3].astype(F32)), px, py)[:, 0]
-        zi = depth_values(z)
+        zi = depth_values(z, ctx)
     # the front stencil state: llvmpipe's point and line setup pass frontfacing = TRUE (no face
     # slot in a fixed-function fragment shader), so even the edges of a back-facing
     # glPolygonMode(GL_LINE) polygon use it (measured)

@@ -154,7 +154,7 @@ def _draw_aa_triangle(ctx, t, win, colors, tc, aa, units, flat, extras, const, c
     zi = None
     if E.GL_DEPTH_TEST in ctx.ff.enables and ctx.depth is not None:
         z = interp.evaluate(interp.planes(terms, p[:, 2:3]), px, py)[:, 0]
-        zi = depth_values(z)
+        zi = depth_values(z, ctx)
     # the no-cull rasteriser's front_ccw = 1 (no framebuffer flip): GL_CW's reading of the area
     store(ctx, 0 if is_front(s.order[0] != int(t[0]), E.GL_CW) else 1, px, py, zi, out)
 

@@ -47,7 +47,7 @@ from . import interp, raster
 from .fragment import (FLAT_EXTRAS, TARGET_NAMES, alpha_passes, apply_units, color_ops, sample_unit,
                        unit_quad_local, write_colors)
 from .geomstate import culled, geom_state, is_front
-from .depthstore import DEPTH_TESTS, depth_values
+from .depthstore import DEPTH_TESTS, depth_mrd, depth_values, float_depth_units
 from .stencil import stencil_depth
 
 F32 = np.float32
@@ -68,7 +68,7 @@ def _fronts(swapped: np.ndarray, front_face: int) -> np.ndarray:
     return swapped if is_front(True, front_face) else ~swapped
 
 
-def polygon_offsets(g, p: np.ndarray) -> np.ndarray:
+def polygon_offsets(g, p: np.ndarray, mrd=1.0 / ((1 << 24) - 1)) -> np.ndarray:
     """:func:`.draw.polygon_offset` for T triangles (``p`` (T, 3, >=3) setup-order positions): (T,) float32."""
     if g.offset_factor == 0.0 and g.offset_units == 0.0:
         return np.zeros(p.shape[0], F32)
@@ -81,7 +81,10 @@ def polygon_offsets(g, p: np.ndarray) -> np.ndarray:
         res2 = d20[:, 0] * d01[:, 2] - d20[:, 2] * d01[:, 0]
         dzdx, dzdy = np.abs(res1 * ooa), np.abs(res2 * ooa)
         big = np.where(~(dzdx <= dzdy), dzdx, dzdy)  # LLVMRealUGT: unordered picks dzdx
-        units = F32(float(F32(g.offset_units)) * (1.0 / ((1 << 24) - 1)) * 2)
+        if mrd is None:  # float depth: lp_state_setup.c scales units by the largest |z|'s exponent
+            units = float_depth_units(g.offset_units, p[:, :, 2])
+        else:
+            units = F32(float(F32(g.offset_units)) * mrd * 2)
         return (units + big * F32(g.offset_factor)).astype(F32)
 
 
@@ -249,6 +252,12 @@ def _draw_chunk(ctx, s, front, box, win, colors, tc, units, flat, extras, const,
     if tri.size == 0:
         return
     enables = ctx.ff.enables
+    if E.GL_POLYGON_STIPPLE in enables:
+        # the stipple shader's kill (pipeline/stipple.py); stippled draws take the draw module's
+        # pipeline today (pipeline/polymode.py needs_pipeline), this keeps the batched path right too
+        from .stipple import mask_groups
+
+        cov = mask_groups(ctx, gx, gy, cov)
     seamless = E.GL_TEXTURE_CUBE_MAP_SEAMLESS in enables
     # every stage per fragment, the lookups per quad: the quads of a group without coverage are left out
     quads = all(unit_quad_local(*found, ctx.ff.unit_lod_bias.get(u, 0.0), seamless) for u, found in units)
@@ -338,8 +347,8 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
         z = interp.evaluate_at(interp.planes_batch(terms, p[:, :, 2:3]), ftri, px, py)[:, 0]
         if _OFFSET_CAPS & enables:
             with np.errstate(all="ignore"):
-                z = (z + polygon_offsets(g, p)[ftri]).astype(F32)
-        zi = depth_values(z)
+                z = (z + polygon_offsets(g, p, depth_mrd(ctx))[ftri]).astype(F32)
+        zi = depth_values(z, ctx)
     stencil = E.GL_STENCIL_TEST in enables and ctx.stencil is not None  # no stencil buffer: no test
     face = np.where(front[ftri], 0, 1) if stencil else None
     if not stencil and E.GL_BLEND not in enables and s.order.shape[0] > 1 and _resolve_last(ctx, lin, out, zi):
@@ -393,7 +402,7 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
             # one 64-bit key per fragment: z above, the order below (reversed where the earlier wins ties)
             z = zi.astype(np.uint64)
             if largest:
-                z = np.uint64(0xFFFFFF) - z
+                z = np.uint64(0xFFFFFFFF) - z  # every depth format's values fit 32 bits
             key = (z << np.uint64(32)) | (np.uint64(n) - idx.astype(np.uint64) if later else idx.astype(np.uint64))
             best = np.empty(ctx.width * ctx.height, np.uint64)
             best[lin] = np.uint64(2 ** 64 - 1)
@@ -421,8 +430,8 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
 
 def _pixels(a: np.ndarray | None):
     """A 1-D view of a framebuffer array, one element per pixel (an RGBA8 pixel as one uint32), or None."""
-    if a is None or not a.flags.c_contiguous:
-        return None
+    if a is None or not a.flags.c_contiguous or (a.ndim == 3 and a.dtype != np.uint8):
+        return None  # (a float colour buffer: written through fragment.write_colors)
     return (a.view(np.uint32) if a.ndim == 3 else a).reshape(-1)
 
 
@@ -455,6 +464,10 @@ def _resolve(ctx, idx, lin, out, zi, face) -> None:
                     ctx.depth[lin // ctx.width, lin % ctx.width] = zi
                 else:
                     depth[lin] = zi
+    if getattr(ctx.draw_surfaces, "extra_draw_points", None):  # several draw buffers (glDrawBuffers)
+        from .depthstore import write_all_buffers
+        write_all_buffers(ctx, lin // ctx.width, lin % ctx.width, out)
+        return
     color = _pixels(ctx.color)
     if color is None:
         y, x = lin // ctx.width, lin % ctx.width

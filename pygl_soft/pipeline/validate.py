@@ -61,6 +61,11 @@ def _current_units(ctx):
 
 def update_state(ctx) -> None:
     """Bring the derived matrix state up to date, as ``_mesa_update_state`` would now."""
+    if getattr(ctx.ff, "bitmap_cache", None) is not None:
+        # st_draw.c prepare_draw / st_ReadPixels: batched glBitmap calls are drawn first (pixelrect.py)
+        from .pixelrect import flush_bitmap_cache
+
+        flush_bitmap_cache(ctx)
     st = ctx.ff.matrices
     if st.modelview_changed:
         st.modelview.top.analyse()

@@ -1,0 +1,757 @@
+"""glBitmap, glDrawPixels and glCopyPixels as Mesa 22.3's state tracker draws them on llvmpipe.
+
+**glBitmap** (``main/drawpix.c`` ``_mesa_bitmap``, ``st_cb_bitmap.c``): the
+window position is ``ifloor(fl(fl(RasterPos + 0.0001) - orig))``; the
+raster position then advances by (xmove, ymove) even when nothing is drawn
+(width or height 0: the move-only idiom). An invalid raster position makes
+the whole call a no-op (no move either). The bitmap becomes a texture
+(``_mesa_expand_bitmap``: set bits mark the fragments kept) drawn as a quad
+over whole pixels ``[x, x + w) x [y, y + h)``, with the raster colour and
+the raster z, through the current fragment operations (fog with a fog
+coordinate of 0, alpha test, stencil -- the back state on a framebuffer
+object, the front one on a window: measured --, depth, blending, colour
+mask, scissor). An incomplete draw framebuffer makes glBitmap, glDrawPixels
+and glCopyPixels GL_INVALID_OPERATION (``DrawPixValid``; measured).
+
+Bitmaps called directly are *cached* (``accum_bitmap``): consecutive ones of
+the same raster colour and z (``|dz| <= 1e-6``) that fit a 512 x 32 pixel
+box (the first one centred vertically: ``ypos = y - (32 - h) / 2``) are
+or-ed into one mask and drawn once, when the cache is flushed: by a draw,
+glClear, glReadPixels, glDrawPixels, glCopyPixels, glFlush / glFinish, the
+end of a frame, or a bitmap that does not fit (``st_flush_bitmap_cache``).
+The flush validates nothing, so the batch is drawn with the state of the
+last glBitmap call (measured: an alpha test enabled after the last bitmap
+does not apply; :class:`_Snapshot`). Bitmaps in display lists are unpacked at
+compile time (``save_Bitmap``) and drawn one by one, uncached (after a
+flush).
+
+**glDrawPixels** (``st_cb_drawpixels.c``): at ``lroundf(RasterPos)``; the
+image is a texture (exact formats: texels are ``v * fl(1/255)`` for bytes,
+floats as given), drawn as a textured quad through an always-inverted
+viewport: on a framebuffer object (Y_0_BOTTOM) the quad's top is
+``(int)(y + h * zoomY)`` (C truncation: with a fractional zoom the quad
+shifts down, measured), on a window (Y_0_TOP) the quad spans ``y .. y + h *
+zoomY``. llvmpipe rasterises it with ``bottom_edge_rule`` set (columns ``X0 <=
+256 px < X1``, storage rows ``Y0 < 256 py <= Y1``, :mod:`.raster`) and samples
+the image NEAREST at the interpolated coordinates. Scale and bias
+(glPixelTransfer) run in the shader on the texel: ``fl(fl(c * scale) +
+bias)``. The colour then goes through the texture environments (with the
+raster texture coordinates, constant; measured), the alpha test, depth (the
+raster z), stencil, blending. Fog reads a fog coordinate of 0 (measured:
+GL_LINEAR fog leaves the image unchanged).
+
+**glCopyPixels** (``st_CopyPixels``): with zoom 1 and, for GL_COLOR, no
+pixel transfer, blending, alpha test, depth writes or test, fog, stencil
+writes, it is a blit (``blit_copy_pixels``): clipped to the read and draw
+buffers and the scissor box, ignoring texturing and glColorMask; otherwise
+(or when the source and destination overlap) the source becomes a texture
+drawn as glDrawPixels draws.
+
+Not modelled (NotImplementedError): texturing and colour sum on bitmaps and
+pixel rectangles (Mesa's fragment program reads stale texture-coordinate
+constants there: measured), colour index data, types other than
+GL_UNSIGNED_BYTE and GL_FLOAT, glDrawPixels of GL_DEPTH_STENCIL, depth and
+stencil images under a pixel zoom or depth scale/bias, glCopyPixels of
+GL_DEPTH_STENCIL (and the NV_copy_depth_to_color types), a source rectangle
+outside the read buffer on the draw path (Mesa draws undefined pixels).
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core import enums as E
+from ..core.entry import entry
+from ..core.errors import invalid_enum, invalid_operation, invalid_value
+
+F32 = np.float32
+
+__all__ = ["glBitmap", "glDrawPixels", "glCopyPixels"]
+
+#: st_cb_bitmap.c
+BITMAP_CACHE_WIDTH, BITMAP_CACHE_HEIGHT = 512, 32
+Z_EPSILON = F32(1e-6)
+_DS_TO_RGBA, _DS_TO_BGRA = 0x886E, 0x886F  # GL_DEPTH_STENCIL_TO_RGBA_NV / _BGRA_NV
+_INV255 = F32(1.0 / 255.0)
+
+
+# --------------------------------------------------------------------------
+# the fragment state a cached batch is drawn with
+
+@dataclass
+class _Snapshot:
+    """The state st_Bitmap validated last: what a cache flush draws with (it validates nothing)."""
+
+    enables: set
+    texture_enables: dict
+    depth_func: int
+    depth_mask: bool
+    fragment: object
+    stencil: object
+    geom: object
+    surfaces: object
+
+    @classmethod
+    def take(cls, ctx) -> "_Snapshot":
+        from .fragstate import fragment_state
+        from .geomstate import stored_geom_state
+        from .stencil import stencil_state
+
+        ff = ctx.ff
+        return cls(set(ff.enables), copy.deepcopy(ff.texture_enables), ff.depth_func, ff.depth_mask,
+                   copy.deepcopy(fragment_state(ctx)), copy.deepcopy(stencil_state(ctx)),
+                   copy.deepcopy(stored_geom_state(ctx)), ctx.draw_surfaces)
+
+    def swap(self, ctx) -> "_Snapshot":
+        """Install this state on ``ctx``; returns the state it replaced."""
+        from .fragstate import fragment_state
+        from .geomstate import stored_geom_state
+        from .stencil import stencil_state
+
+        ff = ctx.ff
+        old = _Snapshot(ff.enables, ff.texture_enables, ff.depth_func, ff.depth_mask, fragment_state(ctx),
+                        stencil_state(ctx), stored_geom_state(ctx), ctx.draw_surfaces)
+        ff.enables, ff.texture_enables = self.enables, self.texture_enables
+        ff.depth_func, ff.depth_mask = self.depth_func, self.depth_mask
+        ff.fragment, ctx.stencil_state, ff.geom = self.fragment, self.stencil, self.geom
+        ctx.draw_surfaces = self.surfaces
+        return old
+
+
+@dataclass
+class BitmapCache:
+    """``st_bitmap_cache``: the batched bitmaps (a 512 x 32 mask, rows bottom-up)."""
+
+    empty: bool = True
+    xpos: int = 0
+    ypos: int = 0
+    zpos: F32 = F32(0)
+    color: np.ndarray = field(default_factory=lambda: np.zeros(4, F32))
+    mask: np.ndarray = field(default_factory=lambda: np.zeros((BITMAP_CACHE_HEIGHT, BITMAP_CACHE_WIDTH), bool))
+    state: _Snapshot | None = None
+
+
+def _cache(ctx) -> BitmapCache:
+    c = getattr(ctx.ff, "bitmap_cache", None)
+    if c is None:
+        c = ctx.ff.bitmap_cache = BitmapCache()
+    return c
+
+
+def flush_bitmap_cache(ctx) -> None:
+    """``st_flush_bitmap_cache``: draw the batched bitmaps (with the state of the last glBitmap) and empty it."""
+    c = getattr(ctx.ff, "bitmap_cache", None)
+    if c is None or c.empty:
+        return
+    mask, state = c.mask, c.state
+    c.empty, c.mask, c.state = True, np.zeros_like(c.mask), None
+    old = state.swap(ctx)
+    try:
+        _draw_bitmap(ctx, c.xpos, c.ypos, c.zpos, mask, c.color)
+    finally:
+        old.swap(ctx)
+
+
+# --------------------------------------------------------------------------
+# unpacking
+
+def _client_bytes(data, what: str) -> np.ndarray:
+    if data is None:
+        raise ValueError(f"{what}: no client data (a pixel-unpack buffer is not supported here)")
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return np.frombuffer(bytes(data), np.uint8)
+    a = np.asarray(data)
+    if a.dtype != np.uint8:
+        a = a.astype(np.uint8)
+    return np.ascontiguousarray(a).reshape(-1)
+
+
+def unpack_bitmap(unpack, width: int, height: int, data) -> np.ndarray:
+    """(height, width) bool of the set bits (``_mesa_expand_bitmap`` under the unpack state); rows bottom-up."""
+    raw = _client_bytes(data, "glBitmap")
+    rowlen = unpack.row_length if unpack.row_length > 0 else width
+    align = unpack.alignment
+    stride = align * -(-rowlen // (8 * align))
+    rows = np.arange(height)[:, None] + unpack.skip_rows
+    bits = np.arange(width)[None, :] + unpack.skip_pixels
+    index = rows * stride + bits // 8
+    if index.size and int(index.max()) >= raw.size:
+        raise ValueError(f"glBitmap: the bitmap needs {int(index.max()) + 1} bytes, {raw.size} given")
+    byte = raw[index] if index.size else np.zeros((height, width), np.uint8)
+    shift = (bits & 7) if unpack.lsb_first else (7 - (bits & 7))
+    return ((byte >> shift) & 1).astype(bool)
+
+
+# --------------------------------------------------------------------------
+# fragments
+
+def _storage_rows(ctx, gl_rows):
+    """GL window rows -> rows of the draw buffer's arrays (a y-inverted window stores its top row first)."""
+    return (ctx.height - 1 - gl_rows) if ctx.draw_surfaces.flip_y else gl_rows
+
+
+def _quad_z(z) -> F32:
+    """The raster z as the quad's window z: ``z * 2 - 1`` (st_cb_*.c), through the viewport's 0.5 scale/bias."""
+    from ..soft.linearf import fma_f32
+
+    zc = F32(F32(F32(z) * F32(2)) - F32(1))
+    return F32(fma_f32(np.array([zc], F32), F32(0.5), F32(0.5))[0])
+
+
+def _check_fragment_support(ctx, what: str, textures: bool) -> list:
+    from .fragment import unit_texture
+    from .state import MAX_TEXTURE_UNITS
+
+    units = [(u, unit_texture(ctx, u)) for u in range(MAX_TEXTURE_UNITS)]
+    units = [(u, found) for u, found in units if found is not None]
+    if units and not textures:
+        raise NotImplementedError(f"{what} with texturing enabled is not modelled (Mesa samples neither the "
+                                  "raster texture coordinates nor reliably the current ones: measured)")
+    if E.GL_COLOR_SUM in ctx.ff.enables and E.GL_LIGHTING not in ctx.ff.enables:
+        raise NotImplementedError(f"{what} with GL_COLOR_SUM is not modelled")
+    if E.GL_COLOR_LOGIC_OP in ctx.ff.enables:
+        raise NotImplementedError(f"{what} with GL_COLOR_LOGIC_OP is not modelled")
+    return units
+
+
+def _shade(ctx, px, py, color, zwin, units=(), tcs=None, fog=True, depth=None, face=0) -> None:
+    """Run the fragment operations on pixels (px, py) (storage rows) with colours ``color`` (N, 4).
+
+    ``zwin``: the quad's window z (a constant) or None; ``depth``: per-fragment window z overriding it
+    (glDrawPixels of depth); ``units``/``tcs``: texture units sampled at the constant coordinates ``tcs``.
+    """
+    from .depthstore import depth_values, store
+    from .fragment import alpha_passes, apply_units, color_ops, sample_unit
+    from .geomstate import scissored
+
+    w, h = ctx.width, ctx.height
+    inside = (px >= 0) & (px < w) & (py >= 0) & (py < h)
+    cov = scissored(ctx, px, py, inside)
+    px, py, color = px[cov], py[cov], np.asarray(color, F32)[cov] if np.ndim(color) == 2 else color
+    if depth is not None:
+        depth = depth[cov]
+    n = px.size
+    if n == 0:
+        return
+    color = np.broadcast_to(np.asarray(color, F32), (n, 4))
+    texels = {}
+    for unit, (target, tex, state, verdict) in units:
+        coords = np.tile(np.asarray(tcs[unit], F32), (8, 1))  # one 4x2 group of quads
+        with np.errstate(all="ignore"):
+            coords = (coords * (F32(1) / coords[:, 3:4]).astype(F32)).astype(F32)
+        t = sample_unit(target, tex, state, verdict, coords, 4, ctx.ff.unit_lod_bias.get(unit, 0.0),
+                        seamless=E.GL_TEXTURE_CUBE_MAP_SEAMLESS in ctx.ff.enables)
+        texels[unit] = np.broadcast_to(np.asarray(t)[0], (n,) + np.asarray(t).shape[1:])
+    out = apply_units(ctx, units, texels, np.ascontiguousarray(color, F32)) if units else np.array(color, F32)
+    extras = {}
+    if fog and E.GL_FOG in ctx.ff.enables:
+        v = np.zeros((n, 4), F32)  # the quad's vertex shader writes no fog coordinate: it reads 0
+        v[:, 3] = 1
+        extras["fog"] = v
+    out = color_ops(ctx, np.array(out, F32), extras)
+    passed = alpha_passes(ctx, out)
+    if passed is not None:
+        px, py, out = px[passed], py[passed], out[passed]
+        if depth is not None:
+            depth = depth[passed]
+    zi = None
+    if E.GL_DEPTH_TEST in ctx.ff.enables and ctx.depth is not None:
+        z = depth if depth is not None else np.full(px.size, zwin, F32)
+        zi = depth_values(z, ctx)
+    store(ctx, face, px, py, zi, np.ascontiguousarray(out, F32))
+    ctx.draw_surfaces.written()
+
+
+def _draw_bitmap(ctx, x: int, y: int, z, mask: np.ndarray, color) -> None:
+    """``draw_bitmap_quad``: the set pixels of ``mask`` (rows bottom-up) at GL window (x, y)."""
+    gy, gx = np.nonzero(mask)
+    gx = gx + int(x)
+    gy = gy + int(y)
+    keep = (gx >= 0) & (gx < ctx.width) & (gy >= 0) & (gy < ctx.height)
+    gx, gy = gx[keep], gy[keep]
+    if gx.size == 0:
+        return
+    # the quad's viewport is inverted only on a Y_0_TOP window; st's bitmap rasterizer state has
+    # front_ccw = 0, so on a framebuffer object the quad is back-facing (measured: the back stencil state)
+    face = 0 if ctx.draw_surfaces.flip_y else 1
+    _shade(ctx, gx.astype(np.int64), _storage_rows(ctx, gy).astype(np.int64), np.asarray(color, F32),
+           _quad_z(z), face=face)
+
+
+def _check_drawpix_valid(ctx, what: str) -> None:
+    """``ctx->DrawPixValid``: false on an incomplete draw framebuffer, GL_INVALID_OPERATION (measured)."""
+    from ..core.fbo_objects import framebuffer_status
+
+    st = getattr(ctx, "fbo", None)
+    if st is not None and st.draw is not None and framebuffer_status(st.draw) != E.GL_FRAMEBUFFER_COMPLETE:
+        raise invalid_operation(what)
+
+
+def _check_read_complete(ctx, what: str) -> None:
+    from ..core.fbo_objects import check_read_complete
+
+    check_read_complete(ctx, what)
+
+
+# --------------------------------------------------------------------------
+# glBitmap
+
+def _check_bitmap_state(ctx) -> None:
+    _check_fragment_support(ctx, "glBitmap", textures=False)
+
+
+def _accumulate(ctx, x, y, width, height, mask, rs) -> None:
+    """``accum_bitmap`` (the caller checked the size fits)."""
+    c = _cache(ctx)
+    z = F32(rs.pos[2])
+    if not c.empty:
+        px, py = x - c.xpos, y - c.ypos
+        if (px < 0 or px + width > BITMAP_CACHE_WIDTH or py < 0 or py + height > BITMAP_CACHE_HEIGHT
+                or not np.array_equal(rs.color, c.color) or abs(F32(z - c.zpos)) > Z_EPSILON):
+            flush_bitmap_cache(ctx)
+    if c.empty:
+        px, py = 0, (BITMAP_CACHE_HEIGHT - height) // 2
+        c.xpos, c.ypos, c.zpos = x, y - py, z
+        c.empty = False
+        c.color = np.array(rs.color, F32)
+    c.mask[py:py + height, px:px + width] |= mask
+
+
+def bitmap(ctx, width, height, xorig, yorig, xmove, ymove, data=None, mask=None) -> None:
+    """``_mesa_bitmap``; ``mask`` (a display list's compiled bitmap) draws uncached."""
+    from ..core.rasterpos_calls import raster_state
+
+    width, height = int(width), int(height)
+    if width < 0 or height < 0:
+        raise invalid_value("glBitmap(width or height < 0)")
+    rs = raster_state(ctx)
+    if not rs.valid:
+        return  # do nothing, not even the move
+    _check_drawpix_valid(ctx, "glBitmap")
+    if width > 0 and height > 0:
+        if mask is None:
+            mask = unpack_bitmap(ctx.unpack, width, height, data)
+        _check_bitmap_state(ctx)
+        eps = F32(0.0001)
+        x = int(np.floor(F32(F32(F32(rs.pos[0]) + eps) - F32(xorig))))
+        y = int(np.floor(F32(F32(F32(rs.pos[1]) + eps) - F32(yorig))))
+        if not _from_list(mask):
+            # st_Bitmap validates the state first: a batch flushed from here on draws with it
+            c = _cache(ctx)
+            if not c.empty:
+                c.state = _Snapshot.take(ctx)
+            if width <= BITMAP_CACHE_WIDTH and height <= BITMAP_CACHE_HEIGHT:
+                _accumulate(ctx, x, y, width, height, mask, rs)
+                c.state = _Snapshot.take(ctx)
+            else:
+                # too big to cache: drawn at once, the batch stays pending (drawn later, over it)
+                _draw_bitmap(ctx, x, y, rs.pos[2], mask, rs.color)
+        else:
+            flush_bitmap_cache(ctx)  # a list's bitmap: the batch first, with the state validated before
+            _draw_bitmap(ctx, x, y, rs.pos[2], np.asarray(mask), rs.color)
+    rs.pos = rs.pos.copy()
+    with np.errstate(all="ignore"):
+        rs.pos[0] = F32(rs.pos[0] + F32(xmove))
+        rs.pos[1] = F32(rs.pos[1] + F32(ymove))
+
+
+class _ListMask(np.ndarray):
+    """A bitmap unpacked when a display list was compiled (``save_Bitmap``'s texture)."""
+
+
+def _from_list(mask) -> bool:
+    return isinstance(mask, _ListMask)
+
+
+@entry()
+def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap_data):
+    """Draw a bitmap at the raster position and move it (``_mesa_Bitmap``)."""
+    bitmap(ctx, width, height, xorig, yorig, xmove, ymove, data=bitmap_data)
+
+
+class CompiledBitmap:
+    """glBitmap in a display list: the bitmap unpacked at compile time, drawn uncached when the list runs."""
+
+    fn = None
+
+    def __init__(self, ctx, args):
+        width, height, xorig, yorig, xmove, ymove, data = args
+        self.args = (int(width), int(height), xorig, yorig, xmove, ymove)
+        w, h = self.args[:2]
+        self.mask = None
+        if w > 0 and h > 0:
+            self.mask = unpack_bitmap(ctx.unpack, w, h, data).view(_ListMask)
+
+    def run(self, ctx):
+        from ..core.errors import GLErrorSignal
+
+        if ctx.ff.inside_begin_end:
+            ctx.record_error(E.GL_INVALID_OPERATION, "glCallList -> glBitmap inside Begin/End")
+            return
+        w, h, xo, yo, xm, ym = self.args
+        try:
+            bitmap(ctx, w, h, xo, yo, xm, ym, mask=self.mask if self.mask is not None else None)
+        except GLErrorSignal as signal:
+            ctx.record_error(signal.code, f"glBitmap: {signal.message}")
+
+
+def compile_bitmap(ctx, args) -> CompiledBitmap:
+    """The display-list operation for ``glBitmap(*args)`` (core/list_calls.py)."""
+    return CompiledBitmap(ctx, args)
+
+
+# --------------------------------------------------------------------------
+# glDrawPixels
+
+_COLOR_FORMATS = {E.GL_RGBA: "RGBA", E.GL_RGB: "RGB", E.GL_LUMINANCE: "L", E.GL_LUMINANCE_ALPHA: "LA",
+                  E.GL_ALPHA: "A", E.GL_RED: "R", E.GL_GREEN: "G", E.GL_BLUE: "B", E.GL_BGRA: "BGRA",
+                  E.GL_BGR: "BGR"}
+_TYPES = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_FLOAT: np.float32}
+_NCOMP = {"RGBA": 4, "RGB": 3, "L": 1, "LA": 2, "A": 1, "R": 1, "G": 1, "B": 1, "BGRA": 4, "BGR": 3,
+          "DEPTH": 1, "STENCIL": 1}
+
+
+def _unpack_image(ctx, width, height, ncomp, dtype, data, what) -> np.ndarray:
+    """(height, width, ncomp) of client values under the unpack state (rows bottom-up)."""
+    from ..core import pixelstore
+
+    size = np.dtype(dtype).itemsize
+    tight = pixelstore.unpack_image(ctx.unpack, data, width, height, 1, ncomp * size, size, 2,
+                                    E.GL_UNSIGNED_BYTE if size == 1 else E.GL_FLOAT, what=what)
+    return np.frombuffer(np.ascontiguousarray(tight).tobytes(), dtype).reshape(height, width, ncomp)
+
+
+def _to_rgba(kind: str, v: np.ndarray) -> np.ndarray:
+    """Texel values (h, w, n) float32 -> RGBA as the temporary texture's format returns them."""
+    h, w, _ = v.shape
+    out = np.zeros((h, w, 4), F32)
+    out[..., 3] = 1
+    if kind == "RGBA":
+        out[...] = v
+    elif kind == "BGRA":
+        out[...] = v[..., [2, 1, 0, 3]]
+    elif kind == "RGB":
+        out[..., :3] = v
+    elif kind == "BGR":
+        out[..., :3] = v[..., ::-1]
+    elif kind == "L":
+        out[..., :3] = v[..., :1]
+    elif kind == "LA":
+        out[..., :3] = v[..., :1]
+        out[..., 3] = v[..., 1]
+    elif kind == "A":
+        out[..., :3] = 0
+        out[..., 3] = v[..., 0]
+    else:
+        out[..., "RGB".index(kind)] = v[..., 0]
+    return out
+
+
+def _rect_pixels(ctx, x, y, width, height, zoom):
+    """The pixels of glDrawPixels' quad and the image texel each samples.
+
+    Returns (px, py storage rows, texel col, texel row) int64 arrays.
+    """
+    from . import interp, raster
+    from ..soft.linearf import fma_f32
+
+    zx, zy = F32(zoom[0]), F32(zoom[1])
+    W, H = ctx.width, ctx.height
+    if not ctx.draw_surfaces.flip_y:
+        # Y_0_BOTTOM: gallium window coordinates from the top, the top edge truncated
+        yg = H - int(F32(F32(y) + F32(F32(height) * zy)))
+        invert_tex = True
+    else:
+        yg = y
+        invert_tex = False
+    x0, x1 = F32(x), F32(F32(x) + F32(F32(width) * zx))
+    y0, y1 = F32(yg), F32(F32(yg) + F32(F32(height) * zy))
+
+    def clip(v, size):
+        return F32(F32(F32(v / F32(size)) * F32(2)) - F32(1))
+
+    cx = np.array([clip(x0, W), clip(x1, W), clip(x1, W), clip(x0, W)], F32)
+    cy = np.array([clip(y1, H), clip(y1, H), clip(y0, H), clip(y0, H)], F32)
+    # the inverted viewport (cso_set_viewport_dims(..., TRUE)): scale (W/2, -H/2), translate (W/2, H/2)
+    wx = fma_f32(cx, F32(0.5 * W), F32(0.5 * W))
+    wy = fma_f32(cy, F32(-0.5 * H), F32(0.5 * H))
+    win = np.zeros((4, 4), F32)
+    win[:, 0], win[:, 1], win[:, 3] = wx, wy, 1
+    # texture coordinates: s 0..1 left to right; t0 (tBot) at y1's vertices, t1 (tTop) at y0's
+    t_bot, t_top = (F32(0), F32(1)) if invert_tex else (F32(1), F32(0))
+    st = np.array([[0, t_bot], [1, t_bot], [1, t_top], [0, t_top]], F32)
+    pxs, pys, ss, ts = [], [], [], []
+    for tri in ((0, 1, 2), (0, 2, 3)):
+        s = raster.setup_triangle(win, tri, W, H, bottom_edge=True)
+        if s is None:
+            continue
+        bx0, by0, bx1, by1 = s.bbox
+        if bx1 < bx0 or by1 < by0:
+            continue
+        ys, xs = np.mgrid[by0:by1 + 1, bx0:bx1 + 1]
+        xs, ys = xs.reshape(-1), ys.reshape(-1)
+        cov = raster.coverage(s, xs, ys)
+        xs, ys = xs[cov], ys[cov]
+        if xs.size == 0:
+            continue
+        order = list(s.order)
+        terms = interp.plane_setup(win[order])
+        vals = interp.evaluate(interp.planes(terms, st[order]), xs, ys)
+        pxs.append(xs)
+        pys.append(ys)
+        ss.append(vals[:, 0])
+        ts.append(vals[:, 1])
+    if not pxs:
+        e = np.zeros(0, np.int64)
+        return e, e, e, e
+    px, py = np.concatenate(pxs), np.concatenate(pys)
+    s, t = np.concatenate(ss).astype(F32), np.concatenate(ts).astype(F32)
+    # NEAREST, CLAMP_TO_EDGE on the width x height texture
+    with np.errstate(invalid="ignore"):
+        col = np.clip(np.floor((s * F32(width)).astype(F32)), 0, width - 1).astype(np.int64)
+        row = np.clip(np.floor((t * F32(height)).astype(F32)), 0, height - 1).astype(np.int64)
+    # texture rows: t = 0 is the image's first row (the bottom row in GL)
+    return px.astype(np.int64), py.astype(np.int64), col, row
+
+
+def _draw_image(ctx, x, y, rgba: np.ndarray, units, tcs, zwin, depth_img=None) -> None:
+    from ..core.pixeltransfer import pixel_state
+
+    ps = pixel_state(ctx)
+    h, w = rgba.shape[:2]
+    px, py, col, row = _rect_pixels(ctx, x, y, w, h, ps.zoom)
+    if px.size == 0:
+        return
+    color = rgba[row, col]
+    depth = None if depth_img is None else depth_img[row, col]
+    _shade(ctx, px, py, color, zwin, units, tcs, depth=depth)
+
+
+@entry()
+def glDrawPixels(ctx, width, height, format, type, pixels):
+    """Draw a pixel rectangle at the raster position (``_mesa_DrawPixels``, ``st_DrawPixels``)."""
+    from ..core.rasterpos_calls import raster_state
+    from ..formats import client
+    from ..core.teximage import _signal
+
+    width, height, format, type = int(width), int(height), int(format), int(type)
+    if width < 0 or height < 0:
+        raise invalid_value("glDrawPixels(width or height < 0)")
+    _check_drawpix_valid(ctx, "glDrawPixels")  # before the format checks (measured)
+    if client.is_integer_format(format):
+        raise invalid_operation("glDrawPixels(integer format)")
+    _signal(client.check_format_type(format, type))
+    if format in (E.GL_STENCIL_INDEX, E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL):
+        missing = ctx.stencil is None if format == E.GL_STENCIL_INDEX else ctx.depth is None
+        if format == E.GL_DEPTH_STENCIL:
+            missing = ctx.depth is None or ctx.stencil is None
+        if missing:
+            raise invalid_operation("glDrawPixels(missing dest buffer)")
+    # GL_COLOR_INDEX: Mesa's INVALID_OPERATION needs an empty I_TO_R/G/B map; the maps have size 1 at least
+    rs = raster_state(ctx)
+    if not rs.valid or width == 0 or height == 0:
+        return
+    if format == E.GL_DEPTH_STENCIL:
+        raise NotImplementedError("glDrawPixels(GL_DEPTH_STENCIL) is not modelled")
+    if type not in _TYPES:
+        raise NotImplementedError(f"glDrawPixels(type=0x{type:04X}): only GL_UNSIGNED_BYTE and GL_FLOAT are "
+                                  "modelled")
+    kind = "DEPTH" if format == E.GL_DEPTH_COMPONENT else "STENCIL" if format == E.GL_STENCIL_INDEX else \
+        _COLOR_FORMATS.get(format)
+    if kind is None:
+        raise NotImplementedError(f"glDrawPixels(format=0x{format:04X}) is not modelled")
+    units = _check_fragment_support(ctx, "glDrawPixels", textures=kind in ("DEPTH", "STENCIL"))
+    vals = _unpack_image(ctx, width, height, _NCOMP[kind], _TYPES[type], pixels, "glDrawPixels")
+    flush_bitmap_cache(ctx)
+    # lroundf: half away from zero
+    x = int(np.copysign(np.floor(abs(float(rs.pos[0])) + 0.5), float(rs.pos[0])))
+    y = int(np.copysign(np.floor(abs(float(rs.pos[1])) + 0.5), float(rs.pos[1])))
+    if kind == "STENCIL":
+        _draw_stencil(ctx, x, y, vals[..., 0], type)
+        return
+    from ..core.pixeltransfer import pixel_state
+
+    ps = pixel_state(ctx)
+    texel = (vals.astype(F32) * _INV255).astype(F32) if type == E.GL_UNSIGNED_BYTE else vals.astype(F32)
+    zwin = _quad_z(rs.pos[2])
+    if kind == "DEPTH":
+        _draw_depth(ctx, x, y, texel[..., 0], type, rs, zwin)
+        return
+    rgba = _to_rgba(kind, texel)
+    if ps.color_transfer:  # the shader's scale and bias: MAD, unfused
+        rgba = ((rgba * ps.scale).astype(F32) + ps.bias).astype(F32)
+    _draw_image(ctx, x, y, rgba, units, rs.texcoords, zwin)
+
+
+def _draw_depth(ctx, x, y, d: np.ndarray, type, rs, zwin) -> None:
+    """glDrawPixels(GL_DEPTH_COMPONENT): the raster colour, the image's depth (depth test and write as set)."""
+    from ..core.pixeltransfer import pixel_state
+
+    ps = pixel_state(ctx)
+    if ps.depth_transfer:
+        raise NotImplementedError("glDrawPixels(GL_DEPTH_COMPONENT) with depth scale/bias is not modelled")
+    if ps.zoom != (1.0, 1.0):
+        raise NotImplementedError("glDrawPixels(GL_DEPTH_COMPONENT) with a pixel zoom is not modelled")
+    if E.GL_FOG in ctx.ff.enables:
+        raise NotImplementedError("glDrawPixels(GL_DEPTH_COMPONENT) with GL_FOG is not modelled")
+    h, w = d.shape
+    rgba = np.broadcast_to(np.asarray(rs.color, F32), (h, w, 4))
+    depth = np.clip(d, F32(0), F32(1)).astype(F32)
+    px, py, col, row = _rect_pixels(ctx, x, y, w, h, (1.0, 1.0))
+    if px.size == 0:
+        return
+    _shade(ctx, px, py, rgba[row, col], zwin, (), None, fog=False, depth=depth[row, col])
+
+
+def _draw_stencil(ctx, x, y, s: np.ndarray, type) -> None:
+    """glDrawPixels(GL_STENCIL_INDEX): stencil values replace the buffer's under the write mask (no colour)."""
+    from ..core.pixeltransfer import pixel_state
+    from .geomstate import scissored
+    from .stencil import stencil_state
+
+    ps = pixel_state(ctx)
+    if ps.zoom != (1.0, 1.0):
+        raise NotImplementedError("glDrawPixels(GL_STENCIL_INDEX) with a pixel zoom is not modelled")
+    if type == E.GL_FLOAT:
+        raise NotImplementedError("glDrawPixels(GL_STENCIL_INDEX, GL_FLOAT) is not modelled")
+    h, w = s.shape
+    px, py, col, row = _rect_pixels(ctx, x, y, w, h, (1.0, 1.0))
+    cov = scissored(ctx, px, py, (px >= 0) & (px < ctx.width) & (py >= 0) & (py < ctx.height))
+    px, py, col, row = px[cov], py[cov], col[cov], row[cov]
+    mask = np.uint8(stencil_state(ctx).write_mask[0] & 0xFF) if hasattr(stencil_state(ctx), "write_mask") else \
+        np.uint8(0xFF)
+    val = s[row, col].astype(np.uint8)
+    old = ctx.stencil[py, px]
+    ctx.stencil[py, px] = (old & ~mask) | (val & mask)
+    ctx.draw_surfaces.written()
+
+
+# --------------------------------------------------------------------------
+# glCopyPixels
+
+def _blit_path(ctx, type) -> bool:
+    from ..core.pixeltransfer import pixel_state
+    from .stencil import stencil_state
+
+    ps = pixel_state(ctx)
+    if ps.zoom != (1.0, 1.0):
+        return False
+    if type != E.GL_COLOR:
+        return True
+    en = ctx.ff.enables
+    st = stencil_state(ctx)
+    stencil_keeps = all(op == E.GL_KEEP for op in _front_ops(st))
+    return (not ps.color_transfer and E.GL_BLEND not in en and E.GL_ALPHA_TEST not in en
+            and E.GL_COLOR_LOGIC_OP not in en
+            and (E.GL_DEPTH_TEST not in en or (ctx.ff.depth_func == E.GL_ALWAYS and not ctx.ff.depth_mask))
+            and E.GL_FOG not in en and (E.GL_STENCIL_TEST not in en or stencil_keeps))
+
+
+def _front_ops(st):
+    for name in ("fail", "zfail", "zpass"):
+        v = getattr(st, name, None)
+        if v is None:
+            return (None,)
+    return tuple(getattr(st, n)[0] for n in ("fail", "zfail", "zpass"))
+
+
+def _clip_rect(x, y, w, h, x0, y0, x1, y1):
+    """``_mesa_clip_readpixels``-style clipping of (x, y, w, h) to [x0, x1) x [y0, y1): (dx, dy, x, y, w, h)."""
+    dx = max(0, x0 - x)
+    dy = max(0, y0 - y)
+    nx, ny = x + dx, y + dy
+    nw = min(x + w, x1) - nx
+    nh = min(y + h, y1) - ny
+    return dx, dy, nx, ny, nw, nh
+
+
+@entry()
+def glCopyPixels(ctx, x, y, width, height, type):
+    """Copy a rectangle of the read buffer to the raster position (``_mesa_CopyPixels``, ``st_CopyPixels``)."""
+    from ..core.rasterpos_calls import raster_state
+
+    x, y, width, height, type = int(x), int(y), int(width), int(height), int(type)
+    if width < 0 or height < 0:
+        raise invalid_value("glCopyPixels(width or height < 0)")
+    # llvmpipe exposes NV_copy_depth_to_color: GL_DEPTH_STENCIL_TO_RGBA_NV / _BGRA_NV are accepted (measured)
+    if type not in (E.GL_COLOR, E.GL_DEPTH, E.GL_STENCIL, E.GL_DEPTH_STENCIL, _DS_TO_RGBA, _DS_TO_BGRA):
+        raise invalid_enum(f"glCopyPixels(type=0x{type:04X})")
+    _check_drawpix_valid(ctx, "glCopyPixels")
+    _check_read_complete(ctx, "glCopyPixels")
+    src, dst = ctx.read_surfaces, ctx.draw_surfaces
+    src_need, dst_need = {E.GL_COLOR: (("color",), ("color",)), E.GL_DEPTH: (("depth",), ("depth",)),
+                          E.GL_STENCIL: (("stencil",), ("stencil",)),
+                          E.GL_DEPTH_STENCIL: (("depth", "stencil"), ("depth", "stencil")),
+                          _DS_TO_RGBA: (("depth", "stencil"), ("color",)),
+                          _DS_TO_BGRA: (("depth", "stencil"), ("color",))}[type]
+    if (any(getattr(src, n, None) is None for n in src_need)
+            or any(getattr(dst, n, None) is None for n in dst_need)):
+        raise invalid_operation("glCopyPixels(missing source or dest buffer)")
+    rs = raster_state(ctx)
+    if not rs.valid or width == 0 or height == 0:
+        return
+    if type not in (E.GL_COLOR, E.GL_DEPTH, E.GL_STENCIL):
+        raise NotImplementedError(f"glCopyPixels(type=0x{type:04X}) is not modelled")
+    flush_bitmap_cache(ctx)
+    dx = int(np.copysign(np.floor(abs(float(rs.pos[0])) + 0.5), float(rs.pos[0])))
+    dy = int(np.copysign(np.floor(abs(float(rs.pos[1])) + 0.5), float(rs.pos[1])))
+    plane = {E.GL_COLOR: "color", E.GL_DEPTH: "depth", E.GL_STENCIL: "stencil"}[type]
+    overlap = src is dst and not (x + width <= dx or dx + width <= x or y + height <= dy or dy + height <= y)
+    # llvmpipe cannot bind a depth/stencil format as a render target: pipe->blit is refused for them
+    # and GL_DEPTH / GL_STENCIL always take the draw path (measured: the raster colour is written)
+    if type == E.GL_COLOR and _blit_path(ctx, type) and not overlap:
+        _blit(ctx, src, dst, plane, x, y, width, height, dx, dy)
+        return
+    if x < 0 or y < 0 or x + width > src.width or y + height > src.height:
+        raise NotImplementedError("glCopyPixels: a source rectangle outside the read buffer on the draw path "
+                                  "(Mesa draws undefined pixels there) is not modelled")
+    rows = np.arange(y, y + height)
+    if type == E.GL_DEPTH:
+        from .depthstore import depth_kind, sampled_depth
+
+        _check_fragment_support(ctx, "glCopyPixels", textures=True)
+        z = src.gl_rows(src.depth)[rows][:, x:x + width]
+        d = sampled_depth(depth_kind(src), z).astype(F32)
+        _draw_depth(ctx, dx, dy, d, E.GL_FLOAT, rs, _quad_z(rs.pos[2]))
+        return
+    if type == E.GL_STENCIL:
+        st = src.gl_rows(src.stencil)[rows][:, x:x + width]
+        _draw_stencil(ctx, dx, dy, np.array(st), E.GL_UNSIGNED_BYTE)
+        return
+    units = _check_fragment_support(ctx, "glCopyPixels", textures=False)
+    from ..core.pixeltransfer import pixel_state
+
+    img = src.gl_rows(src.color)[rows][:, x:x + width]
+    rgba = (img.astype(F32) * _INV255).astype(F32)
+    ps = pixel_state(ctx)
+    if ps.color_transfer:
+        rgba = ((rgba * ps.scale).astype(F32) + ps.bias).astype(F32)
+    _draw_image(ctx, dx, dy, rgba, units, rs.texcoords, _quad_z(rs.pos[2]))
+
+
+def _blit(ctx, src, dst, plane, x, y, w, h, dx, dy) -> None:
+    """``pipe->blit`` of ``blit_copy_pixels``: clipped to both buffers and the scissor box, no fragment ops."""
+    from .geomstate import stored_geom_state
+
+    # _mesa_clip_readpixels: the source against the read buffer
+    ox, oy, sx, sy, w2, h2 = _clip_rect(x, y, w, h, 0, 0, src.width, src.height)
+    if w2 <= 0 or h2 <= 0:
+        return
+    tx, ty = dx + ox, dy + oy
+    # _mesa_clip_drawpixels: the destination against the draw buffer's bounds (scissor included)
+    bx0, by0, bx1, by1 = 0, 0, dst.width, dst.height
+    if E.GL_SCISSOR_TEST in ctx.ff.enables:
+        s = stored_geom_state(ctx).scissor
+        bx0, by0 = max(bx0, s[0]), max(by0, s[1])
+        bx1, by1 = min(bx1, s[0] + s[2]), min(by1, s[1] + s[3])
+    ex, ey, tx2, ty2, w3, h3 = _clip_rect(tx, ty, w2, h2, bx0, by0, bx1, by1)
+    if w3 <= 0 or h3 <= 0:
+        return
+    sx, sy = sx + ex, sy + ey
+    srows = src.gl_rows(getattr(src, plane))
+    block = np.array(srows[sy:sy + h3, sx:sx + w3])
+    drows = dst.gl_rows(getattr(dst, plane))
+    drows[ty2:ty2 + h3, tx2:tx2 + w3] = block
+    dst.written()

@@ -1,0 +1,407 @@
+"""glRasterPos / glWindowPos, glBitmap, glDrawPixels, glCopyPixels, glPixelZoom and glPixelTransfer
+against Mesa llvmpipe: exact images, state queries and errors (pipeline/pixelrect.py, core/rasterpos_calls.py,
+core/pixeltransfer.py)."""
+import numpy as np
+import pytest
+
+import pygl_soft
+from pygl_soft.core import enums as E
+from conformance import scenes_pixels as S
+
+
+# ----------------------------------------------------------------------------------------------
+# images: every scene of conformance/scenes_pixels.py, on a framebuffer object and on a flipped window
+
+@pytest.mark.parametrize("case", S.cases(), ids=lambda c: c.id)
+def test_scene_exact(case, mesa):
+    fig = S.run_case(case)
+    assert fig.exact == fig.pixels, fig
+    assert fig.errors == (0, 0), fig
+
+
+def test_scenes_cover_the_brief():
+    names = {c.name for c in S.cases()}
+    assert len(names) >= 25
+    assert {c.window for c in S.cases()} == {False, True}
+
+
+# ----------------------------------------------------------------------------------------------
+# queries: the same calls on pygl_soft and on a fresh Mesa context
+
+_W = 32
+
+
+def _both(fn):
+    """``fn(g)`` on pygl_soft and on a fresh Mesa context; returns (ours, theirs)."""
+    from pygl_soft import GL
+    from pygl_soft.reference import fresh_mesa
+
+    pygl_soft.create_context(_W, _W)
+    try:
+        ours = fn(GL)
+    finally:
+        pygl_soft.make_current(None)
+    theirs = fn(fresh_mesa(_W, _W))
+    return ours, theirs
+
+
+def _getf(g, pname):
+    try:
+        return np.asarray(g.glGetFloatv(pname), np.float64).reshape(-1).tolist()
+    except KeyError:  # PyOpenGL does not size GL_CURRENT_RASTER_SECONDARY_COLOR: pass an output array
+        out = np.zeros(4, np.float32)
+        g.glGetFloatv(pname, out)
+        return out.astype(np.float64).tolist()
+
+
+def _raster_state(g):
+    out = [_getf(g, p) for p in (E.GL_CURRENT_RASTER_POSITION, E.GL_CURRENT_RASTER_COLOR, E.GL_CURRENT_RASTER_SECONDARY_COLOR,
+                     E.GL_CURRENT_RASTER_TEXTURE_COORDS, E.GL_CURRENT_RASTER_DISTANCE, E.GL_CURRENT_RASTER_INDEX)]
+    out.append(bool(g.glGetBooleanv(E.GL_CURRENT_RASTER_POSITION_VALID)))
+    out.append(np.asarray(g.glGetIntegerv(E.GL_CURRENT_RASTER_POSITION)).reshape(-1).tolist())
+    out.append(np.asarray(g.glGetIntegerv(E.GL_CURRENT_RASTER_COLOR)).reshape(-1).tolist())
+    out.append(int(g.glGetError()))
+    return out
+
+
+def _assert_same(ours, theirs):
+    for a, b in zip(ours, theirs):
+        if isinstance(a, list):
+            assert np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True), (ours, theirs)
+        else:
+            assert a == b, (ours, theirs)
+
+
+def test_initial_raster_state(mesa):
+    _assert_same(*_both(_raster_state))
+
+
+@pytest.mark.parametrize("variant", range(6))
+def test_raster_position_transform(variant, mesa):
+    def fn(g):
+        g.glMatrixMode(E.GL_PROJECTION)
+        if variant % 2:
+            g.glFrustum(-1.1, 0.9, -0.8, 1.3, 1.0, 30.0)
+        else:
+            g.glOrtho(-3.0, 5.0, -2.0, 7.0, -4.0, 9.0)
+        g.glMatrixMode(E.GL_MODELVIEW)
+        g.glTranslatef(0.3, -0.7, -5.0)
+        g.glRotatef(17.0 * variant, 0.2, 0.9, 0.1)
+        g.glScalef(1.1, 0.9, 1.3)
+        g.glViewport(3, -2, 29, 23)
+        g.glDepthRange(0.2, 0.9)
+        g.glColor4f(1.5, -0.25, 0.3, 0.7)  # raster colours keep them unclamped
+        g.glSecondaryColor3f(0.25, 2.0, -1.0)
+        g.glTexCoord4f(0.1, 0.2, 0.3, 0.9)
+        g.glMatrixMode(E.GL_TEXTURE)
+        g.glRotatef(33.0, 0.0, 0.0, 1.0)
+        g.glMatrixMode(E.GL_MODELVIEW)
+        out = []
+        for p in ((0.1, 0.2, 0.3), (1.7, -1.3, 0.9), (-2.5, 0.4, -1.1), (0.0, 0.0, 20.0)):
+            g.glRasterPos3f(*p)
+            out += _raster_state(g)
+        g.glRasterPos4d(0.5, 0.25, 0.125, 1.5)
+        out += _raster_state(g)
+        g.glRasterPos2sv(np.array([1, -1], np.int16))
+        out += _raster_state(g)
+        return out
+    _assert_same(*_both(fn))
+
+
+def test_raster_position_texgen_fog_and_clamp(mesa):
+    def fn(g):
+        g.glMatrixMode(E.GL_PROJECTION)
+        g.glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0)
+        g.glMatrixMode(E.GL_MODELVIEW)
+        g.glTranslatef(0.2, 0.1, -4.0)
+        g.glTexGeni(E.GL_S, E.GL_TEXTURE_GEN_MODE, E.GL_OBJECT_LINEAR)
+        g.glTexGenfv(E.GL_S, E.GL_OBJECT_PLANE, (0.5, 0.25, 0.0, 0.1))
+        g.glTexGeni(E.GL_T, E.GL_TEXTURE_GEN_MODE, E.GL_EYE_LINEAR)
+        g.glTexGenfv(E.GL_T, E.GL_EYE_PLANE, (0.0, 1.0, 0.5, 0.2))
+        g.glEnable(E.GL_TEXTURE_GEN_S)
+        g.glEnable(E.GL_TEXTURE_GEN_T)
+        g.glRasterPos3f(0.3, -0.4, 0.5)
+        out = _raster_state(g)
+        g.glFogi(E.GL_FOG_COORD_SRC, E.GL_FOG_COORD)
+        g.glFogCoordf(2.5)
+        g.glRasterPos3f(0.3, -0.4, 0.5)
+        out += _raster_state(g)
+        g.glWindowPos3f(4.5, 7.25, 0.5)
+        out += _raster_state(g)
+        g.glFogi(E.GL_FOG_COORD_SRC, E.GL_FRAGMENT_DEPTH)
+        g.glWindowPos2i(-3, 40)
+        out += _raster_state(g)
+        # GL_DEPTH_CLAMP: no near/far clipping; Mesa clamps RasterPos[3] (w) to the depth range
+        g.glEnable(E.GL_DEPTH_CLAMP)
+        g.glRasterPos3f(0.0, 0.0, 4.0)  # in front of the near plane
+        out += _raster_state(g)
+        g.glRasterPos3f(0.0, 0.0, -30.0)  # beyond the far plane
+        out += _raster_state(g)
+        g.glDisable(E.GL_DEPTH_CLAMP)
+        g.glRasterPos3f(0.0, 0.0, 4.0)
+        out += _raster_state(g)
+        g.glActiveTexture(E.GL_TEXTURE5)
+        g.glTexCoord2f(0.7, 0.8)
+        out.append(np.asarray(g.glGetFloatv(E.GL_CURRENT_RASTER_TEXTURE_COORDS)).tolist())
+        g.glActiveTexture(E.GL_TEXTURE0)
+        return out
+    _assert_same(*_both(fn))
+
+
+def _lit_setup(g, variant):
+    g.glMatrixMode(E.GL_PROJECTION)
+    g.glOrtho(-2, 2, -2, 2, -5, 5)
+    g.glMatrixMode(E.GL_MODELVIEW)
+    g.glRotatef(20, 0.3, 1, 0.1)
+    if variant >= 3:
+        g.glScalef(1.2, 0.8, 1.0)  # not length preserving: eye coordinates
+    g.glEnable(E.GL_LIGHTING)
+    g.glEnable(E.GL_LIGHT0)
+    g.glEnable(E.GL_LIGHT1)
+    g.glLightfv(E.GL_LIGHT0, E.GL_POSITION, (0.3, 0.5, 1.0, 0.0 if variant % 2 == 0 else 1.0))
+    g.glLightfv(E.GL_LIGHT0, E.GL_DIFFUSE, (0.8, 0.7, 0.6, 1.0))
+    g.glLightfv(E.GL_LIGHT0, E.GL_AMBIENT, (0.1, 0.2, 0.05, 1.0))
+    g.glLightfv(E.GL_LIGHT1, E.GL_POSITION, (-1.0, 0.5, 2.0, 1.0))
+    g.glLightfv(E.GL_LIGHT1, E.GL_DIFFUSE, (0.3, 0.3, 0.9, 1.0))
+    g.glLightf(E.GL_LIGHT1, E.GL_LINEAR_ATTENUATION, 0.3)
+    if variant == 2:
+        g.glLightf(E.GL_LIGHT1, E.GL_SPOT_CUTOFF, 40.0)
+        g.glLightf(E.GL_LIGHT1, E.GL_SPOT_EXPONENT, 3.0)
+        g.glLightModeli(E.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+    if variant == 4:
+        g.glLightModeli(E.GL_LIGHT_MODEL_COLOR_CONTROL, E.GL_SEPARATE_SPECULAR_COLOR)
+        g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glMaterialfv(E.GL_FRONT_AND_BACK, E.GL_DIFFUSE, (0.9, 0.5, 0.3, 0.8))
+    g.glMaterialfv(E.GL_FRONT_AND_BACK, E.GL_SPECULAR, (0.9, 0.9, 0.9, 1.0))
+    g.glMaterialfv(E.GL_FRONT_AND_BACK, E.GL_EMISSION, (0.05, 0.0, 0.1, 1.0))
+    g.glMaterialfv(E.GL_FRONT_AND_BACK, E.GL_SHININESS, (20.0,))
+
+
+@pytest.mark.parametrize("variant", range(5))
+def test_lit_raster_position(variant, mesa):
+    """``shade_rastpos``: directional, positional, spot + local viewer, eye space, separate specular with
+    GL_COLOR_MATERIAL (the sweep behind it: 750 of 750 raster colours bit-exact)."""
+    rng = np.random.default_rng(variant)
+    points = [(rng.normal(size=3).astype(np.float32), rng.uniform(-1, 1, 3).astype(np.float32),
+               rng.uniform(0, 1, 4).astype(np.float32)) for _ in range(24)]
+
+    def fn(g):
+        _lit_setup(g, variant)
+        out = []
+        for n, p, c in points:
+            g.glColor4f(*c)
+            g.glNormal3f(*n)
+            g.glRasterPos3f(*p)
+            out += [_getf(g, E.GL_CURRENT_RASTER_COLOR), _getf(g, E.GL_CURRENT_RASTER_SECONDARY_COLOR)]
+        return out
+    _assert_same(*_both(fn))
+
+
+def test_window_pos_forms(mesa):
+    def fn(g):
+        g.glDepthRange(0.75, 0.25)
+        g.glColor4f(2.0, -1.0, 0.5, 0.25)
+        out = []
+        for name, args in (("glWindowPos2i", (3, 4)), ("glWindowPos2s", (-5, 6)), ("glWindowPos2f", (1.5, 2.25)),
+                           ("glWindowPos2d", (7.125, -8.5)), ("glWindowPos3i", (1, 2, 3)),
+                           ("glWindowPos3f", (1.0, 2.0, -0.5)), ("glWindowPos3d", (1.0, 2.0, 0.3)),
+                           ("glWindowPos3s", (9, 8, 0)), ("glWindowPos2iv", (np.array([5, 6], np.int32),)),
+                           ("glWindowPos3fv", (np.array([1.5, 2.5, 0.75], np.float32),)),
+                           ("glWindowPos3dv", (np.array([1.5, 2.5, 0.1]),)),
+                           ("glWindowPos2sv", (np.array([7, 7], np.int16),)),
+                           ("glRasterPos2fv", (np.array([0.5, 0.5], np.float32),)),
+                           ("glRasterPos3iv", (np.array([0, 0, 0], np.int32),)),
+                           ("glRasterPos4sv", (np.array([1, 0, 0, 2], np.int16),)),
+                           ("glRasterPos4fv", (np.array([0.1, 0.2, 0.3, 1.0], np.float32),))):
+            getattr(g, name)(*args)
+            out += _raster_state(g)
+        return out
+    _assert_same(*_both(fn))
+
+
+def test_bitmap_moves_and_invalid_position(mesa):
+    def fn(g):
+        g.glMatrixMode(E.GL_PROJECTION)
+        g.glOrtho(0, _W, 0, _W, -1, 1)
+        g.glMatrixMode(E.GL_MODELVIEW)
+        g.glRasterPos2f(3.25, 4.5)
+        g.glBitmap(0, 0, 0.0, 0.0, 2.5, -1.75, None)
+        out = _raster_state(g)
+        g.glBitmap(8, 1, 0.0, 0.0, 1e6, 3.0, bytes([0xFF]))
+        out += _raster_state(g)
+        g.glRasterPos2f(-1.0, 4.0)  # invalid: the move does nothing
+        g.glBitmap(0, 0, 0.0, 0.0, 5.0, 5.0, None)
+        out += _raster_state(g)
+        return out
+    _assert_same(*_both(fn))
+
+
+def test_pixel_state_queries(mesa):
+    def fn(g):
+        out = []
+        g.glPixelZoom(-2.5, 0.125)
+        for p, v in ((E.GL_RED_SCALE, 0.5), (E.GL_GREEN_BIAS, -0.25), (E.GL_DEPTH_SCALE, 3.0),
+                     (E.GL_ALPHA_BIAS, 1e-3), (E.GL_BLUE_SCALE, -1.0)):
+            g.glPixelTransferf(p, v)
+        g.glPixelTransferi(E.GL_DEPTH_BIAS, 2)
+        for p in (E.GL_ZOOM_X, E.GL_ZOOM_Y, E.GL_RED_SCALE, E.GL_GREEN_BIAS, E.GL_DEPTH_SCALE, E.GL_ALPHA_BIAS,
+                  E.GL_BLUE_SCALE, E.GL_DEPTH_BIAS, E.GL_RED_BIAS, E.GL_MAP_COLOR, E.GL_INDEX_SHIFT):
+            out.append(float(g.glGetFloatv(p)))
+            out.append(int(g.glGetIntegerv(p)))
+        out.append(int(g.glGetError()))
+        return out
+    ours, theirs = _both(fn)
+    assert ours == theirs
+
+
+# ----------------------------------------------------------------------------------------------
+# errors and their order
+
+def _call(g, name, args):
+    from pygl_soft import GL
+
+    if name == "glDrawPixels" and g is not GL:  # PyOpenGL's wrapper refuses unknown types itself
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glDrawPixels as raw
+
+        return raw(*args[:4], np.ascontiguousarray(args[4]).tobytes())
+    return getattr(g, name)(*args)
+
+
+def _errors(calls):
+    def fn(g):
+        out = []
+        for name, *args in calls:
+            _call(g, name, args)
+            out.append(int(g.glGetError()))
+        return out
+    return fn
+
+
+def test_errors(mesa):
+    px = np.zeros(64, np.uint8)
+    calls = [
+        ("glBitmap", -1, 2, 0.0, 0.0, 0.0, 0.0, px),
+        ("glBitmap", 2, -1, 0.0, 0.0, 0.0, 0.0, px),
+        ("glDrawPixels", -1, 2, E.GL_RGBA, E.GL_UNSIGNED_BYTE, px),
+        ("glDrawPixels", -1, 2, 0x1234, E.GL_UNSIGNED_BYTE, px),  # the size first
+        ("glDrawPixels", 2, 2, 0x1234, E.GL_UNSIGNED_BYTE, px),
+        ("glDrawPixels", 2, 2, E.GL_RGBA, 0x1234, px),
+        ("glDrawPixels", 2, 2, E.GL_RGBA_INTEGER, E.GL_UNSIGNED_BYTE, px),
+        ("glDrawPixels", 2, 2, E.GL_RGBA_INTEGER, 0x1234, px),  # integer before the type
+        ("glDrawPixels", 0, 2, E.GL_COLOR_INDEX, E.GL_UNSIGNED_BYTE, px),  # no error: the maps have size 1
+        ("glDrawPixels", 2, 2, E.GL_RGB, E.GL_UNSIGNED_SHORT_4_4_4_4, px),
+        ("glDrawPixels", 2, 2, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT_24_8, px),
+        ("glDrawPixels", 0, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, px),
+        ("glCopyPixels", 0, 0, -1, 1, E.GL_COLOR),
+        ("glCopyPixels", 0, 0, -1, 1, 0x1234),  # the size first
+        ("glCopyPixels", 0, 0, 1, 1, 0x1234),
+        ("glCopyPixels", 0, 0, 0, 1, 0x886E),  # GL_DEPTH_STENCIL_TO_RGBA_NV: llvmpipe has NV_copy_depth_to_color
+        ("glCopyPixels", 0, 0, 0, 1, 0x8870),
+        ("glCopyPixels", 0, 0, 0, 0, E.GL_COLOR),
+        ("glPixelTransferf", 0x1234, 1.0),
+        ("glPixelTransferi", E.GL_PACK_ALIGNMENT, 1),
+    ]
+    ours, theirs = _both(_errors(calls))
+    assert ours == theirs
+
+
+def test_errors_inside_begin_end(mesa):
+    def fn(g):
+        g.glBegin(E.GL_POINTS)
+        g.glRasterPos2i(1, 1)
+        g.glWindowPos2i(1, 1)
+        g.glBitmap(0, 0, 0, 0, 1, 1, None)
+        g.glPixelZoom(2.0, 2.0)
+        g.glEnd()
+        return [int(g.glGetError()), float(g.glGetFloatv(E.GL_ZOOM_X)),
+                np.asarray(g.glGetFloatv(E.GL_CURRENT_RASTER_POSITION)).tolist()]
+    ours, theirs = _both(fn)
+    assert ours == theirs
+
+
+def test_raster_texcoords_past_coord_units(mesa):
+    def fn(g):
+        g.glActiveTexture(E.GL_TEXTURE0 + 8)
+        out = [int(g.glGetError())]
+        try:
+            g.glGetFloatv(E.GL_CURRENT_RASTER_TEXTURE_COORDS)
+        except Exception:  # PyOpenGL may refuse to size the output
+            pass
+        out.append(int(g.glGetError()))
+        g.glActiveTexture(E.GL_TEXTURE0)
+        return out
+    ours, theirs = _both(fn)
+    assert ours == theirs == [0, E.GL_INVALID_OPERATION]
+
+
+# ----------------------------------------------------------------------------------------------
+# what is not modelled says so
+
+def test_not_modelled_raise():
+    from pygl_soft import GL as g
+
+    pygl_soft.create_context(16, 16)
+    try:
+        g.glTexGeni(E.GL_S, E.GL_TEXTURE_GEN_MODE, E.GL_SPHERE_MAP)
+        g.glEnable(E.GL_TEXTURE_GEN_S)
+        with pytest.raises(NotImplementedError, match="texgen"):
+            g.glRasterPos2i(0, 0)
+        g.glDisable(E.GL_TEXTURE_GEN_S)
+        tex = g.glGenTextures(1)
+        g.glBindTexture(E.GL_TEXTURE_2D, tex)
+        g.glTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 1, 1, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4))
+        g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST)
+        g.glEnable(E.GL_TEXTURE_2D)
+        with pytest.raises(NotImplementedError, match="texturing"):
+            g.glBitmap(1, 1, 0, 0, 0, 0, bytes([0x80]))
+        with pytest.raises(NotImplementedError, match="texturing"):
+            g.glDrawPixels(1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4))
+        g.glDisable(E.GL_TEXTURE_2D)
+        g.glPixelTransferf(E.GL_RED_SCALE, 2.0)
+        with pytest.raises(NotImplementedError, match="scale/bias"):
+            g.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+        with pytest.raises(NotImplementedError, match="scale/bias"):
+            g.glTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 1, 1, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4))
+        g.glPixelTransferf(E.GL_RED_SCALE, 1.0)
+        with pytest.raises(NotImplementedError):
+            g.glPixelTransferi(E.GL_MAP_COLOR, 1)
+        with pytest.raises(NotImplementedError):
+            g.glDrawPixels(1, 1, E.GL_RGBA, E.GL_UNSIGNED_SHORT, bytes(8))
+        assert int(g.glGetError()) == 0
+        # the calls that raised changed nothing
+        assert float(g.glGetFloatv(E.GL_MAP_COLOR)) == 0.0
+        assert bool(g.glGetBooleanv(E.GL_CURRENT_RASTER_POSITION_VALID))
+    finally:
+        pygl_soft.make_current(None)
+
+
+def test_bitmap_short_data_raises():
+    from pygl_soft import GL as g
+
+    pygl_soft.create_context(16, 16)
+    try:
+        with pytest.raises(ValueError):
+            g.glBitmap(16, 4, 0, 0, 3, 3, bytes(3))
+        assert np.asarray(g.glGetFloatv(E.GL_CURRENT_RASTER_POSITION)).tolist() == [0, 0, 0, 1]
+    finally:
+        pygl_soft.make_current(None)
+
+
+def test_incomplete_framebuffer_is_invalid_operation(mesa):
+    """``DrawPixValid``: an incomplete draw framebuffer makes the pixel-rectangle calls INVALID_OPERATION,
+    before glDrawPixels' format checks."""
+    def fn(g):
+        fbo = g.glGenFramebuffers(1)
+        g.glBindFramebuffer(E.GL_FRAMEBUFFER, fbo)
+        calls = [("glDrawPixels", 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4)),
+                 ("glDrawPixels", 1, 1, 0x1234, E.GL_UNSIGNED_BYTE, bytes(4)),
+                 ("glDrawPixels", -1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4)),
+                 ("glDrawPixels", 1, 1, E.GL_DEPTH_COMPONENT, E.GL_FLOAT, bytes(4)),
+                 ("glBitmap", 1, 1, 0.0, 0.0, 0.0, 0.0, bytes(1)),
+                 ("glCopyPixels", 0, 0, 1, 1, E.GL_COLOR),
+                 ("glCopyPixels", 0, 0, 1, 1, 0x1234)]
+        out = _errors(calls)(g)
+        g.glBindFramebuffer(E.GL_FRAMEBUFFER, 0)
+        return out
+    ours, theirs = _both(fn)
+    assert ours == theirs
