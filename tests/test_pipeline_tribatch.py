@@ -213,3 +213,49 @@ def test_evaluate_rows_equals_evaluate():
                 want = interp.evaluate(tuple(p[tr] for p in plane), np.array([int(x4[r, i])]),
                                        np.array([int(y4[r, i]) + dy]))[0]
                 assert np.array_equal(got[:, r, dy, i].view(np.uint32), want.view(np.uint32))
+
+
+def test_evaluate_rows_fused_on_midpoints():
+    # dadx * 641 = 2^-24 + 2^-56 (641 * 6700417 = 2^32 + 1): 1 + that rounds in float64 onto the
+    # float32 midpoint 1 + 2^-24, and then to 1.0; the fused result is 1 + 2^-23, in the inner fma
+    # (x = 641) and in the outer one (y = 641)
+    m = F32(6700417 * 2.0 ** -56)
+    one, zero = F32(1), F32(0)
+    assert F32(np.float64(m) * 641 + 1) == one
+    plane = (np.array([[one], [one]], F32), np.array([[m], [zero]], F32), np.array([[zero], [m]], F32))
+    assert not interp.exact_columns(plane, 642, 642).any()
+    tri4 = np.array([[0, 0, 1, 1]])
+    x4 = np.array([[641, 642, 0, 1]], F32)
+    y4 = np.array([[0, 0, 641, 641]], F32)
+    got = interp.evaluate_rows(plane, tri4, x4, y4)
+    assert got[0, 0, 0, 0] == F32(1 + 2 ** -23) and got[0, 0, 0, 2] == F32(1 + 2 ** -23)
+    at = interp.evaluate_at(plane, np.array([0, 1]), np.array([641, 0]), np.array([0, 641]))
+    assert (at[:, 0] == F32(1 + 2 ** -23)).all()
+
+
+def test_exact_columns_never_wrong():
+    # columns exact_columns passes are computed with one rounding: check them against the exact fma
+    # over coefficients of every relative scale, zeros, denormals and non-finite values included
+    rng = np.random.default_rng(12)
+    t, k = 64, 40
+    spread = np.arange(k)  # column j: exponents within +-j of its own base
+    base = rng.integers(-60, 40, k)
+
+    def coeffs():
+        v = rng.standard_normal((t, k)) * 2.0 ** (base + rng.integers(-spread, spread + 1, (t, k)))
+        v[rng.random((t, k)) < 0.1] = 0
+        v[:, 30:34][rng.random((t, 4)) < 0.02] = 1e-40
+        return v.astype(F32)
+    plane = tuple(coeffs() for _ in range(3))
+    plane[0][0, 0], plane[1][1, 1] = np.inf, np.nan
+    xmax, ymax = 700, 300
+    ok = interp.exact_columns(plane, xmax, ymax)
+    assert 5 < ok.sum() < k  # both outcomes are exercised
+    tri = rng.integers(0, t, 4000)
+    xs, ys = rng.integers(0, xmax + 1, 4000), rng.integers(0, ymax + 1, 4000)
+    xs[:8], ys[:8] = xmax, ymax
+    got = interp.evaluate_at(plane, tri, xs, ys)
+    for j in range(k):
+        a0, dx, dy = (p[tri, j] for p in plane)
+        want = fma_exact(dy, ys.astype(F32), fma_exact(dx, xs.astype(F32), a0))
+        assert _bits_equal(got[:, j], want), j

@@ -312,9 +312,15 @@ def _draw_indices(ctx, mode, idx, indexed=False):
 
     if idx.size == 0 or not ctx.arrays.vertex.enabled:
         return  # no position array: no vertices are generated
+    lo, hi = int(idx.min()), int(idx.max())
+    elements = None
+    if hi - lo < idx.size - 1:
+        # shared vertices: each is fetched and transformed once (the vertex stage is a function of
+        # the vertex alone), then the elements pick theirs, as llvmpipe's vertex cache does
+        idx, elements = np.arange(lo, hi + 1, dtype=np.int64), idx - lo
     pos, col, tc = gather(ctx, idx)
     normals = feed_extras(ctx, gather_extras(ctx, idx))
-    draw_arrays(ctx, mode, pos, col, tc, normals=normals, indexed=indexed)
+    draw_arrays(ctx, mode, pos, col, tc, normals=normals, indexed=indexed, elements=elements)
 
 
 @entry()

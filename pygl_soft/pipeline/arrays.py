@@ -158,8 +158,11 @@ def _components(arr: VertexArray, indices: np.ndarray, what: str) -> np.ndarray:
     if start.min() < 0 or start.max() + esize > data.size:
         raise ValueError(f"{what}: elements {int(idx.min())}..{int(idx.max())} read bytes outside the "
                          f"{data.size}-byte {'buffer object' if arr.buffer is not None else 'client array'}")
-    byte_idx = start[:, None] + np.arange(esize)[None, :]
-    raw = np.ascontiguousarray(data[byte_idx])  # (n, esize) uint8
+    # the source as rows of ``esize`` bytes ``stride`` apart (a view), then one row gather
+    rows = (data.size - arr.offset - esize) // stride + 1
+    view = np.lib.stride_tricks.as_strided(data[arr.offset:], shape=(rows, esize), strides=(stride, 1),
+                                           writeable=False)
+    raw = view.take(idx, axis=0)  # (n, esize) uint8
     if arr.type in PACKED_TYPES:
         return _unpack_2_10_10_10(raw.view(dtype).reshape(-1), arr.type == E.GL_INT_2_10_10_10_REV)
     return raw.view(dtype).reshape(idx.size, arr.size)

@@ -50,7 +50,7 @@ joining, 100% with).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -124,6 +124,11 @@ class Prepared:
     @property
     def count(self) -> int:
         return int(self.clip.shape[0])
+
+    def take(self, elements: np.ndarray) -> "Prepared":
+        """The draw whose vertices are these vertices ``elements`` (indices), in that order."""
+        return replace(self, clip=self.clip[elements], win=self.win[elements], colors=self.colors[elements],
+                       tc=self.tc[elements], extras={k: v[elements] for k, v in self.extras.items()})
 
 
 def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,
@@ -225,7 +230,8 @@ def merge(a: Prepared, b: Prepared) -> Prepared | None:
 
 
 def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,
-                normals: np.ndarray | None = None, indexed: bool = False, varying=None) -> None:
+                normals: np.ndarray | None = None, indexed: bool = False, varying=None,
+                elements: np.ndarray | None = None) -> None:
     """Draw ``positions`` (N, 4 object coordinates) as primitive ``mode``.
 
     ``colors`` is (N, 4), ``texcoords`` (N, units, 4) float32, ``normals``
@@ -238,6 +244,8 @@ def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texco
     vbuf then splits GL_QUADS as (0, 1, 3), (1, 2, 3) even when smooth
     (``lp_setup_draw_elements``; measured). A list replayed by glCallList
     (``ctx.lists.replaying``) is indexed. ``varying``: see :func:`prepare`.
+    ``elements``: the draw's vertices are ``positions[elements]`` (and so
+    on): the arrays hold each distinct vertex once, transformed once.
 
     Immediate-mode primitives still held back (:func:`pygl_soft.core.immediate_calls.flush_vertices`)
     are drawn first.
@@ -245,7 +253,8 @@ def draw_arrays(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texco
     from ..core.immediate_calls import flush_vertices
 
     flush_vertices(ctx)
-    render(ctx, prepare(ctx, mode, positions, colors, texcoords, normals, indexed, varying))
+    d = prepare(ctx, mode, positions, colors, texcoords, normals, indexed, varying)
+    render(ctx, d if elements is None else d.take(elements))
 
 
 def render(ctx, d: Prepared) -> None:

@@ -29,7 +29,7 @@ from ..soft.linearf import fma_f32 as _fma_exact
 F32 = np.float32
 
 __all__ = ["plane_setup", "planes", "evaluate", "fma_f32", "plane_setup_batch", "planes_batch", "evaluate_rows",
-           "evaluate_at", "fma_f32_flat"]
+           "evaluate_at", "fma_f32_flat", "exact_columns"]
 
 _MID_MASK = np.int64(0x1FFFFFFF)   # the float64 mantissa bits below float32's
 _MID = np.int64(0x10000000)        # ... holding exactly half a float32 ulp
@@ -205,6 +205,32 @@ def planes_batch(terms: dict, a: np.ndarray):
     return a0, dadx, dady
 
 
+def exact_columns(plane, xmax: float, ymax: float) -> np.ndarray:
+    """(K,) bool: column k of the (T, K) ``plane`` needs no double-rounding check at pixels up to (xmax, ymax).
+
+    The float64 sums of ``fma(dady, y, fma(dadx, x, a0))`` are then exact for
+    every triangle and every pixel ``0 <= x <= xmax``, ``0 <= y <= ymax``, so
+    their one rounding to float32 is the fused result. With ``g`` the least
+    ulp of the three coefficients, every partial sum is a multiple of ``g``
+    (``dadx*x`` of ulp(dadx) for integer x; the inner result, exact or
+    rounded, of min(ulp(a0), ulp(dadx)); ``dady*y`` of ulp(dady)), and a
+    multiple of ``g`` below ``2^53 g`` in magnitude is a float64. The bound
+    ``B = |a0| + |dadx| xmax + |dady| ymax`` is doubled for the rounding of
+    the inner result and of ``B`` itself. A zero coefficient adds nothing
+    (its ulp is taken as infinite); NaN or infinite ones fail the test.
+    """
+    coeffs = [np.abs(np.asarray(v, F32).astype(np.float64)) for v in plane]
+    with np.errstate(all="ignore"):
+        bound = coeffs[0] + coeffs[1] * float(xmax) + coeffs[2] * float(ymax)
+        ulp = np.full(bound.shape, np.inf)
+        for c in coeffs:
+            _, e = np.frexp(c)
+            u = np.ldexp(1.0, np.maximum(e - 24, -149))     # float32 ulp of c (denormals: 2^-149)
+            ulp = np.minimum(ulp, np.where(c == 0, np.inf, u))
+        ok = 2 * bound < np.ldexp(ulp, 53)
+    return ok.all(axis=0)
+
+
 def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np.ndarray:
     """(K, R, 2, L) float32 plane values over rows of 4x2 pixel groups laid side by side.
 
@@ -219,6 +245,7 @@ def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np
     a0, dadx, dady = (np.asarray(v, F32) for v in plane)
     k = a0.shape[1]
     rows, length = tri4.shape
+    exact = exact_columns(plane, float(x4.max()), float(y4.max()) + 1) if rows else np.ones(k, bool)
     y2 = np.stack([y4, y4 + F32(1)], axis=1)                        # (R, 2, L)
     rb = max(1, FMA_BLOCK // (2 * length))
     out = np.empty((k, rows, 2, length), F32)
@@ -238,12 +265,15 @@ def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np
                 np.add(si, a, out=si)
                 np.copyto(inn, si, casting="same_kind")
                 xb = x4[r0:r1]
-                fa, fx, fc = ax.reshape(-1), xb.reshape(-1), a.reshape(-1)
-                _fix_flat(fa.__getitem__, fx.__getitem__, fc.__getitem__, si.reshape(-1), inn.reshape(-1))
+                if not exact[j]:
+                    fa, fx, fc = ax.reshape(-1), xb.reshape(-1), a.reshape(-1)
+                    _fix_flat(fa.__getitem__, fx.__getitem__, fc.__getitem__, si.reshape(-1), inn.reshape(-1))
                 yb = y2[r0:r1]
                 np.multiply(ay[:, None, :], yb, out=so, dtype=np.float64)
                 np.add(so, inn[:, None, :], out=so)
                 np.copyto(o, so, casting="same_kind")
+                if exact[j]:
+                    continue
                 # (row, dy, column) -> (row, column) of the operands broadcast over dy
                 fy, fi, fyb = ay.reshape(-1), inn.reshape(-1), yb.reshape(-1)
                 half = lambda i: (i // (2 * length)) * length + i % length  # noqa: E731
@@ -257,7 +287,13 @@ def evaluate_at(plane, tri: np.ndarray, xs: np.ndarray, ys: np.ndarray) -> np.nd
     a0, dadx, dady = (np.asarray(v, F32) for v in plane)
     x, y = xs.astype(F32), ys.astype(F32)
     out = np.empty((a0.shape[1], tri.shape[0]), F32)
+    exact = exact_columns(plane, float(xs.max()), float(ys.max())) if tri.size else np.ones(a0.shape[1], bool)
     for j in range(a0.shape[1]):
         cx, cy, c0 = (np.ascontiguousarray(v[:, j]) for v in (dadx, dady, a0))
-        fma_f32_flat(cy[tri], y, fma_f32_flat(cx[tri], x, c0[tri]), out[j])
+        if exact[j]:  # the float64 sums are exact: one rounding (exact_columns)
+            with np.errstate(invalid="ignore", over="ignore"):
+                inner = (cx[tri].astype(np.float64) * x + c0[tri]).astype(F32)
+                np.copyto(out[j], cy[tri].astype(np.float64) * y + inner, casting="same_kind")
+        else:
+            fma_f32_flat(cy[tri], y, fma_f32_flat(cx[tri], x, c0[tri]), out[j])
     return out.T
