@@ -29,14 +29,14 @@ Benchmarks:
   GL_FOG off: a stage that is off must cost nothing, so this should time
   as ``quad``.
 
-Run: ``.venv/bin/python -m conformance.bench_pipeline [--repeat N] [--only NAME ...] [--tune-malloc]``;
+Run: ``.venv/bin/python -m conformance.bench_pipeline [--repeat N] [--only NAME ...] [--default-malloc]``;
 :func:`run` returns the figures.
 
-``--tune-malloc`` (:func:`tune_malloc`) first tells glibc's allocator to keep
-freed memory: by default a frame's large numpy temporaries are returned to
-the system and mapped afresh the next frame, some 6,000 page faults (24 MB)
-per frame of these benchmarks, 5-15 ms of system time (measured with
-``getrusage``). The figures without it are what a process gets by default.
+pygl_soft's first context tunes glibc's malloc so that a frame's large
+temporaries stay in the heap (:mod:`pygl_soft.core.allocator`);
+``--default-malloc`` (the same as ``PYGL_SOFT_TUNE_MALLOC=0``) times the
+untuned process instead: its frames map their pages afresh, some 6,000 page
+faults (24 MB) a frame of the quad (measured with ``getrusage``).
 """
 from __future__ import annotations
 
@@ -50,7 +50,7 @@ SIZE = 512
 TEX = 256
 BENCHMARKS = ("quad", "mesh", "quad-4units", "quad-fog", "quad-4units-fog", "quad-4bound-1on-fogoff")
 
-__all__ = ["BENCHMARKS", "run", "main", "sphere", "tune_malloc"]
+__all__ = ["BENCHMARKS", "run", "main", "sphere"]
 
 
 def _texture(g, seed: int) -> int:
@@ -195,25 +195,6 @@ def _streams():
     return out
 
 
-def tune_malloc(mmap_threshold: int = 1 << 28, trim_threshold: int = 1 << 30) -> bool:
-    """Ask glibc's malloc (``mallopt``) to serve large blocks from the heap and keep freed memory.
-
-    A process-wide setting (the same as ``MALLOC_MMAP_THRESHOLD_`` and
-    ``MALLOC_TRIM_THRESHOLD_`` in the environment); returns False where
-    there is no glibc.
-    """
-    import ctypes
-    import ctypes.util
-
-    name = ctypes.util.find_library("c")
-    if name is None:
-        return False
-    libc = ctypes.CDLL(name)
-    m_trim_threshold, m_mmap_threshold = -1, -3
-    return bool(libc.mallopt(m_mmap_threshold, mmap_threshold)) and bool(libc.mallopt(m_trim_threshold,
-                                                                                       trim_threshold))
-
-
 def _time(fn, g) -> tuple:
     start = time.perf_counter()
     image = fn(g)
@@ -281,8 +262,11 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5, help="timed frames per device (medians reported)")
     ap.add_argument("--only", nargs="*", choices=BENCHMARKS, help="a subset of the benchmarks")
-    ap.add_argument("--tune-malloc", action="store_true", help="keep freed memory in the heap (tune_malloc)")
+    ap.add_argument("--default-malloc", action="store_true",
+                    help="leave glibc's malloc untuned (PYGL_SOFT_TUNE_MALLOC=0; see pygl_soft.core.allocator)")
     args = ap.parse_args()
-    if args.tune_malloc:
-        print("malloc tuned:", tune_malloc())
+    if args.default_malloc:
+        import os
+
+        os.environ["PYGL_SOFT_TUNE_MALLOC"] = "0"
     main(args.repeat, args.only)

@@ -29,9 +29,19 @@ def create_context(width: int, height: int, flip_y: bool = False) -> Context:
     -------
     Context
         The new context, now current.
+
+    Notes
+    -----
+    The first context tunes glibc's malloc to keep the frames' large
+    temporaries in the heap (:mod:`pygl_soft.core.allocator`: about a fifth
+    of a full-screen frame's time); ``PYGL_SOFT_TUNE_MALLOC=0`` in the
+    environment leaves malloc as it is.
     """
     from . import soft
+    from .core import allocator
 
+    if allocator.wanted():
+        allocator.tune()
     ctx = Context(width, height, device=soft.DEVICE, flip_y=flip_y)
     make_current(ctx)
     return ctx

@@ -127,8 +127,9 @@ class Prepared:
 
     def take(self, elements: np.ndarray) -> "Prepared":
         """The draw whose vertices are these vertices ``elements`` (indices), in that order."""
-        return replace(self, clip=self.clip[elements], win=self.win[elements], colors=self.colors[elements],
-                       tc=self.tc[elements], extras={k: v[elements] for k, v in self.extras.items()})
+        pick = lambda a: np.take(a, elements, axis=0)  # noqa: E731 (faster than a[elements] on rows)
+        return replace(self, clip=pick(self.clip), win=pick(self.win), colors=pick(self.colors), tc=pick(self.tc),
+                       extras={k: pick(v) for k, v in self.extras.items()})
 
 
 def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,

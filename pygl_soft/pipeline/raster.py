@@ -131,7 +131,7 @@ class Setups:
 def setup_triangles(win: np.ndarray, tris: np.ndarray, width: int, height: int, bottom_edge: bool = False) -> Setups:
     """:func:`setup_triangle` for every row of ``tris`` ((T, 3) vertex indices); the culled ones are left out."""
     tris = np.asarray(tris, np.int64).reshape(-1, 3)
-    xy = win[:, :2][tris]                                   # (T, 3, 2)
+    xy = np.take(win[:, :2], tris, axis=0)                  # (T, 3, 2)
     X, Y = _snap(xy[..., 0]), _snap(xy[..., 1])
     ok = np.isfinite(xy).all(axis=(1, 2))
     area = (X[:, 0] - X[:, 1]) * (Y[:, 2] - Y[:, 0]) - (X[:, 2] - X[:, 0]) * (Y[:, 0] - Y[:, 1])
@@ -209,21 +209,27 @@ def _cells(box: np.ndarray, w: int, h: int):
 def _judge(s: Setups, tri, px, py, dx, dy):
     """(full, empty, e0s, thresholds) of pixel blocks at (px, py) spanning offsets ``dx``, ``dy`` of each triangle.
 
-    ``e0s[i]`` is edge i at each block's first pixel; ``thresholds[i]`` (T, len(dx)): a pixel at offset
-    (dx, dy) is inside edge i iff ``e0 > sx*dx - sy*dy``. Full: inside every edge at every corner; empty:
-    outside one edge at every corner (exact: the edges are linear, nothing wraps).
+    ``e0s[i]`` is edge i at each block's first pixel; ``thresholds[i]`` its (T,) steps ``(sx, sy)``: a pixel
+    at offset (dx, dy) is inside edge i iff ``e0 > sx*dx - sy*dy``. The offsets must be every pair of a
+    range of dx and one of dy. Full: inside every edge at every corner; empty: outside one edge at every
+    corner (exact: the edges are linear, nothing wraps).
     """
     full = np.ones(tri.size, bool)
     empty = np.zeros(tri.size, bool)
     e0s, thresholds = [], []
+    # the offsets span a box (every dx with every dy): the threshold's extremes are those of its two
+    # linear terms, taken apart
+    x0, x1, y0, y1 = int(dx.min()), int(dx.max()), int(dy.min()), int(dy.max())
     for i in range(3):
         sx, sy = s.dcdx[:, i] * 256, s.dcdy[:, i] * 256
         e0 = s.c[:, i][tri] - sx[tri] * px + sy[tri] * py
-        k = sx[:, None] * dx - sy[:, None] * dy
-        full &= e0 > k.max(axis=1)[tri]
-        empty |= e0 <= k.min(axis=1)[tri]
+        ax0, ax1, ay0, ay1 = sx * x0, sx * x1, sy * y0, sy * y1
+        kmax = np.maximum(ax0, ax1) - np.minimum(ay0, ay1)
+        kmin = np.minimum(ax0, ax1) - np.maximum(ay0, ay1)
+        full &= e0 > kmax[tri]
+        empty |= e0 <= kmin[tri]
         e0s.append(e0)
-        thresholds.append(k)
+        thresholds.append((sx, sy))
     return full, empty, e0s, thresholds
 
 
@@ -288,8 +294,9 @@ def triangle_groups(s: Setups, box: np.ndarray):
         if part.size:
             tp = t[part]
             cp = boxm[part]
-            for e0, k in zip(e0s, thresholds):
-                cp &= (e0[part][:, None] > k[tp]).view(np.uint64)[:, 0]
+            for e0, (sx, sy) in zip(e0s, thresholds):
+                k = sx[tp, None] * _DX - sy[tp, None] * _DY
+                cp &= (e0[part][:, None] > k).view(np.uint64)[:, 0]
             c[part] = cp
         if cov is None:
             cov = c

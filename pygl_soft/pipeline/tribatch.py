@@ -265,7 +265,8 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
     enables = ctx.ff.enables
     grid = _Grid.of_groups(tri, gx, gy, cov, quads)
     n = grid.n
-    p = win[s.order]                                   # (T, 3, 4) setup order
+    rows = lambda a: np.take(a, s.order, axis=0)  # noqa: E731 (per-vertex rows in setup order)
+    p = rows(win)                                      # (T, 3, 4) setup order
     terms = interp.plane_setup_batch(p)
     oow = p[:, :, 3:4]
     w_eval = grid.evaluate(interp.planes_batch(terms, oow))
@@ -285,7 +286,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
     elif flat:
         color = provoking(colors)
     else:
-        color = smooth(colors[s.order])
+        color = smooth(rows(colors))
     texels = {}
     for unit, (target, tex, state, verdict) in units:
         cols = _used_coords(target, tex, state, verdict)
@@ -293,7 +294,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             st = np.broadcast_to(np.asarray(const_tc[unit], F32)[cols], (n, len(cols)))
             st, q = st[:, :-1], st[:, -1]
         else:
-            vals = tc[s.order, unit][:, :, cols]
+            vals = rows(tc[:, unit])[:, :, cols]
             if np.all(vals[..., -1] == 1):
                 # q = 1 at every vertex (glTexCoord2f): q's plane is 1/w's (1 * oow == oow), its values w_eval's
                 st = smooth(vals[..., :-1])
@@ -313,7 +314,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
                                    seamless=seamless)
     out = apply_units(ctx, units, texels, np.asarray(color, F32))
     # the varyings the colour sum and fog read (a point size for GL_POINT polygons is not one)
-    ex = {k: provoking(v) if flat and k in FLAT_EXTRAS else smooth(v[s.order][:, :, :_FRAGMENT_EXTRAS[k]])
+    ex = {k: provoking(v) if flat and k in FLAT_EXTRAS else smooth(rows(v)[:, :, :_FRAGMENT_EXTRAS[k]])
           for k, v in extras.items() if k in _FRAGMENT_EXTRAS}
     out = color_ops(ctx, out, ex)
     keep = grid.cov
