@@ -159,8 +159,8 @@ def setup_triangles(win: np.ndarray, tris: np.ndarray, width: int, height: int, 
 
 
 #: pixel offsets of a 4x2 group's pixels, row by row
-_DX = np.tile(np.arange(4, dtype=np.int64), 2)
-_DY = np.repeat(np.arange(2, dtype=np.int64), 4)
+GROUP_DX = _DX = np.tile(np.arange(4, dtype=np.int64), 2)
+GROUP_DY = _DY = np.repeat(np.arange(2, dtype=np.int64), 4)
 
 
 def _box_patterns() -> np.ndarray:

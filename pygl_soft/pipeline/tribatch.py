@@ -164,6 +164,8 @@ def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(
     t = box.shape[0]
     if t == 0:
         return
+    # each sampling unit's coordinates as their own (N, 4) rows, gathered per batch
+    tc = {u: np.ascontiguousarray(tc[:, u]) for u, _ in units}
     csum = np.cumsum(raster.group_counts(box))
     start = 0
     while start < t:
@@ -263,11 +265,19 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
            g) -> None:
     """Shade and resolve the covered groups ``(tri, gx, gy, cov)`` of the triangles ``s`` (in order)."""
     enables = ctx.ff.enables
-    grid = _Grid.of_groups(tri, gx, gy, cov, quads)
-    n = grid.n
     rows = lambda a: np.take(a, s.order, axis=0)  # noqa: E731 (per-vertex rows in setup order)
     p = rows(win)                                      # (T, 3, 4) setup order
     terms = interp.plane_setup_batch(p)
+    early = _early_depth(ctx, s)
+    if early:
+        # only the fragments that end in the framebuffer are shaded (their depth is stored here)
+        cov = _depth_winners(ctx, terms, p, g, tri, gx, gy, cov)
+        live = np.nonzero(cov.view(np.uint64)[:, 0])[0]
+        if live.size == 0:
+            return
+        tri, gx, gy, cov = tri[live], gx[live], gy[live], cov[live]
+    grid = _Grid.of_groups(tri, gx, gy, cov, quads)
+    n = grid.n
     oow = p[:, :, 3:4]
     w_eval = grid.evaluate(interp.planes_batch(terms, oow))
     with np.errstate(all="ignore"):
@@ -294,7 +304,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             st = np.broadcast_to(np.asarray(const_tc[unit], F32)[cols], (n, len(cols)))
             st, q = st[:, :-1], st[:, -1]
         else:
-            vals = rows(tc[:, unit])[:, :, cols]
+            vals = rows(tc[unit])[:, :, cols]
             if np.all(vals[..., -1] == 1):
                 # q = 1 at every vertex (glTexCoord2f): q's plane is 1/w's (1 * oow == oow), its values w_eval's
                 st = smooth(vals[..., :-1])
@@ -326,8 +336,11 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
         return
     fb_w = ctx.width
     lin = grid.pixels(fb_w)[sel]
-    ftri = grid.per_cell(grid.tri)[sel] if E.GL_DEPTH_TEST in enables or E.GL_STENCIL_TEST in enables else None
     out = _rows(out, sel)
+    if early:  # one fragment a pixel, its depth test passed and its depth stored
+        _resolve(ctx, slice(None), lin, out, None, None)
+        return
+    ftri = grid.per_cell(grid.tri)[sel] if E.GL_DEPTH_TEST in enables or E.GL_STENCIL_TEST in enables else None
     zi = None
     if E.GL_DEPTH_TEST in enables and ctx.depth is not None:  # no depth buffer: no test
         # position z is a linear (not perspective) plane; lp_bld_depth: the fragment z, clamped
@@ -355,6 +368,45 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             _resolve(ctx, lay, lin, out, zi, None)
 
 
+def _early_depth(ctx, s) -> bool:
+    """Whether the depth test may run before shading, leaving only the fragments that end in the framebuffer.
+
+    With the depth test on and nothing else deciding which fragments are
+    stored (no alpha test, stencil test or blending), a pixel ends with the
+    colour of one fragment, found from the depths alone
+    (:func:`_resolve_last`'s closed form): the others need no colour. Their
+    quads are left out, which changes no other quad's values (each quad's
+    lookups, LOD included, come from its own pixels: :func:`.fragment.unit_quad_local`;
+    with 4x2 groups, a group is kept or left out whole).
+    """
+    e = ctx.ff.enables
+    if E.GL_DEPTH_TEST not in e or ctx.depth is None or _pixels(ctx.depth) is None or s.order.shape[0] < 2:
+        return False
+    if E.GL_ALPHA_TEST in e or E.GL_BLEND in e or (E.GL_STENCIL_TEST in e and ctx.stencil is not None):
+        return False
+    return not ctx.ff.depth_mask or ctx.ff.depth_func in _WINNERS
+
+
+def _depth_winners(ctx, terms, p, g, tri, gx, gy, cov) -> np.ndarray:
+    """The coverage ``cov`` (G, 8) cut to the fragments that end in the framebuffer; their depths are stored.
+
+    The fragments in order (group by group, pixel by pixel) meet the depth
+    test as :func:`_resolve_last` resolves it.
+    """
+    frag = np.nonzero(cov.reshape(-1))[0]
+    grp, k = frag >> 3, frag & 7
+    px, py = gx[grp] * 4 + raster.GROUP_DX[k], gy[grp] * 2 + raster.GROUP_DY[k]
+    ftri = tri[grp]
+    z = interp.evaluate_at(interp.planes_batch(terms, p[:, :, 2:3]), ftri, px, py)[:, 0]
+    if _OFFSET_CAPS & ctx.ff.enables:
+        with np.errstate(all="ignore"):
+            z = (z + polygon_offsets(g, p)[ftri]).astype(F32)
+    keep = _winners(ctx, py * ctx.width + px, depth_values(z))
+    out = np.zeros(cov.size, bool)
+    out[frag[keep]] = True
+    return out.reshape(cov.shape)
+
+
 #: depth functions whose sequence of tests and writes leaves each pixel the fragment of least (most) z:
 #: (take the largest z, ties to the later fragment)
 _WINNERS = {E.GL_LESS: (False, False), E.GL_LEQUAL: (False, True), E.GL_GREATER: (True, False),
@@ -364,6 +416,19 @@ _WINNERS = {E.GL_LESS: (False, False), E.GL_LEQUAL: (False, True), E.GL_GREATER:
 def _resolve_last(ctx, lin, out, zi) -> bool:
     """The colour (and depth) writes of fragments in order, without layers, where the order is simple.
 
+    :func:`_winners` finds each pixel's fragment; False where it cannot (the
+    caller draws the layers).
+    """
+    keep = _winners(ctx, lin, zi)
+    if keep is None:
+        return False
+    _resolve(ctx, slice(None), lin if keep is True else lin[keep], out if keep is True else out[keep], None, None)
+    return True
+
+
+def _winners(ctx, lin, zi):
+    """Which fragments (at flat pixels ``lin``, depths ``zi`` or None) end in the framebuffer; depths stored.
+
     Without blending and the stencil test a pixel ends with the colour of
     the last fragment that passed (the colour mask keeps the same masked
     channels for every one) and, with depth writes, the depth of the one
@@ -372,8 +437,9 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
     wins. With depth writes and LESS (LEQUAL): the fragment of least z wins,
     the first (last) of those with that z, if it passes the stored depth --
     a later one meets a depth at most its own, an earlier one is outdone
-    (GREATER, GEQUAL: the same with the largest z). Returns False for the
-    other depth functions (the caller draws the layers).
+    (GREATER, GEQUAL: the same with the largest z). Returns a bool mask (at
+    most one fragment a pixel), True for every fragment, or None (nothing
+    done) for the other depth functions.
     """
     n = lin.shape[0]
     idx = np.arange(n, dtype=np.int64)
@@ -381,15 +447,15 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
     stamp = np.empty(ctx.width * ctx.height, np.int64)
     stamp[lin] = idx
     once = bool((stamp[lin] == idx).all())
-    depth = None
+    keep = True
     if zi is not None:
         depth = _pixels(ctx.depth)
         if depth is None:
-            return False
+            return None
         old = depth[lin]
         if ctx.ff.depth_mask and not once:
             if ctx.ff.depth_func not in _WINNERS:
-                return False
+                return None
             largest, later = _WINNERS[ctx.ff.depth_func]
             # one 64-bit key per fragment: z above, the order below (reversed where the earlier wins ties)
             z = zi.astype(np.uint64)
@@ -405,19 +471,18 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
             won = None
         passed = DEPTH_TESTS[ctx.ff.depth_func](zi, old)
         keep = passed if won is None else passed & won
-        lin, out, zi, idx = lin[keep], out[keep], zi[keep], idx[keep]
         if ctx.ff.depth_mask:
-            depth[lin] = zi
+            depth[lin[keep]] = zi[keep]
     if not once:
         # the last of the (passing) fragments of each pixel
+        sel = idx if keep is True else idx[keep]
         last = stamp
-        last[lin] = -1
-        np.maximum.at(last, lin, idx)
-        keep = last[lin] == idx
-        if not keep.all():
-            lin, out = lin[keep], out[keep]
-    _resolve(ctx, slice(None), lin, out, None, None)
-    return True
+        last[lin[sel]] = -1
+        np.maximum.at(last, lin[sel], sel)
+        last_mask = np.zeros(n, bool)
+        last_mask[sel] = last[lin[sel]] == sel
+        keep = last_mask
+    return keep
 
 
 def _pixels(a: np.ndarray | None):
