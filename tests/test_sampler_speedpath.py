@@ -233,3 +233,20 @@ def test_fragment_groups_equals_the_division_formula():
             ref = (y // 2) * ((w + 3) // 4) + x // 4
             got = sample2d.fragment_groups(idx, w)
             assert got.shape == ref.shape and got.dtype == np.int64 and np.array_equal(got, ref), (w, idx.shape)
+
+
+def test_padded_levels_built_once_per_scope():
+    from pygl_soft.soft.sampler import filter8
+
+    rng = np.random.default_rng(3)
+    levels = [rng.integers(0, 256, (8 >> k, 8 >> k, 4), dtype=np.uint8) for k in range(4)]
+    other = [lv.copy() for lv in levels]
+    assert filter8.padded_levels(levels, 0, 1) is not filter8.padded_levels(levels, 0, 1)  # no scope: no memo
+    with filter8.levels_scope():
+        a = filter8.padded_levels(levels, 1, 2)
+        assert filter8.padded_levels(levels, 1, 2) is a
+        b = filter8.padded_levels(levels, 0, 3)          # a wider range: rebuilt over both
+        assert b is not a and filter8.padded_levels(levels, 2, 3) is b
+        assert filter8.padded_levels(other, 0, 3) is not b  # other texels at other addresses
+        assert np.array_equal(b.texels, filter8.PaddedLevels(levels, 0, 3).texels)
+    assert filter8.padded_levels(levels, 0, 3) is not b

@@ -49,6 +49,7 @@ from .fragment import (FLAT_EXTRAS, TARGET_NAMES, alpha_passes, apply_units, col
 from .geomstate import culled, geom_state, is_front
 from .depthstore import DEPTH_TESTS, depth_values
 from .stencil import stencil_depth
+from ..soft.sampler.filter8 import levels_scope
 
 F32 = np.float32
 
@@ -168,12 +169,13 @@ def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(
     tc = {u: np.ascontiguousarray(tc[:, u]) for u, _ in units}
     csum = np.cumsum(raster.group_counts(box))
     start = 0
-    while start < t:
-        base = int(csum[start - 1]) if start else 0
-        end = max(int(np.searchsorted(csum, base + CHUNK_GROUPS, side="right")), start + 1)
-        _draw_chunk(ctx, s.take(slice(start, end)), front[start:end], box[start:end], win, colors, tc, units,
-                    flat, extras or {}, const, g)
-        start = end
+    with levels_scope():  # the textures' 8-bit layouts are built once for the draw's batches
+        while start < t:
+            base = int(csum[start - 1]) if start else 0
+            end = max(int(np.searchsorted(csum, base + CHUNK_GROUPS, side="right")), start + 1)
+            _draw_chunk(ctx, s.take(slice(start, end)), front[start:end], box[start:end], win, colors, tc, units,
+                        flat, extras or {}, const, g)
+            start = end
 
 
 #: cells (4x2 groups or 2x2 quads) laid side by side in one row pair of the fragment grid

@@ -27,6 +27,8 @@ REPEAT on power-of-two levels with one LOD per 2x2 quad (``texture()``);
 """
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 
 from .state import LINEAR, REPEAT
@@ -440,6 +442,48 @@ class PaddedLevels:
             if w & (w - 1) or h & (h - 1) or max(w, h) > 2 ** 14:
                 return False
         return True
+
+
+#: the draw-scoped memo of :func:`padded_levels` (None outside :func:`levels_scope`)
+_SCOPE: dict | None = None
+
+
+@contextlib.contextmanager
+def levels_scope():
+    """A scope (one draw) in which :func:`padded_levels` builds each texture's layout once.
+
+    The texels a draw samples do not change during it, so the layout built
+    for its first batch of fragments serves the others; leaving the scope
+    forgets it (a later draw may see other texels at the same addresses).
+    """
+    global _SCOPE
+    outer = _SCOPE
+    _SCOPE = {} if outer is None else outer
+    try:
+        yield
+    finally:
+        _SCOPE = outer
+
+
+def padded_levels(levels, lo: int, hi: int) -> "PaddedLevels":
+    """``PaddedLevels(levels, lo, hi)``, or inside :func:`levels_scope` one already built holding ``lo..hi``.
+
+    A layout built for more levels serves any of them (the tables are by
+    absolute level); one that misses ``lo..hi`` is rebuilt over both ranges.
+    """
+    if _SCOPE is None:
+        return PaddedLevels(levels, lo, hi)
+    key = tuple((a.__array_interface__["data"][0], a.shape, a.strides, a.dtype.str)
+                for a in (np.asarray(v) for v in levels))
+    got = _SCOPE.get(key)
+    if got is not None and got[0] <= lo and hi <= got[1]:
+        return got[2]
+    if got is not None:
+        lo, hi = min(lo, got[0]), max(hi, got[1])
+    padded = PaddedLevels(levels, lo, hi)
+    # the arrays are kept alive with it: no other array can take their addresses within the scope
+    _SCOPE[key] = (lo, hi, padded, list(levels))
+    return padded
 
 
 _REP4 = np.uint64(0x0001_0001_0001_0001)     # a weight copied into the four 16-bit lanes

@@ -302,7 +302,7 @@ def _filter_aos_quads(levels, params, coords, width, per_quad):
     blend = mip_filter(params.min_filter) == LINEAR
     l0 = l0.reshape(h2, w2)
     lo, hi = int(l0.min()), int((l1 if blend else l0).max())
-    padded = filter8.PaddedLevels(levels, lo, hi)
+    padded = filter8.padded_levels(levels, lo, hi)
     if blend:
         l1 = l1.reshape(h2, w2)
         # lp_build_sample_mipmap (AoS): weight trunc(frac * 256), clamped at 0
