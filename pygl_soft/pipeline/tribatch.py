@@ -30,7 +30,10 @@ triangles at once:
   fragments in triangle order. Without blending and the stencil test the
   outcome per pixel has a closed form (:func:`_resolve_last`: the last
   passing fragment, or the least / greatest z with the depth function's
-  tie rule), used instead.
+  tie rule), used instead. With the depth test and that closed form, the
+  depths are resolved first and only the fragments that end in the
+  framebuffer are shaded (:func:`_early_depth`, as llvmpipe tests depth
+  before the shader when nothing the shader does can discard a fragment).
 
 Triangles are taken in chunks of at most :data:`CHUNK_GROUPS` groups of
 their boxes (memory), chunk after chunk, and a chunk's covered groups are
