@@ -135,6 +135,21 @@ def _rows(a: np.ndarray, sel: np.ndarray) -> np.ndarray:
     return a.view(np.complex128)[:, 0][sel].view(F32).reshape(-1, 4)
 
 
+def _c_order(a: np.ndarray) -> np.ndarray:
+    """``np.ascontiguousarray`` of a 2-D array, column by column (numpy's own copy of a transposed
+    array with a short row is an order of magnitude slower)."""
+    if a.flags.c_contiguous:
+        return a
+    return np.stack([a[:, k] for k in range(a.shape[1])], axis=1)
+
+
+def _unit_rows(tc: np.ndarray, unit: int) -> np.ndarray:
+    """``tc[:, unit]`` ((N, units, 4) float32) as contiguous (N, 4) rows, each copied as one 16-byte item."""
+    if tc.flags.c_contiguous and tc.dtype == F32 and tc.shape[-1] == 4:
+        return np.ascontiguousarray(tc.view(np.complex128)[:, unit, 0]).view(F32).reshape(-1, 4)
+    return np.ascontiguousarray(tc[:, unit], F32)
+
+
 def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(None, {})) -> None:
     """Draw the triangles ``tris`` ((T, 3) vertex indices, in order) as :func:`.draw._draw_triangle` draws each.
 
@@ -169,7 +184,7 @@ def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(
     if t == 0:
         return
     # each sampling unit's coordinates as their own (N, 4) rows, gathered per batch
-    tc = {u: np.ascontiguousarray(tc[:, u]) for u, _ in units}
+    tc = {u: _unit_rows(tc, u) for u, _ in units}
     csum = np.cumsum(raster.group_counts(box))
     start = 0
     with levels_scope():  # the textures' 8-bit layouts are built once for the draw's batches
@@ -211,10 +226,15 @@ class _Grid:
         self.w, self.tri, self.cx, self.cy = w, tri, cx, cy
         shape = (rows, per * w)
         self.tri4 = np.repeat(tri, w).reshape(shape)
-        self.x4f = (np.repeat(cx.astype(F32), w).reshape(rows, per, w) + np.arange(w, dtype=F32)).reshape(shape)
+        x = np.repeat(cx.astype(F32), w).reshape(-1, w)
+        for dx in range(1, w):  # (long strided loops: numpy is slow on a short innermost axis)
+            x[:, dx] += F32(dx)
+        self.x4f = x.reshape(shape)
         self.y4f = np.repeat(cy.astype(F32), w).reshape(shape)
-        # (cell, dy, dx) -> (row pair, dy, cell in row, dx)
-        self.cov = cov.reshape(rows, per, 2, w).transpose(0, 2, 1, 3).reshape(-1)
+        # (cell, dy, dx) -> (row pair, dy, cell in row, dx): a cell row's w coverage bytes moved as one item
+        row = {2: np.uint16, 4: np.uint32}[w]
+        self.cov = np.ascontiguousarray(cov.reshape(-1, w).view(row).reshape(rows, per, 2).transpose(0, 2, 1)
+                                        ).view(bool).reshape(-1)
 
     def per_cell(self, a: np.ndarray) -> np.ndarray:
         """(n,) per fragment: each fragment's cell's value of ``a`` (one per cell, padded cells included)."""
@@ -234,8 +254,9 @@ class _Grid:
         if not quads:
             return cls(tri, gx * 4, gy * 2, cov, 4)
         # (group, dy, quad, dx) -> (group, quad, dy, dx): each group's left quad, then its right one
-        qc = np.ascontiguousarray(cov.reshape(-1, 2, 2, 2).transpose(0, 2, 1, 3))
-        words = qc.reshape(-1, 4).view(np.uint32)[:, 0]   # a quad's 4 coverage bytes as one word
+        # (a quad row's two coverage bytes moved as one uint16)
+        qc = np.ascontiguousarray(np.ascontiguousarray(cov).view(np.uint16).reshape(-1, 2, 2).transpose(0, 2, 1))
+        words = qc.reshape(-1, 2).view(np.uint32)[:, 0]   # a quad's 4 coverage bytes as one word
         keep = np.nonzero(words)[0]
         g = keep >> 1
         return cls(tri[g], gx[g] * 4 + (keep & 1) * 2, gy[g] * 2, words[keep].view(bool).reshape(-1, 2, 2), 2)
@@ -324,7 +345,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             if len(cols) == 4:
                 # all projected: a cube map's shadow reference is q * (1/q) (pipeline/fragment.py)
                 coords = np.column_stack([coords, q * rq])
-        texels[unit] = sample_unit(target, tex, state, verdict, np.ascontiguousarray(coords), grid.width,
+        texels[unit] = sample_unit(target, tex, state, verdict, _c_order(coords), grid.width,
                                    ctx.ff.unit_lod_bias.get(unit, 0.0),
                                    seamless=seamless)
     out = apply_units(ctx, units, texels, np.asarray(color, F32))
