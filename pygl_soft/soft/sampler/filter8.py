@@ -469,7 +469,8 @@ def padded_levels(levels, lo: int, hi: int) -> "PaddedLevels":
     """``PaddedLevels(levels, lo, hi)``, or inside :func:`levels_scope` one already built holding ``lo..hi``.
 
     A layout built for more levels serves any of them (the tables are by
-    absolute level); one that misses ``lo..hi`` is rebuilt over both ranges.
+    absolute level), so the first holds every level from ``lo`` down to the
+    smallest; one that misses ``lo..hi`` is rebuilt over both ranges.
     """
     if _SCOPE is None:
         return PaddedLevels(levels, lo, hi)
@@ -480,6 +481,8 @@ def padded_levels(levels, lo: int, hi: int) -> "PaddedLevels":
         return got[2]
     if got is not None:
         lo, hi = min(lo, got[0]), max(hi, got[1])
+    if PaddedLevels.supports(levels, lo, len(levels) - 1):
+        hi = len(levels) - 1  # the draw's other batches may sample smaller levels: lay them out now
     padded = PaddedLevels(levels, lo, hi)
     # the arrays are kept alive with it: no other array can take their addresses within the scope
     _SCOPE[key] = (lo, hi, padded, list(levels))
