@@ -56,6 +56,9 @@ class Case:
     #: False: an orthographic view with the whole grid inside the view volume (the draw module's
     #: direct path, where GL_QUADS split differently for indexed draws and display lists)
     perspective: bool = True
+    #: which of the colour and texture coordinate arrays are enabled; a disabled one leaves the
+    #: current value (glColor4f / glTexCoord2f given first), which the fragment shader reads as a constant
+    arrays: str = "ct"
 
     @property
     def id(self) -> str:
@@ -63,7 +66,7 @@ class Case:
         short = lambda t: names.get(t, hex(t))[3:].replace("UNSIGNED_", "U")  # noqa: E731
         return (f"{self.path}-{self.mode}-g{self.grid}-v{short(self.vertex_type)}-c{short(self.color_type)}"
                 f"-t{short(self.tex_type)}-vp{self.viewport[0]}x{self.viewport[1]}"
-                f"{'' if self.perspective else '-ortho'}")
+                f"{'' if self.perspective else '-ortho'}" + ("" if self.arrays == "ct" else f"-arrays-{self.arrays}"))
 
 
 def geometry(case: Case):
@@ -144,8 +147,11 @@ def _immediate(g, case, pos, tex, col, idx, mode):
 
 def _client_arrays(g, case, pos, tex, col, source=None):
     """Point the three arrays at client data (``source`` None) or at a buffer (offsets in ``source``)."""
-    for cap in (E.GL_VERTEX_ARRAY, E.GL_COLOR_ARRAY, E.GL_TEXTURE_COORD_ARRAY):
-        g.glEnableClientState(cap)
+    g.glColor4f(0.7, 0.45, 0.3, 1.0)      # x.5/255 values: an interpolated constant would round both ways
+    g.glTexCoord2f(1.3, 2.6)
+    for cap, key in ((E.GL_VERTEX_ARRAY, ""), (E.GL_COLOR_ARRAY, "c"), (E.GL_TEXTURE_COORD_ARRAY, "t")):
+        if key in case.arrays:
+            g.glEnableClientState(cap)
     if source is None:
         g.glVertexPointer(3, case.vertex_type, 0, pos.astype(_NP[case.vertex_type]))
         g.glColorPointer(4, case.color_type, 0, col)
@@ -278,7 +284,11 @@ def path_cases() -> list:
     """Every path over the indexed triangle grid and GL_QUADS, unsigned-byte colours, float geometry."""
     return [Case(p, m) for p in PATHS for m in ("TRIANGLES", "QUADS")] + [
         Case(p, "TRIANGLE_STRIP") for p in ("immediate", "arrays", "elements", "list_arrays")] + [
-        Case(p, "QUADS", grid=2, perspective=False) for p in PATHS]
+        Case(p, "QUADS", grid=2, perspective=False) for p in PATHS] + [
+        # the current colour / coordinate instead of an array (measured: 94.6% when the constant colour
+        # was interpolated over a perspective torus)
+        Case(p, "TRIANGLES", arrays=a) for p in ("arrays", "elements", "buffer_elements", "list_arrays")
+        for a in ("t", "c", "")]
 
 
 def type_cases() -> list:

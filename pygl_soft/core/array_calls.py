@@ -320,7 +320,11 @@ def _draw_indices(ctx, mode, idx, indexed=False):
         idx, elements = np.arange(lo, hi + 1, dtype=np.int64), idx - lo
     pos, col, tc = gather(ctx, idx)
     normals = feed_extras(ctx, gather_extras(ctx, idx))
-    draw_arrays(ctx, mode, pos, col, tc, normals=normals, indexed=indexed, elements=elements)
+    # the vertex format is the enabled arrays (_VaryingInputs): a disabled colour or texture
+    # coordinate array leaves the fragment shader reading the current value as a constant
+    a = ctx.arrays
+    varying = (a.color.enabled, {u for u, arr in enumerate(a.texcoord) if arr.enabled})
+    draw_arrays(ctx, mode, pos, col, tc, normals=normals, indexed=indexed, varying=varying, elements=elements)
 
 
 @entry()
