@@ -30,7 +30,10 @@ triangles at once:
   fragments in triangle order. Without blending and the stencil test the
   outcome per pixel has a closed form (:func:`_resolve_last`: the last
   passing fragment, or the least / greatest z with the depth function's
-  tie rule), used instead.
+  tie rule), used instead. With the depth test and that closed form, the
+  depths are resolved first and only the fragments that end in the
+  framebuffer are shaded (:func:`_early_depth`, as llvmpipe tests depth
+  before the shader when nothing the shader does can discard a fragment).
 
 Triangles are taken in chunks of at most :data:`CHUNK_GROUPS` groups of
 their boxes (memory), chunk after chunk, and a chunk's covered groups are
@@ -49,6 +52,7 @@ from .fragment import (FLAT_EXTRAS, TARGET_NAMES, alpha_passes, apply_units, col
 from .geomstate import culled, geom_state, is_front
 from .depthstore import DEPTH_TESTS, depth_mrd, depth_values, float_depth_units
 from .stencil import stencil_depth
+from ..soft.sampler.filter8 import levels_scope
 
 F32 = np.float32
 
@@ -134,6 +138,21 @@ def _rows(a: np.ndarray, sel: np.ndarray) -> np.ndarray:
     return a.view(np.complex128)[:, 0][sel].view(F32).reshape(-1, 4)
 
 
+def _c_order(a: np.ndarray) -> np.ndarray:
+    """``np.ascontiguousarray`` of a 2-D array, column by column (numpy's own copy of a transposed
+    array with a short row is an order of magnitude slower)."""
+    if a.flags.c_contiguous:
+        return a
+    return np.stack([a[:, k] for k in range(a.shape[1])], axis=1)
+
+
+def _unit_rows(tc: np.ndarray, unit: int) -> np.ndarray:
+    """``tc[:, unit]`` ((N, units, 4) float32) as contiguous (N, 4) rows, each copied as one 16-byte item."""
+    if tc.flags.c_contiguous and tc.dtype == F32 and tc.shape[-1] == 4:
+        return np.ascontiguousarray(tc.view(np.complex128)[:, unit, 0]).view(F32).reshape(-1, 4)
+    return np.ascontiguousarray(tc[:, unit], F32)
+
+
 def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(None, {})) -> None:
     """Draw the triangles ``tris`` ((T, 3) vertex indices, in order) as :func:`.draw._draw_triangle` draws each.
 
@@ -167,14 +186,17 @@ def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(
     t = box.shape[0]
     if t == 0:
         return
+    # each sampling unit's coordinates as their own (N, 4) rows, gathered per batch
+    tc = {u: _unit_rows(tc, u) for u, _ in units}
     csum = np.cumsum(raster.group_counts(box))
     start = 0
-    while start < t:
-        base = int(csum[start - 1]) if start else 0
-        end = max(int(np.searchsorted(csum, base + CHUNK_GROUPS, side="right")), start + 1)
-        _draw_chunk(ctx, s.take(slice(start, end)), front[start:end], box[start:end], win, colors, tc, units,
-                    flat, extras or {}, const, g)
-        start = end
+    with levels_scope():  # the textures' 8-bit layouts are built once for the draw's batches
+        while start < t:
+            base = int(csum[start - 1]) if start else 0
+            end = max(int(np.searchsorted(csum, base + CHUNK_GROUPS, side="right")), start + 1)
+            _draw_chunk(ctx, s.take(slice(start, end)), front[start:end], box[start:end], win, colors, tc, units,
+                        flat, extras or {}, const, g)
+            start = end
 
 
 #: cells (4x2 groups or 2x2 quads) laid side by side in one row pair of the fragment grid
@@ -207,10 +229,15 @@ class _Grid:
         self.w, self.tri, self.cx, self.cy = w, tri, cx, cy
         shape = (rows, per * w)
         self.tri4 = np.repeat(tri, w).reshape(shape)
-        self.x4f = (np.repeat(cx.astype(F32), w).reshape(rows, per, w) + np.arange(w, dtype=F32)).reshape(shape)
+        x = np.repeat(cx.astype(F32), w).reshape(-1, w)
+        for dx in range(1, w):  # (long strided loops: numpy is slow on a short innermost axis)
+            x[:, dx] += F32(dx)
+        self.x4f = x.reshape(shape)
         self.y4f = np.repeat(cy.astype(F32), w).reshape(shape)
-        # (cell, dy, dx) -> (row pair, dy, cell in row, dx)
-        self.cov = cov.reshape(rows, per, 2, w).transpose(0, 2, 1, 3).reshape(-1)
+        # (cell, dy, dx) -> (row pair, dy, cell in row, dx): a cell row's w coverage bytes moved as one item
+        row = {2: np.uint16, 4: np.uint32}[w]
+        self.cov = np.ascontiguousarray(cov.reshape(-1, w).view(row).reshape(rows, per, 2).transpose(0, 2, 1)
+                                        ).view(bool).reshape(-1)
 
     def per_cell(self, a: np.ndarray) -> np.ndarray:
         """(n,) per fragment: each fragment's cell's value of ``a`` (one per cell, padded cells included)."""
@@ -230,8 +257,9 @@ class _Grid:
         if not quads:
             return cls(tri, gx * 4, gy * 2, cov, 4)
         # (group, dy, quad, dx) -> (group, quad, dy, dx): each group's left quad, then its right one
-        qc = np.ascontiguousarray(cov.reshape(-1, 2, 2, 2).transpose(0, 2, 1, 3))
-        words = qc.reshape(-1, 4).view(np.uint32)[:, 0]   # a quad's 4 coverage bytes as one word
+        # (a quad row's two coverage bytes moved as one uint16)
+        qc = np.ascontiguousarray(np.ascontiguousarray(cov).view(np.uint16).reshape(-1, 2, 2).transpose(0, 2, 1))
+        words = qc.reshape(-1, 2).view(np.uint32)[:, 0]   # a quad's 4 coverage bytes as one word
         keep = np.nonzero(words)[0]
         g = keep >> 1
         return cls(tri[g], gx[g] * 4 + (keep & 1) * 2, gy[g] * 2, words[keep].view(bool).reshape(-1, 2, 2), 2)
@@ -272,10 +300,19 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
            g) -> None:
     """Shade and resolve the covered groups ``(tri, gx, gy, cov)`` of the triangles ``s`` (in order)."""
     enables = ctx.ff.enables
+    rows = lambda a: np.take(a, s.order, axis=0)  # noqa: E731 (per-vertex rows in setup order)
+    p = rows(win)                                      # (T, 3, 4) setup order
+    terms = interp.plane_setup_batch(p)
+    early = _early_depth(ctx, s)
+    if early:
+        # only the fragments that end in the framebuffer are shaded (their depth is stored here)
+        cov = _depth_winners(ctx, terms, p, g, tri, gx, gy, cov)
+        live = np.nonzero(cov.view(np.uint64)[:, 0])[0]
+        if live.size == 0:
+            return
+        tri, gx, gy, cov = tri[live], gx[live], gy[live], cov[live]
     grid = _Grid.of_groups(tri, gx, gy, cov, quads)
     n = grid.n
-    p = win[s.order]                                   # (T, 3, 4) setup order
-    terms = interp.plane_setup_batch(p)
     oow = p[:, :, 3:4]
     w_eval = grid.evaluate(interp.planes_batch(terms, oow))
     with np.errstate(all="ignore"):
@@ -294,7 +331,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
     elif flat:
         color = provoking(colors)
     else:
-        color = smooth(colors[s.order])
+        color = smooth(rows(colors))
     texels = {}
     for unit, (target, tex, state, verdict) in units:
         cols = _used_coords(target, tex, state, verdict)
@@ -302,7 +339,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             st = np.broadcast_to(np.asarray(const_tc[unit], F32)[cols], (n, len(cols)))
             st, q = st[:, :-1], st[:, -1]
         else:
-            vals = tc[s.order, unit][:, :, cols]
+            vals = rows(tc[unit])[:, :, cols]
             if np.all(vals[..., -1] == 1):
                 # q = 1 at every vertex (glTexCoord2f): q's plane is 1/w's (1 * oow == oow), its values w_eval's
                 st = smooth(vals[..., :-1])
@@ -317,12 +354,12 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             if len(cols) == 4:
                 # all projected: a cube map's shadow reference is q * (1/q) (pipeline/fragment.py)
                 coords = np.column_stack([coords, q * rq])
-        texels[unit] = sample_unit(target, tex, state, verdict, np.ascontiguousarray(coords), grid.width,
+        texels[unit] = sample_unit(target, tex, state, verdict, _c_order(coords), grid.width,
                                    ctx.ff.unit_lod_bias.get(unit, 0.0),
                                    seamless=seamless)
     out = apply_units(ctx, units, texels, np.asarray(color, F32))
     # the varyings the colour sum and fog read (a point size for GL_POINT polygons is not one)
-    ex = {k: provoking(v) if flat and k in FLAT_EXTRAS else smooth(v[s.order][:, :, :_FRAGMENT_EXTRAS[k]])
+    ex = {k: provoking(v) if flat and k in FLAT_EXTRAS else smooth(rows(v)[:, :, :_FRAGMENT_EXTRAS[k]])
           for k, v in extras.items() if k in _FRAGMENT_EXTRAS}
     out = color_ops(ctx, out, ex)
     keep = grid.cov
@@ -334,8 +371,11 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
         return
     fb_w = ctx.width
     lin = grid.pixels(fb_w)[sel]
-    ftri = grid.per_cell(grid.tri)[sel] if E.GL_DEPTH_TEST in enables or E.GL_STENCIL_TEST in enables else None
     out = _rows(out, sel)
+    if early:  # one fragment a pixel, its depth test passed and its depth stored
+        _resolve(ctx, slice(None), lin, out, None, None)
+        return
+    ftri = grid.per_cell(grid.tri)[sel] if E.GL_DEPTH_TEST in enables or E.GL_STENCIL_TEST in enables else None
     zi = None
     if E.GL_DEPTH_TEST in enables and ctx.depth is not None:  # no depth buffer: no test
         # position z is a linear (not perspective) plane; lp_bld_depth: the fragment z, clamped
@@ -363,6 +403,45 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             _resolve(ctx, lay, lin, out, zi, None)
 
 
+def _early_depth(ctx, s) -> bool:
+    """Whether the depth test may run before shading, leaving only the fragments that end in the framebuffer.
+
+    With the depth test on and nothing else deciding which fragments are
+    stored (no alpha test, stencil test or blending), a pixel ends with the
+    colour of one fragment, found from the depths alone
+    (:func:`_resolve_last`'s closed form): the others need no colour. Their
+    quads are left out, which changes no other quad's values (each quad's
+    lookups, LOD included, come from its own pixels: :func:`.fragment.unit_quad_local`;
+    with 4x2 groups, a group is kept or left out whole).
+    """
+    e = ctx.ff.enables
+    if E.GL_DEPTH_TEST not in e or ctx.depth is None or _pixels(ctx.depth) is None or s.order.shape[0] < 2:
+        return False
+    if E.GL_ALPHA_TEST in e or E.GL_BLEND in e or (E.GL_STENCIL_TEST in e and ctx.stencil is not None):
+        return False
+    return not ctx.ff.depth_mask or ctx.ff.depth_func in _WINNERS
+
+
+def _depth_winners(ctx, terms, p, g, tri, gx, gy, cov) -> np.ndarray:
+    """The coverage ``cov`` (G, 8) cut to the fragments that end in the framebuffer; their depths are stored.
+
+    The fragments in order (group by group, pixel by pixel) meet the depth
+    test as :func:`_resolve_last` resolves it.
+    """
+    frag = np.nonzero(cov.reshape(-1))[0]
+    grp, k = frag >> 3, frag & 7
+    px, py = gx[grp] * 4 + raster.GROUP_DX[k], gy[grp] * 2 + raster.GROUP_DY[k]
+    ftri = tri[grp]
+    z = interp.evaluate_at(interp.planes_batch(terms, p[:, :, 2:3]), ftri, px, py)[:, 0]
+    if _OFFSET_CAPS & ctx.ff.enables:
+        with np.errstate(all="ignore"):
+            z = (z + polygon_offsets(g, p)[ftri]).astype(F32)
+    keep = _winners(ctx, py * ctx.width + px, depth_values(z))
+    out = np.zeros(cov.size, bool)
+    out[frag[keep]] = True
+    return out.reshape(cov.shape)
+
+
 #: depth functions whose sequence of tests and writes leaves each pixel the fragment of least (most) z:
 #: (take the largest z, ties to the later fragment)
 _WINNERS = {E.GL_LESS: (False, False), E.GL_LEQUAL: (False, True), E.GL_GREATER: (True, False),
@@ -372,6 +451,19 @@ _WINNERS = {E.GL_LESS: (False, False), E.GL_LEQUAL: (False, True), E.GL_GREATER:
 def _resolve_last(ctx, lin, out, zi) -> bool:
     """The colour (and depth) writes of fragments in order, without layers, where the order is simple.
 
+    :func:`_winners` finds each pixel's fragment; False where it cannot (the
+    caller draws the layers).
+    """
+    keep = _winners(ctx, lin, zi)
+    if keep is None:
+        return False
+    _resolve(ctx, slice(None), lin if keep is True else lin[keep], out if keep is True else out[keep], None, None)
+    return True
+
+
+def _winners(ctx, lin, zi):
+    """Which fragments (at flat pixels ``lin``, depths ``zi`` or None) end in the framebuffer; depths stored.
+
     Without blending and the stencil test a pixel ends with the colour of
     the last fragment that passed (the colour mask keeps the same masked
     channels for every one) and, with depth writes, the depth of the one
@@ -380,8 +472,9 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
     wins. With depth writes and LESS (LEQUAL): the fragment of least z wins,
     the first (last) of those with that z, if it passes the stored depth --
     a later one meets a depth at most its own, an earlier one is outdone
-    (GREATER, GEQUAL: the same with the largest z). Returns False for the
-    other depth functions (the caller draws the layers).
+    (GREATER, GEQUAL: the same with the largest z). Returns a bool mask (at
+    most one fragment a pixel), True for every fragment, or None (nothing
+    done) for the other depth functions.
     """
     n = lin.shape[0]
     idx = np.arange(n, dtype=np.int64)
@@ -389,15 +482,15 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
     stamp = np.empty(ctx.width * ctx.height, np.int64)
     stamp[lin] = idx
     once = bool((stamp[lin] == idx).all())
-    depth = None
+    keep = True
     if zi is not None:
         depth = _pixels(ctx.depth)
         if depth is None:
-            return False
+            return None
         old = depth[lin]
         if ctx.ff.depth_mask and not once:
             if ctx.ff.depth_func not in _WINNERS:
-                return False
+                return None
             largest, later = _WINNERS[ctx.ff.depth_func]
             # one 64-bit key per fragment: z above, the order below (reversed where the earlier wins ties)
             z = zi.astype(np.uint64)
@@ -413,19 +506,18 @@ def _resolve_last(ctx, lin, out, zi) -> bool:
             won = None
         passed = DEPTH_TESTS[ctx.ff.depth_func](zi, old)
         keep = passed if won is None else passed & won
-        lin, out, zi, idx = lin[keep], out[keep], zi[keep], idx[keep]
         if ctx.ff.depth_mask:
-            depth[lin] = zi
+            depth[lin[keep]] = zi[keep]
     if not once:
         # the last of the (passing) fragments of each pixel
+        sel = idx if keep is True else idx[keep]
         last = stamp
-        last[lin] = -1
-        np.maximum.at(last, lin, idx)
-        keep = last[lin] == idx
-        if not keep.all():
-            lin, out = lin[keep], out[keep]
-    _resolve(ctx, slice(None), lin, out, None, None)
-    return True
+        last[lin[sel]] = -1
+        np.maximum.at(last, lin[sel], sel)
+        last_mask = np.zeros(n, bool)
+        last_mask[sel] = last[lin[sel]] == sel
+        keep = last_mask
+    return keep
 
 
 def _pixels(a: np.ndarray | None):
