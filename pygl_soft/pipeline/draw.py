@@ -133,8 +133,10 @@ class Prepared:
     def take(self, elements: np.ndarray) -> "Prepared":
         """The draw whose vertices are these vertices ``elements`` (indices), in that order."""
         pick = lambda a: np.take(a, elements, axis=0)  # noqa: E731 (faster than a[elements] on rows)
+        opt = lambda a: None if a is None else pick(a)  # noqa: E731
         return replace(self, clip=pick(self.clip), win=pick(self.win), colors=pick(self.colors), tc=pick(self.tc),
-                       extras={k: pick(v) for k, v in self.extras.items()})
+                       extras={k: pick(v) for k, v in self.extras.items()},
+                       back_colors=opt(self.back_colors), back_secondary=opt(self.back_secondary))
 
 
 def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords: np.ndarray,

@@ -435,8 +435,8 @@ def _depth_winners(ctx, terms, p, g, tri, gx, gy, cov) -> np.ndarray:
     z = interp.evaluate_at(interp.planes_batch(terms, p[:, :, 2:3]), ftri, px, py)[:, 0]
     if _OFFSET_CAPS & ctx.ff.enables:
         with np.errstate(all="ignore"):
-            z = (z + polygon_offsets(g, p)[ftri]).astype(F32)
-    keep = _winners(ctx, py * ctx.width + px, depth_values(z))
+            z = (z + polygon_offsets(g, p, depth_mrd(ctx))[ftri]).astype(F32)
+    keep = _winners(ctx, py * ctx.width + px, depth_values(z, ctx))
     out = np.zeros(cov.size, bool)
     out[frag[keep]] = True
     return out.reshape(cov.shape)
