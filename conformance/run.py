@@ -221,9 +221,12 @@ def run_scenes(family: str, module, cases: list, long: bool, report: Path | None
 def run_gl_scenes(long: bool, report: Path | None = None) -> list:
     """Every scene family: textured quads (issue 3's GL-API path), fragment stages, texgen, vertex arrays,
     stiff geometry / culling / clip planes, points, lines and polygon modes, the stencil test (colour, stencil
-    and depth), framebuffer objects (render to texture), the named scenes of issue 4."""
+    and depth), framebuffer objects (render to texture, every depth format, other colour formats, several
+    draw buffers), the named scenes of issue 4, the y-inverted window; lighting, raster positions and pixel
+    rectangles, polygon stipple and the attribute stacks (issue 5)."""
     from . import (scenes_arrays as A, scenes_fragment as F, scenes_geometry as G, scenes_lines as L,
-                   scenes_fbo as B, scenes_named as N, scenes_quads as Q, scenes_stencil as S, scenes_texgen as T,
+                   scenes_fbo as B, scenes_lighting as LT, scenes_named as N, scenes_pixels as P,
+                   scenes_quads as Q, scenes_stencil as S, scenes_stipple as SP, scenes_texgen as T,
                    scenes_window as W)
 
     quads = Q.quad_cases(long) + Q.env_cases() + Q.lecture_cases(long)
@@ -236,7 +239,10 @@ def run_gl_scenes(long: bool, report: Path | None = None) -> list:
             run_scenes("gl-stencil", S, S.cases(long), long, report),
             run_scenes("gl-framebuffer-objects", B, B.cases(), long, report),
             run_scenes("gl-named-scenes", N, N.cases(), long, report),
-            run_scenes("gl-window-y-inverted", W, W.cases(long), long, report)]
+            run_scenes("gl-window-y-inverted", W, W.cases(long), long, report),
+            run_scenes("gl-lighting", LT, LT.cases(), long, report),
+            run_scenes("gl-pixel-rectangles", P, P.cases(), long, report),
+            run_scenes("gl-polygon-stipple-attrib", SP, SP.cases(), long, report)]
 
 
 def main(argv=None) -> int:
