@@ -102,6 +102,9 @@ def time_mesa(levels) -> float:
     seconds = best_of(draw)
     for obj in (vao, vbo, prog, fbo, tex):
         obj.release()
+    from conformance.probe import back_to_main
+
+    back_to_main()
     return seconds
 
 

@@ -7,11 +7,14 @@ values given here; the sampled value is written to an RGBA32F colour
 attachment and read back bit for bit (see
 /work/shared/reference/llvmpipe-texturing.md, "Measuring the reference").
 
-The llvmpipe context is the process's ``pygl_soft.reference.open_mesa()``
-context; moderngl is attached to it (``moderngl.create_context()`` without
-``standalone``) for the shader and framebuffer plumbing, while the sampler
-state moderngl does not expose is set with PyOpenGL on the texture's
-``.glo`` name.
+The probe draws on an llvmpipe context of its own, made current for each
+probe and the process's ``pygl_soft.reference.open_mesa()`` context made
+current again afterwards: GL state that other code leaves on the shared
+context (measured: tests/test_pipeline_state.py's state sweep then made 146
+probe cases of tests/test_sampler_probe.py fail) cannot reach it. moderngl
+is attached to it (``moderngl.create_context()`` without ``standalone``) for
+the shader and framebuffer plumbing, while the sampler state moderngl does
+not expose is set with PyOpenGL on the texture's ``.glo`` name.
 """
 from __future__ import annotations
 
@@ -57,18 +60,18 @@ _state = {}
 
 
 def _context():
-    """The moderngl context attached to open_mesa()'s llvmpipe context, and programs."""
+    """The probe's own llvmpipe context, made current, its moderngl attachment and programs.
+
+    :func:`back_to_main` makes the process's context current again (the
+    probes do it when they finish).
+    """
     from pygl_soft.reference import open_mesa
+    from pygl_soft.reference.egl import EGLContext
 
-    from pygl_soft import reference
-
-    gl = open_mesa()  # makes the llvmpipe context current again
-    # fresh_mesa() replaces the EGL context: objects made on the old one are
-    # gone with it, so the moderngl attachment is rebuilt for the new one.
-    egl = reference._state.get("egl")
-    if _state.get("egl") is not egl:
-        _state.clear()
-        _state["egl"] = egl  # held, so its id cannot be reused
+    gl = open_mesa()  # PyOpenGL loaded, the process's context made
+    if "egl" not in _state:
+        _state["egl"] = EGLContext()
+    _state["egl"].make_current()
     if "ctx" not in _state:
         import moderngl
 
@@ -118,6 +121,16 @@ def _restore_state(gl, s):
     gl.glBindVertexArray(s["vao"])
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, s["align"])
     gl.glViewport(*s["viewport"])
+    back_to_main()
+
+
+def back_to_main() -> None:
+    """Make the process's llvmpipe context (``open_mesa()``'s) current again after a probe."""
+    from pygl_soft import reference
+
+    egl = reference._state.get("egl")
+    if egl is not None:
+        egl.make_current()
 
 
 def _gl_value(v):

@@ -52,6 +52,7 @@ PROGRAMS = {
     "glut_shapes.py": ((1, 3), None),
     "lit_textured_cube.py": ((1, 5, 12), None),
     "bitmap_font.py": ((1, 4), None),
+    "reshape_window.py": ((2, 4, 5, 9), None),
 }
 
 

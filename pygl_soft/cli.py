@@ -17,10 +17,11 @@ def _conformance(argv) -> int:
     return main(argv)
 
 
-_RUN_OPTIONS = {"--frame": None, "--output": None, "--size": None, "--keys": None, "--step-ms": "16"}
+_RUN_OPTIONS = {"--frame": None, "--output": None, "--size": None, "--keys": None, "--step-ms": "16",
+                "--screen": None}
 
 _RUN_USAGE = ("usage: pygl-soft {cmd} PROGRAM.py [program args] --frame K {out}[--size WxH] "
-              "[--keys FRAME:KEY,...] [--step-ms MS]")
+              "[--keys FRAME:KEY,...] [--step-ms MS] [--screen WxH]")
 
 
 def _program_options(cmd: str, argv, output_required: bool):
@@ -37,7 +38,7 @@ def _program_options(cmd: str, argv, output_required: bool):
             raise ValueError("--frame K (a frame number from 1) is required")
         if output_required and not values["--output"]:
             raise ValueError("--output OUT.png is required")
-        parse_keys(values["--keys"]), parse_size(values["--size"])
+        parse_keys(values["--keys"]), parse_size(values["--size"]), parse_size(values["--screen"], "--screen")
         if not str(values["--step-ms"]).isdigit():
             raise ValueError("--step-ms takes a whole number of milliseconds")
     except ValueError as exc:
@@ -59,7 +60,7 @@ def _run(argv) -> int:
 
     output = str(Path(v["--output"]).resolve())
     result = run_program(program, args, int(v["--frame"]), "soft", parse_size(v["--size"]), parse_keys(v["--keys"]),
-                         int(v["--step-ms"]))
+                         int(v["--step-ms"]), parse_size(v["--screen"], "--screen"))
     if result.error:
         print(f"pygl-soft run: {result.error}", file=sys.stderr)
         return 1
@@ -80,7 +81,7 @@ def _compare(argv) -> int:
 
     out = v["--output"] or f"pygl-soft-compare-{Path(program).stem}-frame{v['--frame']}"
     result = compare(program, args, int(v["--frame"]), parse_size(v["--size"]), v["--keys"], int(v["--step-ms"]),
-                     out)
+                     out, parse_size(v["--screen"], "--screen"))
     print(result)
     print(f"images and figures written to {Path(out).resolve()}/")
     return 0 if result.identical else 1

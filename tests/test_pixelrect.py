@@ -357,11 +357,9 @@ def test_not_modelled_raise():
         with pytest.raises(NotImplementedError, match="texturing"):
             g.glDrawPixels(1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4))
         g.glDisable(E.GL_TEXTURE_2D)
+        # scale/bias in glReadPixels / glTexImage is modelled now (tests/test_pixel_transfer.py)
         g.glPixelTransferf(E.GL_RED_SCALE, 2.0)
-        with pytest.raises(NotImplementedError, match="scale/bias"):
-            g.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
-        with pytest.raises(NotImplementedError, match="scale/bias"):
-            g.glTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 1, 1, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4))
+        g.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
         g.glPixelTransferf(E.GL_RED_SCALE, 1.0)
         with pytest.raises(NotImplementedError):
             g.glPixelTransferi(E.GL_MAP_COLOR, 1)

@@ -315,8 +315,8 @@ def test_pixel_transfer_defaults_only(mesa_clean):
         with pytest.raises(NotImplementedError):
             getattr(soft, name)(pname, value)
     soft.glPixelTransferf(E.GL_RED_SCALE, 2.0)
-    with pytest.raises(NotImplementedError):
-        soft.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+    # modelled now (tests/test_pixel_transfer.py): a scale/bias read is the float path
+    assert soft.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_FLOAT).shape == (1, 1, 4)
     soft.glPixelTransferf(E.GL_RED_SCALE, 1.0)
     with pytest.raises(NotImplementedError):
         soft.glPixelMapfv(E.GL_PIXEL_MAP_I_TO_R, 1, np.zeros(1, np.float32))

@@ -118,6 +118,36 @@ class Context:
         """The draw framebuffer's height."""
         return self.draw_surfaces.height
 
+    def resize_window(self, width: int, height: int) -> None:
+        """Give the window new buffers of ``width`` x ``height`` (the window system resized it).
+
+        Mesa's counterpart is a new surface of the new size made current with
+        the same context (or an X window's buffers reallocated): every object
+        and all state stay, the viewport and the scissor box included (only a
+        context's first make-current sets them), and bound framebuffer objects
+        stay bound. GL leaves the new buffers' contents undefined; measured on
+        a new EGL pbuffer, colour, depth and stencil all read back as 0, so
+        that is what they hold here (:class:`pygl_soft.reference.egl.EGLContext`
+        ``resize``). Batched work (glBegin/glEnd vertices, glBitmap's cache)
+        must have been flushed into the old buffers first, as Mesa flushes on
+        eglMakeCurrent.
+        """
+        width, height = int(width), int(height)
+        if width <= 0 or height <= 0:
+            raise ValueError(f"window size must be positive, got {width}x{height}")
+        from .surfaces import window_surfaces
+
+        window = window_surfaces(width, height, self.window.flip_y)
+        window.depth.fill(0)  # a new pbuffer's depth reads 0, not the 1.0 of glClearDepth's default
+        self.window = window
+        self.window_size = (width, height)
+        if getattr(self, "fbo", None) is not None:
+            from .fbo_objects import refresh_bindings
+
+            refresh_bindings(self)  # window views (draw / read buffer GL_NONE) follow the new buffers
+        else:
+            self.draw_surfaces = self.read_surfaces = window
+
     def record_error(self, code: int, message: str) -> None:
         """Record a GL error; only the first one stays until glGetError."""
         self.error_messages.append(message)

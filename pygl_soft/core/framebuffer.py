@@ -154,10 +154,13 @@ def _depth_clear_by_quad(ctx, mask: int, region) -> bool:
 
 def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
     """The source rectangle converted to ``fmt``, and the mask of texels inside the framebuffer."""
-    from .pixeltransfer import require_default
+    from .pixeltransfer import transfer_state
 
-    require_default(ctx, "glCopyTex(Sub)Image")  # scale/bias on copies: not modelled (core/pixeltransfer.py)
     src = ctx.read_surfaces
+    ps = transfer_state(ctx)
+    if ps is not None and (ps.depth_transfer if is_depth else ps.color_transfer):
+        # _mesa_texstore_needs_transfer_ops: st_CopyTexSubImage's blit is refused (core/pixeltransfer.py)
+        return _fallback_texels(ctx, src, fmt, x, y, width, height, is_depth, ps)
     inside = np.zeros((height, width), dtype=bool)
     x0, y0 = max(x, 0), max(y, 0)
     x1, y1 = min(x + width, src.width), min(y + height, src.height)
@@ -201,6 +204,62 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
         stored = convert.to_storage(fmt, region.reshape(-1, 4), E.GL_RGBA, E.GL_UNSIGNED_BYTE)
     if x1 > x0 and y1 > y0:
         inside[y0 - y:y1 - y, x0 - x:x1 - x] = True
+    return np.asarray(stored).reshape(height, width, fmt.channels), inside
+
+
+def _fallback_texels(ctx, src, fmt, x, y, width, height, is_depth, ps):
+    """``fallback_copy_texsubimage`` (st_cb_texture.c), taken when a scale/bias applies to the copy.
+
+    Depth: the source as 32-bit unorm (``util_format_unpack_z_32unorm``: Z24
+    gives ``z << 8 | z >> 16``), ``_mesa_scale_and_bias_depth_uint`` (double,
+    clamped, truncated), packed into the texture (``util_format_pack_z_32unorm``:
+    Z16 ``>> 16``, Z24 ``>> 8``, Z32 as is, Z32F ``(float)(z * (1.0 / 0xffffffff))``).
+    Colour: ``pipe_get_tile_rgba`` (``x * (1.0f / 255)``), then ``_mesa_texstore``
+    from GL_RGBA / GL_FLOAT with the transfer ops (scale and bias, no clamp).
+    """
+    from .pixeltransfer import scale_bias_depth_uint, scale_bias_rgba
+    from .teximage import _RGBA32F
+
+    inside = np.zeros((height, width), dtype=bool)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, src.width), min(y + height, src.height)
+    if x1 > x0 and y1 > y0:
+        inside[y0 - y:y1 - y, x0 - x:x1 - x] = True
+    if is_depth:
+        from ..pipeline.depthstore import depth_kind
+        if depth_kind(src) != "z24" or fmt.kind not in ("depth", "depth_float"):
+            raise NotImplementedError("glCopyTex(Sub)Image with a depth scale/bias is modelled from a Z24 depth "
+                                      "buffer into a DEPTH_COMPONENT texture only")
+        region = np.zeros((height, width), dtype=np.uint32)
+        if x1 > x0 and y1 > y0:
+            region[y0 - y:y1 - y, x0 - x:x1 - x] = src.gl_rows(src.depth)[y0:y1, x0:x1]
+        z24 = region.reshape(-1).astype(np.uint32) & np.uint32(0xFFFFFF)
+        z32 = scale_bias_depth_uint(ps, (z24 << np.uint32(8)) | (z24 >> np.uint32(16)))
+        bits = 32 if fmt.kind == "depth_float" else fmt.bits[0]
+        if fmt.kind == "depth_float":
+            stored = (z32.astype(np.float64) * (1.0 / 0xFFFFFFFF)).astype(np.float32)
+        else:
+            stored = (z32 >> np.uint32(32 - bits)).astype(fmt.dtype)
+        return stored.reshape(height, width, 1), inside
+    if src.color is not None and (src.color.dtype != np.uint8 or getattr(src, "color_codec", None) is not None):
+        raise NotImplementedError("glCopyTexImage from a float or non-8-bit colour buffer is not modelled")
+    if getattr(src, "flip_y", False):
+        # Mesa 22.3 bug: fallback_copy_texsubimage sets unpack.Invert for a Y_0_TOP
+        # framebuffer and texstore_rgba's transfer path then converts from srcAddr
+        # with a negative row stride -- it reads outside its temporary image
+        raise NotImplementedError("glCopyTex(Sub)Image with a glPixelTransfer colour scale/bias from a "
+                                  "window-system (y-flipped) framebuffer: Mesa 22.3 reads outside its buffer")
+    from .readpixels import _RGBA8, _color_format
+    if _color_format(src) is not _RGBA8 or fmt.compressed:
+        raise NotImplementedError("glCopyTex(Sub)Image with a glPixelTransfer colour scale/bias is modelled from "
+                                  "an RGBA8 colour buffer into an uncompressed texture only")
+    region = np.zeros((height, width, 4), dtype=np.uint8)
+    if x1 > x0 and y1 > y0:
+        region[y0 - y:y1 - y, x0 - x:x1 - x] = src.gl_rows(src.color)[y0:y1, x0:x1]
+    count = width * height
+    rgba = convert.to_storage(_RGBA32F, region.reshape(-1, 4), E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+    rgba = scale_bias_rgba(ps, np.asarray(rgba, np.float32).reshape(count, 4))
+    stored = convert.upload_bytes(fmt, rgba.astype("<f4").tobytes(), E.GL_RGBA, E.GL_FLOAT, count, None, width)
     return np.asarray(stored).reshape(height, width, fmt.channels), inside
 
 
@@ -262,9 +321,11 @@ def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height,
         raise invalid_value(f"{name}(invalid width={width} or height={height})")
     if not size_ok(fmt, target, width, height, 1):
         raise GLErrorSignal(E.GL_OUT_OF_MEMORY, f"{name}(image too large)")
+    # the texels first: what is not modelled raises before the new image replaces the old
+    texels = _framebuffer_texels(ctx, fmt, x, y, width, height, fmt.is_depth) if width * height else None
     img = new_image(tex, target, level, width, height, 1, internalformat, fmt)
-    if width * height:
-        texels, inside = _framebuffer_texels(ctx, fmt, x, y, width, height, fmt.is_depth)
+    if texels is not None:
+        texels, inside = texels
         img.data[0][inside] = texels[inside]
     face = T.face_index(target)
     ctx.on_texture_changed(tex, face, level)

@@ -2,10 +2,14 @@
 
 glPixelTransfer validates its pname as ``_mesa_PixelTransferf`` does (a
 bad one is GL_INVALID_ENUM) and stores every parameter. The colour and
-depth scale/bias are applied by glDrawPixels and glCopyPixels
-(:mod:`pygl_soft.pipeline.pixelrect`); glReadPixels, glTexImage and
-glTexSubImage with non-default scale/bias raise NotImplementedError
-(:func:`require_default`) rather than ignore them. GL_MAP_COLOR,
+depth scale/bias are applied where Mesa 22.3 applies them, with the helpers
+here (:func:`scale_bias_rgba`, :func:`scale_bias_depth`,
+:func:`scale_bias_depth_uint`): glDrawPixels and glCopyPixels
+(:mod:`pygl_soft.pipeline.pixelrect`), glReadPixels (:mod:`.readpixels`),
+glTexImage / glTexSubImage (:mod:`.teximage`) and glCopyTexImage /
+glCopyTexSubImage (:mod:`.framebuffer`); glGetTexImage applies none
+(texgetimage.c). The few cases those modules do not model raise
+NotImplementedError; :func:`require_default` remains for any other caller. GL_MAP_COLOR,
 GL_MAP_STENCIL, GL_INDEX_SHIFT and GL_INDEX_OFFSET other than their defaults,
 and glPixelMap, raise NotImplementedError at once.
 
@@ -71,6 +75,43 @@ def pixel_state(ctx) -> PixelState:
         ps = PixelState()
         ctx.ff.pixel = ps
     return ps
+
+
+def transfer_state(ctx):
+    """The context's :class:`PixelState` if it has any colour or depth scale/bias, else None (fast check)."""
+    ps = getattr(ctx.ff, "pixel", None)
+    if ps is not None and (ps.color_transfer or ps.depth_transfer):
+        return ps
+    return None
+
+
+def scale_bias_rgba(ps: PixelState, rgba: np.ndarray) -> np.ndarray:
+    """``_mesa_scale_and_bias_rgba`` (pixeltransfer.c) on float32 RGBA, shape (n, 4): a new array.
+
+    Each channel whose scale is not 1 or bias not 0 becomes ``fl(fl(c * scale) + bias)``
+    in float32 (Mesa's C, compiled without FMA); the others are left as they are
+    (so -0.0 and NaN stay). No clamping here: callers clamp where Mesa does.
+    """
+    out = np.array(rgba, dtype=F32, copy=True).reshape(-1, 4)
+    scale, bias = ps.scale, ps.bias
+    for k in range(4):
+        if scale[k] != F32(1) or bias[k] != F32(0):
+            out[:, k] = (out[:, k] * scale[k]).astype(F32) + bias[k]
+    return out
+
+
+def scale_bias_depth(ps: PixelState, z: np.ndarray) -> np.ndarray:
+    """``_mesa_scale_and_bias_depth``: ``CLAMP(fl(fl(z * scale) + bias), 0, 1)`` in float32."""
+    s, b = F32(ps.values[E.GL_DEPTH_SCALE]), F32(ps.values[E.GL_DEPTH_BIAS])
+    d = (np.asarray(z, F32) * s).astype(F32) + b
+    return np.minimum(np.maximum(d, F32(0)), F32(1)).astype(F32)
+
+
+def scale_bias_depth_uint(ps: PixelState, z32: np.ndarray) -> np.ndarray:
+    """``_mesa_scale_and_bias_depth_uint``: 32-bit unorm depths, in double, clamped, truncated."""
+    top = float(0xFFFFFFFF)
+    d = z32.astype(np.float64) * ps.values[E.GL_DEPTH_SCALE] + ps.values[E.GL_DEPTH_BIAS] * top
+    return np.minimum(np.maximum(d, 0.0), top).astype(np.uint32)
 
 
 def require_default(ctx, name: str) -> None:

@@ -60,9 +60,13 @@ PACK_ALIGNMENT to 1, allocates a zeroed array and returns it (``bytes`` for
 GL_UNSIGNED_BYTE). With a pack buffer bound the ``array`` argument is the
 byte offset into it (an int or a ``ctypes.c_void_p``).
 
-The pixel-transfer state (glPixelTransfer, glPixelMap) lives in
-:mod:`.pixeltransfer`; a read under a non-default colour or depth
-scale/bias raises NotImplementedError (not modelled here).
+The pixel-transfer state (glPixelTransfer) lives in :mod:`.pixeltransfer`.
+A colour scale/bias (IMAGE_SCALE_BIAS_BIT) sends an 8-bit colour read
+through ``read_rgba_pixels``' float path (:func:`_color_bytes_transfer`); a
+depth scale/bias sends every depth and depth/stencil read through
+``_mesa_pack_depth_span`` / ``_mesa_pack_depth_stencil_span``
+(:func:`_depth_bytes_transfer`). Stencil reads ignore both. A colour
+scale/bias on a float or non-8-bit colour buffer raises NotImplementedError.
 """
 from __future__ import annotations
 
@@ -321,10 +325,8 @@ def _read_pixels(ctx, name, x, y, width, height, format, type, buf_size, array, 
     the reset in place; a Python refusal (the read would overrun PyOpenGL's
     array) changes nothing.
     """
-    from .pixeltransfer import require_default
     from .teximage import _pyopengl_pack_defaults
 
-    require_default(ctx, name)  # scale/bias on reads: not modelled (core/pixeltransfer.py)
     x, y, width, height, format, type = (int(v) for v in (x, y, width, height, format, type))
     if not owned:
         return _read(ctx, ctx.pack, name, x, y, width, height, format, type, buf_size, array, False)
@@ -390,7 +392,9 @@ def _read(ctx, pack, name, x, y, width, height, format, type, buf_size, array, o
             ctx.record_error(E.GL_INVALID_OPERATION, f"{name}: {name}(out of bounds PBO access)")
             return _owned_result(result, type)
         raise invalid_operation(f"{name}(out of bounds {'PBO ' if pbo is not None else ''}access)")
-    tight, folded, swapped = _tight(src, kind, format, type, cx, cy, cw, ch, store)
+    from .pixeltransfer import transfer_state
+
+    tight, folded, swapped = _tight(src, kind, format, type, cx, cy, cw, ch, store, transfer_state(ctx))
     if swapped:
         store = dataclasses.replace(store, swap_bytes=False)
     if owned:
@@ -426,8 +430,11 @@ def _pack(store, tight, width, height, lay, type, out, folded, name):
                           out=out, what=name, swap_folded=folded)
 
 
-def _tight(src, kind, format, type, x, y, w, h, store):
+def _tight(src, kind, format, type, x, y, w, h, store, ps=None):
     """The clipped rectangle as tight client bytes: ``(tight, folded, swapped)``.
+
+    ``ps``: the :class:`.pixeltransfer.PixelState` when a colour or depth
+    scale/bias is set (None: the default, the fast paths below).
 
     ``folded`` is True where Mesa writes each row already swapped (memcpy
     paths and the span packers that swap per row); False where it converts
@@ -440,7 +447,12 @@ def _tight(src, kind, format, type, x, y, w, h, store):
         rgba = np.ascontiguousarray(rows(src.color)[y:y + h, x:x + w]).reshape(-1, 4)
         if rgba.dtype != np.uint8 or getattr(src, "color_codec", None) is not None:
             # a float or other unorm colour attachment (core/fbo_objects.py)
-            return _float_color_bytes(src, rgba, format, type, swap), True, False
+            return _float_color_bytes(src, rgba, format, type, swap, ps), True, False
+        if ps is not None and ps.color_transfer:
+            # readpixels_memcpy refuses (transfer ops): read_rgba_pixels' float path, swapped after
+            fmt = _color_format(src)
+            stored = rgba[:, [_CHANNEL_OF[c] for c in fmt.channel_names]]
+            return _color_bytes_transfer(stored, format, type, fmt, ps), False, False
         folded = type in (_MEMCPY_SWAPPED if swap else _MEMCPY).get(format, ())
         return _color_bytes(rgba, format, type, _color_format(src)), folded, False
     if format == E.GL_STENCIL_INDEX:
@@ -452,6 +464,12 @@ def _tight(src, kind, format, type, x, y, w, h, store):
     z = np.ascontiguousarray(rows(src.depth)[y:y + h, x:x + w]).reshape(-1).astype(np.int64)
     if zkind == "z24":
         z &= 0xFFFFFF
+    if ps is not None and ps.depth_transfer:
+        s = None
+        if format == E.GL_DEPTH_STENCIL:
+            s = np.ascontiguousarray(rows(src.stencil)[y:y + h, x:x + w]).reshape(-1)
+        return _depth_bytes_transfer(z, s, type, swap, zkind, w, ps), True, \
+            type == E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV
     if format == E.GL_DEPTH_COMPONENT:
         return _depth_bytes(z, type, swap, zkind), True, False
     s = np.ascontiguousarray(rows(src.stencil)[y:y + h, x:x + w]).reshape(-1)
@@ -480,9 +498,12 @@ _BASE_STORAGE = {
 _CHANNEL_OF = {"R": 0, "G": 1, "B": 2, "A": 3, "L": 0, "I": 0}
 
 
-def _float_color_bytes(src, rgba: np.ndarray, format: int, type: int, swap: bool) -> bytes:
+def _float_color_bytes(src, rgba: np.ndarray, format: int, type: int, swap: bool, ps=None) -> bytes:
     """``read_rgba_pixels`` from a float (or non-8-bit unorm) colour buffer: the stored channels converted as
-    ``_mesa_format_convert`` converts them (what glGetTexImage gives from the same image)."""
+    ``_mesa_format_convert`` converts them (what glGetTexImage gives from the same image).
+
+    ``ps`` (a colour scale/bias): the float path of :func:`_color_bytes_transfer`.
+    """
     fmt = src.color_format
     if swap or format in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
         raise NotImplementedError("glReadPixels from a float colour buffer with SWAP_BYTES or into LUMINANCE "
@@ -495,6 +516,8 @@ def _float_color_bytes(src, rgba: np.ndarray, format: int, type: int, swap: bool
         stored = codec.to_stored(rgba).astype(fmt.dtype)
     else:
         stored = rgba[:, ["RGBA".index(c) for c in fmt.channel_names]].astype(fmt.dtype)
+    if ps is not None and ps.color_transfer:
+        return _color_bytes_transfer(stored, format, type, fmt, ps)
     return convert.download_bytes(fmt, stored, format, type)
 
 
@@ -529,9 +552,6 @@ def _color_storage(internalformat: int):
 def _color_bytes(rgba: np.ndarray, format: int, type: int, fmt=_RGBA8) -> bytes:
     """``read_rgba_pixels`` of RGBA8 pixels, shape (n, 4), from a buffer stored as ``fmt``."""
     from ..formats.convert import _engine_to_bytes
-    from ..formats.engine import rgba2base2rgba
-    from ..formats.internal import _BASE_NAMES
-    from ..formats.mesa import SW_ONE, SW_ZERO
 
     if fmt is _RGBA8 and type in _MEMCPY.get(format, ()):
         return rgba.tobytes()  # readpixels_memcpy: the stored bytes
@@ -546,16 +566,7 @@ def _color_bytes(rgba: np.ndarray, format: int, type: int, fmt=_RGBA8) -> bytes:
         return convert.download_bytes(fmt, stored, format, type)
     src_mf = fmt.mformat.linear()
     data = convert.storage_to_engine(fmt, stored)
-    base = _BASE_NAMES[fmt.base_format]
-    if base in ("LUMINANCE", "INTENSITY"):
-        rebase = [0, SW_ZERO, SW_ZERO, SW_ONE]
-    elif base == "LUMINANCE_ALPHA":
-        rebase = [0, SW_ZERO, SW_ZERO, 3]
-    elif src_mf.base != base:
-        need, m = rgba2base2rgba(base)
-        rebase = m if need else None
-    else:
-        rebase = None
+    rebase = _rebase(fmt, src_mf)
     dst = internal.client_mformat(format, type)
     if fmt.base_format not in (E.GL_RG, E.GL_RGB, E.GL_RGBA):
         # no L = R + G + B conversion and no transfer ops on an UNORM buffer: a direct convert
@@ -569,6 +580,60 @@ def _color_bytes(rgba: np.ndarray, format: int, type: int, fmt=_RGBA8) -> bytes:
     lum = lum[:, None] if format == E.GL_LUMINANCE else np.stack([lum, f[:, 3]], axis=1)
     src = internal.client_mformat(format, E.GL_FLOAT)
     return _engine_to_bytes(dst, format_convert(dst, src, lum, None))
+
+
+def _rebase(fmt, src_mf):
+    """``read_rgba_pixels``' rebase swizzle for a buffer stored as ``fmt`` (None: none)."""
+    from ..formats.engine import rgba2base2rgba
+    from ..formats.internal import _BASE_NAMES
+    from ..formats.mesa import SW_ONE, SW_ZERO
+
+    base = _BASE_NAMES[fmt.base_format]
+    if base in ("LUMINANCE", "INTENSITY"):
+        return [0, SW_ZERO, SW_ZERO, SW_ONE]
+    if base == "LUMINANCE_ALPHA":
+        return [0, SW_ZERO, SW_ZERO, 3]
+    if src_mf.base != base:
+        need, m = rgba2base2rgba(base)
+        return m if need else None
+    return None
+
+
+#: The types ``_mesa_get_readpixels_transfer_ops`` does not clamp for (a float buffer).
+_FLOAT_TYPES = (E.GL_FLOAT, E.GL_HALF_FLOAT, client.GL_HALF_FLOAT_OES, E.GL_UNSIGNED_INT_10F_11F_11F_REV)
+
+
+def _color_bytes_transfer(stored: np.ndarray, format: int, type: int, fmt, ps) -> bytes:
+    """``read_rgba_pixels`` with IMAGE_SCALE_BIAS_BIT, from a colour buffer stored as ``fmt``.
+
+    The stored texels converted to RGBA float (``_mesa_format_convert``, with
+    the rebase swizzle), ``_mesa_apply_rgba_transfer_ops``: scale and bias,
+    then a clamp to [0, 1] where ``_mesa_get_readpixels_transfer_ops`` keeps
+    IMAGE_CLAMP_BIT: an UNORM buffer only when the read converts RGB to
+    luminance (L = R + G + B); a float buffer (GL_CLAMP_READ_COLOR's default
+    GL_FIXED_ONLY does not clamp it) for every type but FLOAT, HALF_FLOAT and
+    10F_11F_11F_REV. Otherwise the unclamped floats are packed (GL_FLOAT
+    reads give values outside [0, 1]; the normalized types clamp in their own
+    conversion, signed ones to [-1, 1]).
+    """
+    from ..formats.convert import _engine_to_bytes
+    from .pixeltransfer import scale_bias_rgba
+
+    src_mf = fmt.mformat.linear()
+    data = convert.storage_to_engine(fmt, stored)
+    f = np.asarray(format_convert(_RGBA_FLOAT, src_mf, data, _rebase(fmt, src_mf)), F32)
+    f = scale_bias_rgba(ps, f)
+    dst = internal.client_mformat(format, type)
+    unorm = fmt.mformat.datatype == "unorm"
+    if not unorm and type not in _FLOAT_TYPES:
+        f = np.minimum(np.maximum(f, F32(0)), F32(1)).astype(F32)  # IMAGE_CLAMP_BIT
+    if format in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA) and fmt.base_format in (E.GL_RG, E.GL_RGB, E.GL_RGBA):
+        f = np.minimum(np.maximum(f, F32(0)), F32(1)).astype(F32)  # IMAGE_CLAMP_BIT
+        total = ((f[:, 0] + f[:, 1]).astype(F32) + f[:, 2]).astype(F32)
+        lum = np.minimum(np.maximum(total, F32(0)), F32(1)).astype(F32)
+        lum = lum[:, None] if format == E.GL_LUMINANCE else np.stack([lum, f[:, 3]], axis=1)
+        return _engine_to_bytes(dst, format_convert(dst, internal.client_mformat(format, E.GL_FLOAT), lum, None))
+    return _engine_to_bytes(dst, format_convert(dst, _RGBA_FLOAT, f, None))
 
 
 def _stencil_bytes(s: np.ndarray, type: int) -> bytes:
@@ -611,18 +676,42 @@ def _depth_bytes(z: np.ndarray, type: int, swap: bool, kind: str = "z24") -> byt
     return convert._pack_depth(depthstore.unpack_float(kind, z.astype(np.uint32)), type)
 
 
-def _depth_stencil_bytes(z: np.ndarray, s: np.ndarray, type: int, swap: bool, width: int) -> bytes:
-    """``read_depth_stencil_pixels`` of Z24 + S8 values (rows of ``width`` pixels)."""
+def _depth_bytes_transfer(z, s, type: int, swap: bool, kind: str, width: int, ps) -> bytes:
+    """``read_depth_pixels`` / ``read_depth_stencil_pixels`` under a depth scale/bias.
+
+    ``_mesa_readpixels_needs_slow_path`` refuses the memcpy paths and
+    ``read_uint_depth_pixels`` / the fast 24/8 read refuse too, so every type
+    goes through ``_mesa_pack_depth_span`` (or ``_mesa_pack_depth_stencil_span``):
+    the float depth (``_mesa_unpack_float_z_row``), ``_mesa_scale_and_bias_depth``
+    (float32, clamped to [0, 1]), then the type's conversion.
+    """
+    from ..pipeline import depthstore
+    from .pixeltransfer import scale_bias_depth
+
+    zf = _z_float(z) if kind == "z24" else depthstore.unpack_float(kind, z.astype(np.uint32))
+    zf = scale_bias_depth(ps, zf)
+    if s is None:
+        return convert._pack_depth(zf, type)
+    if kind != "z24":
+        raise NotImplementedError(f"glReadPixels(GL_DEPTH_STENCIL) from a {kind} depth buffer is not modelled")
+    return _depth_stencil_bytes(z, s, type, swap, width, zf)
+
+
+def _depth_stencil_bytes(z: np.ndarray, s: np.ndarray, type: int, swap: bool, width: int, zf=None) -> bytes:
+    """``read_depth_stencil_pixels`` of Z24 + S8 values (rows of ``width`` pixels).
+
+    ``zf``: the float depths already scaled and biased (the slow path only).
+    """
     s = s.astype(np.int64) & 0xFF
     if type == E.GL_UNSIGNED_INT_24_8:
-        if not swap:
+        if not swap and zf is None:
             # fast_read_depth_stencil_pixels: the packed words as stored
             return ((z << 8) | s).astype("<u4").tobytes()
         # _mesa_pack_depth_stencil_span: (GLuint)(depthVals[i] * 0xffffff), a float product
-        z24 = N.trunc_f((_z_float(z) * F32(0xFFFFFF)).astype(F32)) & 0xFFFFFFFF
+        z24 = N.trunc_f(((_z_float(z) if zf is None else zf) * F32(0xFFFFFF)).astype(F32)) & 0xFFFFFFFF
         return ((z24 << 8) | s).astype("<u4").tobytes()
     words = np.empty((z.size, 2), np.uint32)
-    words[:, 0] = _z_float(z).view(np.uint32)
+    words[:, 0] = (_z_float(z) if zf is None else zf).view(np.uint32)
     words[:, 1] = s
     if swap:
         # _mesa_swap4(dest, n) swaps n of the 2n words a row holds: only the

@@ -22,6 +22,9 @@ from .errors import GLErrorSignal, invalid_enum, invalid_operation, invalid_valu
 from .texobj import TextureImage, TextureObject
 from ..formats import client, convert, internal
 
+#: RGBA32F: texstore_rgba's float working image under transfer ops.
+_RGBA32F = internal.lookup(E.GL_RGBA32F)
+
 __all__ = [
     "glTexImage1D", "glTexImage2D", "glTexImage3D",
     "glTexSubImage1D", "glTexSubImage2D", "glTexSubImage3D",
@@ -84,13 +87,103 @@ def _client_values(data, format, type, w, h, d, unpack, dims, what):
     return client.decode(np.ascontiguousarray(tight).reshape(-1), format, type, w * h * d)
 
 
-def _store(dst: np.ndarray, fmt, raw, format, type) -> None:
+def upload_transfer(ctx, fmt, format, name):
+    """The pixel-transfer state when texstore applies a colour scale/bias to an upload into ``fmt``.
+
+    ``_mesa_texstore_needs_transfer_ops``: colour textures that are not
+    integer take IMAGE_SCALE_BIAS_BIT (the depth scale/bias does not touch
+    them); depth and depth/stencil textures take the depth scale/bias unless
+    the upload is GL_STENCIL_INDEX (``_mesa_texstore_z24_s8`` keeps the
+    depth then); stencil textures take neither. Returns None when nothing
+    applies (the default: today's paths, unchanged).
+    """
+    from .pixeltransfer import transfer_state
+
+    ps = transfer_state(ctx)
+    if ps is None or fmt.base_format == E.GL_STENCIL_INDEX:
+        return None
+    if fmt.base_format in (E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL):
+        if not ps.depth_transfer or format == E.GL_STENCIL_INDEX:
+            return None
+        if fmt.pipe not in ("Z16_UNORM", "Z24X8_UNORM", "Z32_UNORM", "Z32_FLOAT", "Z24_UNORM_S8_UINT",
+                            "Z32_FLOAT_S8X24_UINT"):
+            raise NotImplementedError(f"{name} into a {fmt.pipe} texture with a glPixelTransfer depth scale/bias "
+                                      "is not modelled")
+        return ps
+    if fmt.is_integer or not ps.color_transfer:
+        return None
+    if fmt.compressed or format == E.GL_COLOR_INDEX:
+        raise NotImplementedError(f"{name} into a compressed texture or from GL_COLOR_INDEX with a "
+                                  "glPixelTransfer colour scale/bias is not modelled")
+    return ps
+
+
+def _transfer_unpack(unpack, ps, fmt):
+    """The unpack state texstore_rgba's transfer path reads with.
+
+    Measured (and so in Mesa 22.3's ``texstore_rgba``): with transfer ops the
+    RGBA float image is converted from the *start* of the client image
+    (``srcAddr``, not ``_mesa_image_address``), so GL_UNPACK_SKIP_PIXELS,
+    SKIP_ROWS and SKIP_IMAGES are ignored (row length, alignment and image
+    height still set the strides) -- a texture border is then not skipped either.
+    Depth uploads (``texstore_depth_stencil``) address the image as usual.
+    """
+    if ps is None or _is_depth_base(fmt) or not (unpack.skip_pixels or unpack.skip_rows or unpack.skip_images):
+        return unpack
+    return dataclasses.replace(unpack, skip_pixels=0, skip_rows=0, skip_images=0)
+
+
+def _is_depth_base(fmt) -> bool:
+    return fmt.base_format in (E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL)
+
+
+def _store_depth_transfer(dst: np.ndarray, fmt, raw, format, type, ps) -> None:
+    """``_mesa_unpack_depth_span`` under a depth scale/bias (every texstore_z* calls it).
+
+    Its special cases (UINT -> USHORT ``>> 16`` etc.) need the default scale/bias, so
+    every type takes the general path: the type's float conversion, then
+    ``fl(fl(z * scale) + bias)`` clamped to [0, 1], then the texture's conversion --
+    what an upload of those floats as GL_DEPTH_COMPONENT / GL_FLOAT stores. A
+    GL_DEPTH_STENCIL upload stores its stencil as usual.
+    """
+    from .pixeltransfer import scale_bias_depth
+
+    prev = dst.reshape(-1, fmt.channels)
+    count, width = prev.shape[0], dst.shape[2]
+    tight = client.encode(raw, format, type)
+    z, _ = convert._depth_values(tight, type, count)
+    z = scale_bias_depth(ps, z)
+    if format == E.GL_DEPTH_STENCIL:
+        prev = convert.upload_bytes(fmt, tight, format, type, count, prev, width)
+    stored = convert.upload_bytes(fmt, z.astype("<f4").tobytes(), E.GL_DEPTH_COMPONENT, E.GL_FLOAT, count, prev,
+                                  width)
+    dst[...] = np.asarray(stored).reshape(dst.shape)
+
+
+def _store(dst: np.ndarray, fmt, raw, format, type, ps=None) -> None:
     """Convert raw client values into the stored texels ``dst`` (a view).
 
     Components the upload does not carry keep what ``dst`` held, as Mesa's
     texstore keeps stencil when only depth is given (``_mesa_texstore_z24_s8``).
+    ``ps`` (:func:`upload_transfer`): texstore_rgba's transfer path -- the
+    client image converted to RGBA float (``_mesa_format_convert`` without a
+    rebase: luminance is (L, L, L, 1), alpha (0, 0, 0, A)), scaled and biased
+    (``_mesa_apply_rgba_transfer_ops``, no clamp), then stored from
+    GL_RGBA / GL_FLOAT as any float upload is.
     """
+    if ps is not None and _is_depth_base(fmt):
+        return _store_depth_transfer(dst, fmt, raw, format, type, ps)
     prev = dst.reshape(-1, fmt.channels)
+    if ps is not None:
+        from .pixeltransfer import scale_bias_rgba
+
+        count = prev.shape[0]
+        rgba = convert.to_storage(_RGBA32F, raw, format, type, width=dst.shape[2])
+        rgba = scale_bias_rgba(ps, np.asarray(rgba, np.float32).reshape(count, 4))
+        stored = convert.upload_bytes(fmt, rgba.astype("<f4").tobytes(), E.GL_RGBA, E.GL_FLOAT, count, prev,
+                                      dst.shape[2])
+        dst[...] = np.asarray(stored).reshape(dst.shape)
+        return
     # (raw may be a PackedFloatArray carrying the client words: passed as is;
     # the width lets a stencil texture given colour pixels read row starts.)
     stored = convert.to_storage(fmt, raw, format, type, prev=prev, width=dst.shape[2])
@@ -212,16 +305,15 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     if border:
         width, height, depth, unpack = _strip_border(target, width, height, depth, unpack)
     raw = None
+    ps = None
     if pixels is not None and width * height * depth:
-        from .pixeltransfer import require_default
-
-        require_default(ctx, name)  # scale/bias on uploads: not modelled (core/pixeltransfer.py)
+        ps = upload_transfer(ctx, fmt, format, name)
         # Read the client memory first: a short buffer raises before anything changes.
-        raw = _client_values(pixels, format, type, width, height, depth, unpack, dims, name)
+        raw = _client_values(pixels, format, type, width, height, depth, _transfer_unpack(unpack, ps, fmt), dims, name)
     img = new_image(tex, target, level, width, height, depth, internalformat, fmt)
     if raw is not None:
         # No data leaves whatever the storage held (zeros when it is new).
-        _store(img.data, fmt, raw, format, type)
+        _store(img.data, fmt, raw, format, type, ps)
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
 
@@ -280,11 +372,9 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
         raise invalid_operation(f"{name}(integer/non-integer format mismatch)")
     if width * height * depth == 0 or pixels is None:
         return
-    from .pixeltransfer import require_default
-
-    require_default(ctx, name)  # scale/bias on uploads: not modelled (core/pixeltransfer.py)
-    raw = _client_values(pixels, format, type, width, height, depth, ctx.unpack, dims, name)
-    _store(img.data[z:z + depth, y:y + height, x:x + width], img.fmt, raw, format, type)
+    ps = upload_transfer(ctx, img.fmt, format, name)
+    raw = _client_values(pixels, format, type, width, height, depth, _transfer_unpack(ctx.unpack, ps, img.fmt), dims, name)
+    _store(img.data[z:z + depth, y:y + height, x:x + width], img.fmt, raw, format, type, ps)
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
 

@@ -52,7 +52,7 @@ class Comparison:
                 f"PSNR {self.psnr:.2f} dB; pygl_soft {self.soft_seconds:.3f} s, Mesa {self.mesa_seconds:.3f} s")
 
 
-def _run_side(backend, program, args, frame, size, keys, step_ms, tmp: Path):
+def _run_side(backend, program, args, frame, size, keys, step_ms, tmp: Path, screen=None):
     raw, js = tmp / f"{backend}.npy", tmp / f"{backend}.json"
     cmd = [sys.executable, "-m", "pygl_soft.dropin.runner", "--backend", backend, "--frame", str(frame),
            "--raw", str(raw), "--json", str(js), "--step-ms", str(step_ms)]
@@ -60,6 +60,8 @@ def _run_side(backend, program, args, frame, size, keys, step_ms, tmp: Path):
         cmd += ["--size", f"{size[0]}x{size[1]}"]
     if keys:
         cmd += ["--keys", keys]
+    if screen:
+        cmd += ["--screen", f"{screen[0]}x{screen[1]}"]
     cmd += [str(program), *args]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     info = json.loads(js.read_text()) if js.exists() else {}
@@ -71,11 +73,15 @@ def _run_side(backend, program, args, frame, size, keys, step_ms, tmp: Path):
     return frame_px, info.get("seconds", float("nan")), error
 
 
-def compare(program, args, frame: int, size=None, keys=None, step_ms: int = 16, output=None) -> Comparison:
-    """Run both sides and compare; write the images and figures to ``output`` (a folder) when given."""
+def compare(program, args, frame: int, size=None, keys=None, step_ms: int = 16, output=None,
+            screen=None) -> Comparison:
+    """Run both sides and compare; write the images and figures to ``output`` (a folder) when given.
+
+    ``screen`` (width, height) is the headless screen's size (the runner's ``--screen``).
+    """
     with tempfile.TemporaryDirectory() as tmp:
-        ours, soft_s, soft_err = _run_side("soft", program, args, frame, size, keys, step_ms, Path(tmp))
-        theirs, mesa_s, mesa_err = _run_side("mesa", program, args, frame, size, keys, step_ms, Path(tmp))
+        ours, soft_s, soft_err = _run_side("soft", program, args, frame, size, keys, step_ms, Path(tmp), screen)
+        theirs, mesa_s, mesa_err = _run_side("mesa", program, args, frame, size, keys, step_ms, Path(tmp), screen)
     name = Path(program).name
     if ours is None or theirs is None or ours.shape != theirs.shape:
         if ours is not None and theirs is not None:

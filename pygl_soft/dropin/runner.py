@@ -62,12 +62,12 @@ def parse_keys(spec: str | None) -> dict:
     return out
 
 
-def parse_size(spec: str | None):
+def parse_size(spec: str | None, option: str = "--size"):
     if spec is None:
         return None
     w, sep, h = spec.lower().partition("x")
     if not sep or not w.isdigit() or not h.isdigit() or int(w) <= 0 or int(h) <= 0:
-        raise ValueError(f"--size: {spec!r} is not WIDTHxHEIGHT")
+        raise ValueError(f"{option}: {spec!r} is not WIDTHxHEIGHT")
     return int(w), int(h)
 
 
@@ -84,8 +84,12 @@ class RunResult:
 
 
 def run_program(program: str, args: list, frame: int, backend: str = "soft", size=None, keys=None,
-                step_ms: int = 16) -> RunResult:
+                step_ms: int = 16, screen=None) -> RunResult:
     """Run ``program`` until its ``frame``-th frame; see the module docstring.
+
+    ``size`` imposes the window's size, ``screen`` the headless screen's
+    (GLUT_SCREEN_WIDTH / HEIGHT, what glutFullScreen gives; 1920 x 1080 by
+    default).
 
     Returns
     -------
@@ -124,6 +128,8 @@ def run_program(program: str, args: list, frame: int, backend: str = "soft", siz
     GLUT.script = Script(step_ms=int(step_ms), keys=keys or {}, frame=int(frame))
     GLUT.reset()
     GLUT.forced_size = size
+    if screen is not None:
+        GLUT.screen_size = tuple(screen)
     folder = os.path.dirname(program)
     old_cwd, old_argv, old_path = os.getcwd(), sys.argv, list(sys.path)
     os.chdir(folder)
@@ -144,7 +150,7 @@ def run_program(program: str, args: list, frame: int, backend: str = "soft", siz
         seconds = time.perf_counter() - start
         os.chdir(old_cwd)
         sys.argv, sys.path[:] = old_argv, old_path
-    w, h = (GLUT.window.width, GLUT.window.height) if GLUT.window is not None else (0, 0)
+    w, h = GLUT.window.buffer_size if GLUT.window is not None else (0, 0)  # the frames' size
     del glut
     return RunResult(GLUT.last_frame if error is None else None, GLUT.loop.frames, seconds, error, backend, (w, h))
 
@@ -188,13 +194,14 @@ def main(argv=None) -> int:
     parser.add_argument("--raw", required=True, help="where to write the frame (numpy .npy, RGBA bottom-up)")
     parser.add_argument("--json", help="where to write the figures")
     parser.add_argument("--size")
+    parser.add_argument("--screen")
     parser.add_argument("--keys")
     parser.add_argument("--step-ms", type=int, default=16)
     parser.add_argument("program")
     parser.add_argument("args", nargs=argparse.REMAINDER)
     a = parser.parse_args(argv)
     result = run_program(a.program, a.args, a.frame, a.backend, parse_size(a.size), parse_keys(a.keys),
-                         a.step_ms)
+                         a.step_ms, parse_size(a.screen, "--screen"))
     if result.frame is not None:
         np.save(a.raw, result.frame)
     if a.json:

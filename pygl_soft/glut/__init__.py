@@ -7,9 +7,14 @@ loop (:mod:`.loop`) runs freeglut's order of work on a deterministic clock
 with scripted key presses; the run ends when the requested frame has been
 captured (:mod:`pygl_soft.dropin.runner`).
 
-Window-system requests a headless window cannot honour (glutReshapeWindow,
-glutFullScreen, glutPositionWindow) are accepted and change nothing, as a
-window manager may refuse them: no reshape callback follows.
+The window behaves as a freeglut window on an X server without a window
+manager: glutReshapeWindow, glutPositionWindow and glutFullScreen (with
+glutLeaveFullScreen, glutFullScreenToggle) are sent to the server in the
+main loop's work step, the window's buffers take the new size at the next
+display after a frame ended, and the reshape notification comes at the next
+event step (:mod:`.window_work`). The
+screen is ``GLUT.screen_size``, 1920 x 1080 unless the runner's
+``--screen WxH`` says otherwise.
 """
 from __future__ import annotations
 
@@ -20,12 +25,14 @@ from .loop import run as _run
 from .state import GLUT, Window
 from . import fonts as _fonts
 from . import shapes as _shapes
+from . import window_work as _work
 from .fonts import *  # noqa: F401,F403
 from .shapes import *  # noqa: F401,F403
 
 __all__ = list(_C.__all__) + [
     "glutInit", "glutInitDisplayMode", "glutInitWindowSize", "glutInitWindowPosition", "glutCreateWindow",
-    "glutDestroyWindow", "glutSetWindowTitle", "glutSetIconTitle", "glutFullScreen", "glutReshapeWindow",
+    "glutDestroyWindow", "glutSetWindowTitle", "glutSetIconTitle", "glutFullScreen", "glutLeaveFullScreen",
+    "glutFullScreenToggle", "glutReshapeWindow",
     "glutPositionWindow", "glutDisplayFunc", "glutReshapeFunc", "glutIdleFunc", "glutTimerFunc",
     "glutKeyboardFunc", "glutKeyboardUpFunc", "glutSpecialFunc", "glutSpecialUpFunc", "glutMouseFunc",
     "glutMotionFunc", "glutPassiveMotionFunc", "glutVisibilityFunc", "glutEntryFunc", "glutCloseFunc",
@@ -99,17 +106,37 @@ def glutSetIconTitle(title) -> None:
     """Accepted; a headless window has no icon."""
 
 
+def _need_window(name: str):
+    _need_init(name)
+    if GLUT.window is None:
+        # freeglut: FREEGLUT_EXIT_IF_NO_WINDOW -> fgError, exit(1)
+        raise RuntimeError(f"freeglut ERROR: Function <{name}> called with no current window defined.")
+    return GLUT.window
+
+
 def glutFullScreen() -> None:
-    """Accepted; the headless window keeps its size (see the module docstring)."""
+    """Make the window cover the screen (``GLUT.screen_size``) at the next turn of the loop (:mod:`.window_work`)."""
+    _work.request_full_screen(_need_window("glutFullScreen"), "enter")
+
+
+def glutLeaveFullScreen() -> None:
+    """Give a full-screen window back its earlier size (two turns later, as freeglut's X11 code does)."""
+    _work.request_full_screen(_need_window("glutFullScreen"), "leave")  # freeglut names glutFullScreen here
+
+
+def glutFullScreenToggle() -> None:
+    """Enter or leave full screen."""
+    _work.request_full_screen(_need_window("glutFullScreenToggle"), "toggle")
 
 
 def glutReshapeWindow(width, height) -> None:
-    """Accepted; the headless window keeps its size (see the module docstring)."""
+    """Ask for a new window size: sent in this turn's work step, the reshape follows next turn (:mod:`.window_work`)."""
+    _work.request_size(_need_window("glutReshapeWindow"), width, height)
 
 
 def glutPositionWindow(x, y) -> None:
-    if GLUT.window is not None:
-        GLUT.window.x, GLUT.window.y = int(x), int(y)
+    """Ask for a new window position (sent in the work step; glutGet(GLUT_WINDOW_X / Y) reports it from then on)."""
+    _work.request_position(_need_window("glutPositionWindow"), x, y)
 
 
 def _setter(field: str):
@@ -160,8 +187,10 @@ def glutMainLoopEvent() -> None:
 
     _events(GLUT)
     _timers(GLUT)
+    _work.process_work(GLUT)
     if GLUT.loop.redisplay and GLUT.callbacks.display is not None and GLUT.window is not None:
         GLUT.loop.redisplay = False
+        _work.sync_buffers(GLUT)
         GLUT.callbacks.display()
 
 
@@ -258,8 +287,9 @@ def glutGet(state) -> int:
     C = _C
     table = {
         C.GLUT_ELAPSED_TIME: GLUT.loop.now_ms,
-        C.GLUT_SCREEN_WIDTH: 1920, C.GLUT_SCREEN_HEIGHT: 1080,
-        C.GLUT_SCREEN_WIDTH_MM: 508, C.GLUT_SCREEN_HEIGHT_MM: 286,
+        C.GLUT_SCREEN_WIDTH: GLUT.screen_size[0], C.GLUT_SCREEN_HEIGHT: GLUT.screen_size[1],
+        C.GLUT_SCREEN_WIDTH_MM: _work.screen_mm(GLUT.screen_size[0]),
+        C.GLUT_SCREEN_HEIGHT_MM: _work.screen_mm(GLUT.screen_size[1]),
         C.GLUT_INIT_WINDOW_X: GLUT.init_pos[0], C.GLUT_INIT_WINDOW_Y: GLUT.init_pos[1],
         C.GLUT_INIT_WINDOW_WIDTH: GLUT.init_size[0], C.GLUT_INIT_WINDOW_HEIGHT: GLUT.init_size[1],
         C.GLUT_INIT_DISPLAY_MODE: GLUT.init_mode,
@@ -268,8 +298,11 @@ def glutGet(state) -> int:
     }
     if win is not None:
         table.update({
+            # the server's geometry (fg_state_x11.c: XTranslateCoordinates, XGetWindowAttributes)
             C.GLUT_WINDOW_X: win.x, C.GLUT_WINDOW_Y: win.y,
-            C.GLUT_WINDOW_WIDTH: win.width, C.GLUT_WINDOW_HEIGHT: win.height,
+            C.GLUT_WINDOW_WIDTH: win.server_size[0], C.GLUT_WINDOW_HEIGHT: win.server_size[1],
+            # freeglut 3's GLUT_FULL_SCREEN is 0x01FF; PyOpenGL's constant is 0x01: both answer
+            C.GLUT_FULL_SCREEN: int(win.fullscreen), 0x01FF: int(win.fullscreen),
             C.GLUT_WINDOW_BUFFER_SIZE: 32, C.GLUT_WINDOW_RED_SIZE: 8, C.GLUT_WINDOW_GREEN_SIZE: 8,
             C.GLUT_WINDOW_BLUE_SIZE: 8, C.GLUT_WINDOW_ALPHA_SIZE: 8,
             C.GLUT_WINDOW_DEPTH_SIZE: 24, C.GLUT_WINDOW_STENCIL_SIZE: 8,

@@ -35,14 +35,22 @@ class SoftBackend:
 
         pygl_soft.make_current(self.ctx)
 
-    def read_frame(self) -> np.ndarray:
-        """The window's colour buffer, (height, width, 4) uint8, rows bottom to top."""
+    def _flush(self) -> None:
         from ..core.immediate_calls import flush_vertices
 
         flush_vertices(self.ctx)  # primitives glEnd held back are part of the frame
         from ..pipeline.pixelrect import flush_bitmap_cache
 
         flush_bitmap_cache(self.ctx)  # and batched glBitmap calls (st_manager.c: the swap flushes them)
+
+    def resize_window(self, width: int, height: int) -> None:
+        """The window system resized the window: new buffers, zeroed, the same context (Context.resize_window)."""
+        self._flush()  # what is batched belongs to the old buffers (eglMakeCurrent flushes)
+        self.ctx.resize_window(width, height)
+
+    def read_frame(self) -> np.ndarray:
+        """The window's colour buffer, (height, width, 4) uint8, rows bottom to top."""
+        self._flush()
         window = self.ctx.window
         return window.gl_rows(window.color).copy()  # the window is y-inverted as Mesa's is
 
@@ -67,6 +75,32 @@ class MesaBackend:
 
     def make_current(self) -> None:
         self.egl.make_current()
+
+    def resize_window(self, width: int, height: int) -> None:
+        """The window system resized the window: a new pbuffer of that size, current with the same context.
+
+        A resized X window keeps its framebuffer's draw and read buffers; a new
+        pbuffer does not always (:meth:`pygl_soft.reference.egl.EGLContext.resize`),
+        so the window's are read before and set again after, with the
+        program's framebuffer bindings left as they were. The new pbuffer's
+        contents are undefined (measured: zero in a fresh process, leftovers of
+        freed memory later), so it is cleared to zero -- colour, depth and
+        stencil -- as pygl_soft's new window buffers are
+        (:meth:`pygl_soft.core.context.Context.resize_window`).
+        """
+        gl = self.gl
+        saved_draw = int(gl.glGetIntegerv(gl.GL_DRAW_FRAMEBUFFER_BINDING))
+        saved_read = int(gl.glGetIntegerv(gl.GL_READ_FRAMEBUFFER_BINDING))
+        gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+        draw_buffer = int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER))
+        read_buffer = int(gl.glGetIntegerv(gl.GL_READ_BUFFER))
+        self.egl.resize(width, height)
+        self.size = (width, height)
+        _clear_to_zero(gl)
+        gl.glDrawBuffer(draw_buffer)
+        gl.glReadBuffer(read_buffer)
+        gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, saved_draw)
+        gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, saved_read)
 
     def read_frame(self) -> np.ndarray:
         """glReadPixels of the window's back buffer, with the program's state saved and restored."""
@@ -94,3 +128,39 @@ class MesaBackend:
         gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, saved_fb)
         gl.glBindBuffer(gl.GL_PIXEL_PACK_BUFFER, saved_pbo)
         return out
+
+
+def _clear_to_zero(gl) -> None:
+    """Clear the bound window's colour, depth and stencil to 0, every state the clear reads restored after.
+
+    The window (framebuffer 0) must be bound; its draw buffer is left GL_BACK
+    (the caller sets the program's again).
+    """
+    color = [float(v) for v in gl.glGetFloatv(gl.GL_COLOR_CLEAR_VALUE)]
+    depth = float(gl.glGetDoublev(gl.GL_DEPTH_CLEAR_VALUE))
+    stencil = int(gl.glGetIntegerv(gl.GL_STENCIL_CLEAR_VALUE))
+    color_mask = [bool(v) for v in gl.glGetBooleani_v(gl.GL_COLOR_WRITEMASK, 0)]
+    depth_mask = bool(gl.glGetBooleanv(gl.GL_DEPTH_WRITEMASK))
+    front_mask = int(gl.glGetIntegerv(gl.GL_STENCIL_WRITEMASK))
+    back_mask = int(gl.glGetIntegerv(gl.GL_STENCIL_BACK_WRITEMASK))
+    enables = {cap: bool(gl.glIsEnabled(cap)) for cap in (gl.GL_SCISSOR_TEST, gl.GL_RASTERIZER_DISCARD)}
+    for cap in enables:
+        gl.glDisable(cap)
+    gl.glDrawBuffer(gl.GL_BACK)
+    gl.glColorMaski(0, True, True, True, True)
+    gl.glDepthMask(True)
+    gl.glStencilMask(0xFF)
+    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+    gl.glClearDepth(0.0)
+    gl.glClearStencil(0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+    gl.glClearColor(*color)
+    gl.glClearDepth(depth)
+    gl.glClearStencil(stencil)
+    gl.glColorMaski(0, *color_mask)
+    gl.glDepthMask(depth_mask)
+    gl.glStencilMaskSeparate(gl.GL_FRONT, front_mask)
+    gl.glStencilMaskSeparate(gl.GL_BACK, back_mask)
+    for cap, on in enables.items():
+        if on:
+            gl.glEnable(cap)

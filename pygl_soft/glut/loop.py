@@ -2,11 +2,14 @@
 
 The order of work follows freeglut 3.2's ``glutMainLoop`` (fg_main.c): each
 turn of the loop first handles the window system's events (here: the
-window's first reshape and visibility, and the scripted key presses), then
-the timers that are due (``fgCheckTimers``), then the display callback when
-a redisplay is pending (``fgProcessWork``), and last the idle callback
-(when there is none, freeglut sleeps until an event comes; here the clock
-jumps to the next timer).
+window's first reshape and visibility, the ConfigureNotify of a resize,
+and the scripted key presses), then the timers that are due
+(``fgCheckTimers``), then the window's work list (``fgProcessWork``: the
+geometry requests of glutReshapeWindow / glutPositionWindow /
+glutFullScreen go to the server, :mod:`.window_work`, then the display
+callback when a redisplay is pending), and last the idle callback (when
+there is none, freeglut sleeps until an event comes; here the clock jumps
+to the next timer).
 
 The clock is not the wall clock: ``glutGet(GLUT_ELAPSED_TIME)`` reads
 ``now_ms``, which advances by ``step_ms`` at every glutSwapBuffers (or
@@ -18,6 +21,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Callable
+
+from .window_work import deliver_configure, process_work, sync_buffers
 
 
 class FrameCaptured(BaseException):
@@ -109,8 +114,10 @@ def run(glut) -> None:
         if not loop.running or glut.window is None:
             break
         busy |= _timers(glut)
-        if loop.redisplay and cb.display is not None:
+        busy |= process_work(glut)
+        if loop.redisplay and cb.display is not None and glut.window is not None:
             loop.redisplay = False
+            sync_buffers(glut)
             glut.make_current()
             cb.display()
             busy = True
@@ -131,18 +138,29 @@ def run(glut) -> None:
                                  f"(after frame {loop.frames})")
 
 
+def _reshape(glut, w: int, h: int) -> None:
+    """A reshape notification (fghOnReshapeNotify): the reshape callback, or freeglut's default."""
+    glut.make_current()
+    if glut.callbacks.reshape is not None:
+        glut.callbacks.reshape(w, h)
+    else:  # freeglut's default reshape (fghDefaultReshape)
+        glut.backend.gl.glViewport(0, 0, w, h)
+    glut.loop.redisplay = True
+
+
+def _resized(glut, w: int, h: int) -> None:
+    """A ConfigureNotify with a new size: freeglut's State.Width / Height take it, then the notification."""
+    glut.window.width, glut.window.height = w, h
+    _reshape(glut, w, h)
+
+
 def _events(glut) -> bool:
-    """The window system's events: first show (reshape, visibility, entry), scripted keys."""
+    """The window system's events: first show (reshape, visibility, entry), resizes, scripted keys."""
     loop, cb = glut.loop, glut.callbacks
     busy = False
     if not loop.shown:
         loop.shown = True
-        glut.make_current()
-        w, h = glut.window.width, glut.window.height
-        if cb.reshape is not None:
-            cb.reshape(w, h)
-        else:  # freeglut's default reshape (fghDefaultReshape)
-            glut.backend.gl.glViewport(0, 0, w, h)
+        _reshape(glut, glut.window.width, glut.window.height)
         if cb.visibility is not None:
             cb.visibility(glut.constants.GLUT_VISIBLE)
         if cb.window_status is not None:
@@ -151,6 +169,9 @@ def _events(glut) -> bool:
             cb.entry(glut.constants.GLUT_ENTERED)
         loop.redisplay = True
         busy = True
+    busy |= deliver_configure(glut, _resized)
+    if glut.window is None:
+        return busy
     frame = loop.frames + 1
     for when in sorted(glut.script.keys):
         if when > frame or when in loop.delivered_keys:

@@ -1,15 +1,23 @@
 """The headless GLUT's state: the one window, its callbacks, the loop and the script."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from . import constants
 from .loop import Callbacks, FrameCaptured, LoopState, Script
+from .window_work import DEFAULT_SCREEN
 
 
 @dataclass
 class Window:
-    """The program's window (headless: a size, a title and a display mode)."""
+    """The program's window (headless: a size, a title and a display mode).
+
+    ``width`` / ``height`` are the size of the last reshape notification
+    (freeglut's ``State.Width``); ``x``, ``y`` and ``server_size`` are the
+    geometry the headless X server has, which glutGet reports;
+    ``buffer_size`` is the size of the window's buffers, which frames have
+    (:mod:`.window_work`).
+    """
 
     width: int
     height: int
@@ -17,6 +25,26 @@ class Window:
     mode: int
     x: int = 0
     y: int = 0
+    #: the server's size (XGetWindowAttributes); None: (width, height)
+    server_size: tuple | None = None
+    #: pending geometry work (window_work.*_WORK bits) and what it asks for
+    work: int = 0
+    desired_size: tuple = (0, 0)
+    desired_pos: tuple = (0, 0)
+    #: freeglut's State.IsFullscreen and the size saved on entering full screen (pWState.OldWidth/Height)
+    fullscreen: bool = False
+    old_size: tuple = (-1, -1)
+    #: ConfigureNotify events the server has queued, (x, y, width, height) each
+    configure: list = field(default_factory=list)
+    #: the size of the window's buffers (the backend's), and whether a frame ended since it was set
+    buffer_size: tuple | None = None
+    frame_ended: bool = False
+
+    def __post_init__(self):
+        if self.server_size is None:
+            self.server_size = (self.width, self.height)
+        if self.buffer_size is None:
+            self.buffer_size = (self.width, self.height)
 
     @property
     def double_buffered(self) -> bool:
@@ -59,6 +87,8 @@ class Glut:
         self.init_mode = constants.GLUT_RGBA | constants.GLUT_SINGLE | constants.GLUT_DEPTH
         #: the size the runner imposes (--size), over glutInitWindowSize
         self.forced_size = None
+        #: the headless screen's size (GLUT_SCREEN_WIDTH / HEIGHT, glutFullScreen); the runner's --screen
+        self.screen_size = DEFAULT_SCREEN
         self.window: Window | None = None
         self.callbacks = Callbacks()
         self.loop = LoopState()
@@ -92,6 +122,7 @@ class Glut:
         """
         if self.window is None:
             return
+        self.window.frame_ended = True  # Mesa sizes the buffers again at the next draw (window_work)
         self.loop.frames += 1
         if self.script.frame is not None and self.loop.frames == self.script.frame:
             self.last_frame = self.backend.read_frame()

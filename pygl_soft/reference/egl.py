@@ -97,15 +97,39 @@ class EGLContext:
         config, count = ctypes.c_void_p(), ctypes.c_int()
         if not egl.eglChooseConfig(self.display, attrs, ctypes.byref(config), 1, ctypes.byref(count)) or not count.value:
             raise MesaUnavailable(MISSING_MESA.format(why="no EGL config for desktop OpenGL"))
+        self.config = config
         if width is not None:
-            size = (ctypes.c_int * 5)(EGL_WIDTH, int(width), EGL_HEIGHT, int(height), EGL_NONE)
-            self.surface = egl.eglCreatePbufferSurface(self.display, config, size)
-            if not self.surface:
-                raise MesaUnavailable(MISSING_MESA.format(why="eglCreatePbufferSurface failed"))
+            self.surface = self._pbuffer(width, height)
         self.context = egl.eglCreateContext(self.display, config, None, None)
         if not self.context:
             raise MesaUnavailable(MISSING_MESA.format(why="eglCreateContext failed"))
         self.make_current()
+
+    def _pbuffer(self, width: int, height: int):
+        """A new pbuffer surface of this context's config."""
+        size = (ctypes.c_int * 5)(EGL_WIDTH, int(width), EGL_HEIGHT, int(height), EGL_NONE)
+        surface = self._egl.eglCreatePbufferSurface(self.display, self.config, size)
+        if not surface:
+            raise MesaUnavailable(MISSING_MESA.format(why="eglCreatePbufferSurface failed"))
+        return surface
+
+    def resize(self, width: int, height: int) -> None:
+        """Give the context a new pbuffer "window" of ``width`` x ``height`` (the old one is destroyed).
+
+        The new surface is made current with the same context, so every object
+        and all state stay. Measured on Mesa 22.3: the viewport and scissor box
+        keep their values (only a context's first make-current sets them); the
+        new pbuffer's colour, depth and stencil read back as 0; GL_DRAW_BUFFER
+        keeps the context's value when the window is bound, but GL_READ_BUFFER
+        becomes the new surface's default (GL_FRONT), and with a framebuffer
+        object bound both window buffers are the new surface's defaults.
+        """
+        if self.surface is None:
+            raise ValueError("a surfaceless EGLContext has no window to resize")
+        old, self.surface = self.surface, self._pbuffer(width, height)
+        self.make_current()
+        self._egl.eglDestroySurface.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+        self._egl.eglDestroySurface(self.display, old)
 
     def make_current(self) -> None:
         """Make this context current on the calling thread."""
