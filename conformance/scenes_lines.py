@@ -1022,6 +1022,24 @@ def case_scissor(g, prim: str):
     return _read(g)
 
 
+def case_scissor_sprite_edges(g):
+    """Point sprites of three sizes straddling the scissor box's lower and upper edges at fractional rows
+    (on a y-inverted window llvmpipe keeps one more stored row of sprites at the lower GL edge: measured)."""
+    g.glEnable(E.GL_SCISSOR_TEST)
+    g.glScissor(5, 13, 50, 30)
+    g.glEnable(E.GL_POINT_SPRITE)
+    for size, base in ((1.0, 0.0), (4.0, 0.5), (6.5, 1.25)):
+        g.glPointSize(size)
+        g.glBegin(E.GL_POINTS)
+        for k in range(12):
+            for edge in (13.0, 43.0):
+                wy = edge + base + 0.13 * k - 0.8
+                g.glColor3f(1.0, k / 11.0, size / 6.5)
+                g.glVertex2f(-0.8 + 0.14 * k, wy / 32.0 - 1.0)
+        g.glEnd()
+    return _read(g)
+
+
 def cases() -> dict:
     """id -> a function of ``g`` drawing the scene and returning the read-back."""
     c = {
@@ -1050,6 +1068,7 @@ def cases() -> dict:
     c["textured-wide-3"] = lambda g: case_textured(g, 3.0)
     for prim in ("points", "sprites", "lines", "stipple", "polygon-line"):
         c[f"scissor-{prim}"] = (lambda p: lambda g: case_scissor(g, p))(prim)
+    c["scissor-sprite-edges"] = case_scissor_sprite_edges
     c["clipped-wide-4"] = lambda g: case_clipped(g, width=4.0)
     for size in (1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 9.5):
         c[f"points-{size:g}"] = (lambda s: lambda g: case_points(g, s))(size)

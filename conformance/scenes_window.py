@@ -31,9 +31,8 @@ def run_stream_window(fn, viewport, keep_images: bool = False, replay=None, buff
     """
     import time
 
-    from pygl_soft.reference import _state, open_mesa
+    from pygl_soft.reference import open_mesa, replace_context
     from pygl_soft.reference.calls import call
-    from pygl_soft.reference.egl import EGLContext
 
     vw, vh = viewport
     ctx = pygl_soft.create_context(vw, vh, flip_y=True)
@@ -43,8 +42,7 @@ def run_stream_window(fn, viewport, keep_images: bool = False, replay=None, buff
     soft_err = int(GL.glGetError())
     gl = open_mesa()
     gl.glFinish()
-    _state.setdefault("retired", []).append(_state["egl"])
-    _state["egl"] = EGLContext(vw, vh)
+    replace_context(vw, vh)
     gl.glViewport(0, 0, vw, vh)
     gl.glScissor(0, 0, vw, vh)
     gl.glClearColor(0.0, 0.0, 0.0, 0.0)

@@ -71,12 +71,18 @@ def geom_state(ctx) -> GeomState:
                    scissor=(x, int(surfaces.height) - (y + h), w, h))
 
 
-def scissored(ctx, xs: np.ndarray, ys: np.ndarray, cov: np.ndarray) -> np.ndarray:
-    """``cov`` limited to the scissor box (as the rasteriser sees it) when GL_SCISSOR_TEST is enabled."""
+def scissored(ctx, xs: np.ndarray, ys: np.ndarray, cov: np.ndarray, extra_row: bool = False) -> np.ndarray:
+    """``cov`` limited to the scissor box (as the rasteriser sees it) when GL_SCISSOR_TEST is enabled.
+
+    ``extra_row``: the box's last row (in rows as stored) plus one, as llvmpipe
+    clips point sprites on a y-inverted window (measured: a sprite crossing the
+    box's lower GL edge is drawn one row below it; points, lines and
+    triangles are not).
+    """
     if GL_SCISSOR_TEST not in ctx.ff.enables:
         return cov
     sx, sy, sw, sh = geom_state(ctx).scissor
-    return cov & (xs >= sx) & (xs < sx + sw) & (ys >= sy) & (ys < sy + sh)
+    return cov & (xs >= sx) & (xs < sx + sw) & (ys >= sy) & (ys < sy + sh + int(extra_row))
 
 
 def is_front(area_negative: bool, front_face: int) -> bool:

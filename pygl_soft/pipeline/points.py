@@ -212,7 +212,7 @@ def draw_points(ctx, win, colors, tc, units, flat, extras, masks, size, const=(N
             xs, ys, cov = pixel_groups((bx0, by0, bx1, by1), inside)
             planes = {u: sprite_planes(p, fw, upper_left) for u in replaced}
             shade(ctx, Prim((int(i),), int(i), _constant), xs, ys, cov, win, colors, tc, units, flat, extras,
-                  const, planes)
+                  const, planes, scissor_extra_row=bottom)
             continue
         bx0, by0, bx1, by1 = point_box(p[0], p[1], s, ctx.draw_surfaces.flip_y)
         bx0, by0 = max(bx0, 0), max(by0, 0)

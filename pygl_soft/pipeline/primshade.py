@@ -65,16 +65,18 @@ def pixel_groups(bbox, cover: Callable):
 
 
 def shade(ctx, prim: Prim, xs, ys, cov, win, colors, tc, units, flat: bool, extras: dict,
-          const=(None, {}), tc_planes=None) -> None:
+          const=(None, {}), tc_planes=None, scissor_extra_row: bool = False) -> None:
     """Shade the pixels ``xs``, ``ys`` of ``prim`` and store the covered ones (``cov``).
 
     ``const``: (constant colour or None, {unit: constant coordinate}), the inputs
     ``filter_fp_input_mask`` turns into constants (:func:`.draw.prepare`).
     ``tc_planes``: {unit: (a0, dadx, dady)} perspective planes replacing those
     units' coordinates (point sprites' GL_COORD_REPLACE, :func:`.points.sprite_planes`).
+    ``scissor_extra_row``: see :func:`.geomstate.scissored`.
     """
     tc_planes = tc_planes or {}
-    cov = scissored(ctx, xs, ys, cov)  # the scissor box masks points' and lines' pixels as triangles'
+    # the scissor box masks points' and lines' pixels as triangles' (sprites: geomstate.scissored)
+    cov = scissored(ctx, xs, ys, cov, scissor_extra_row)
     if getattr(ctx.ff, "stipple_points_lines", False):  # a draw with a stippled filled face: pipeline/stipple.py
         from .stipple import mask as stipple_mask
 

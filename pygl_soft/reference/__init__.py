@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .egl import EGLContext, MesaUnavailable
 
-__all__ = ["open_mesa", "fresh_mesa", "replay", "MesaUnavailable", "WINDOW_FBO", "WINDOW_RENDERBUFFERS"]
+__all__ = ["open_mesa", "fresh_mesa", "replace_context", "replay", "MesaUnavailable", "WINDOW_FBO", "WINDOW_RENDERBUFFERS"]
 
 _state = {}
 
@@ -78,14 +78,28 @@ def fresh_mesa(width: int = 64, height: int = 64):
     """
     gl = open_mesa()
     gl.glFinish()
-    # Old contexts are kept, not destroyed, so that nothing a retired context
-    # still references is freed under llvmpipe (about 2.4 MB each, measured).
-    # This was a first suspect for rare fuzzer crashes, whose cause turned out
-    # to be a Mesa bug (GL_TEXTURE_BASE_LEVEL >= 15, docs/mesa-behaviour.md).
-    _state.setdefault("retired", []).append(_state["egl"])
-    _state["egl"] = EGLContext()
+    # The old context is destroyed with everything it holds. (Keeping retired
+    # contexts -- a first suspect for rare fuzzer crashes, whose cause turned
+    # out to be a Mesa bug, GL_TEXTURE_BASE_LEVEL >= 15, docs/mesa-behaviour.md
+    # -- grew a test run by 2.4 MB a context, to 12 GB and the OOM killer.)
+    replace_context()
     attach_window(gl, width, height)
     return gl
+
+
+def replace_context(width: int | None = None, height: int | None = None) -> EGLContext:
+    """Make a new llvmpipe context the process's (``open_mesa()``'s), current; destroy the old one.
+
+    ``width`` and ``height``: give it a pbuffer of that size as its window
+    (a window-system framebuffer, y-inverted by Mesa); None: surfaceless.
+    """
+    open_mesa()
+    old = _state["egl"]
+    new = EGLContext(width, height)
+    old.release()
+    new.make_current()
+    _state["egl"] = new
+    return new
 
 
 def attach_window(gl, width: int, height: int) -> None:

@@ -137,8 +137,12 @@ class EGLContext:
             raise MesaUnavailable(MISSING_MESA.format(why="eglMakeCurrent failed"))
 
     def release(self) -> None:
-        """Destroy the context."""
+        """Destroy the context and its pbuffer (nothing is current afterwards)."""
         if self.context:
             self._egl.eglMakeCurrent(self.display, None, None, None)
             self._egl.eglDestroyContext(self.display, self.context)
             self.context = None
+        if self.surface is not None:
+            self._egl.eglDestroySurface.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+            self._egl.eglDestroySurface(self.display, self.surface)
+            self.surface = None
