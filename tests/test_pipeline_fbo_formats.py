@@ -15,10 +15,6 @@ The scene cases of conformance/scenes_fbo.py for these formats (``depth-*``, ``s
   store of each, clears, blending where modelled -- and several draw buffers (glDrawBuffers, its errors);
 * what is not modelled keeps raising NotImplementedError.
 """
-import os
-import subprocess
-import sys
-
 import numpy as np
 import pytest
 
@@ -334,20 +330,7 @@ def test_draw_buffers_state(soft):
 @pytest.mark.parametrize("func", [E.GL_GREATER, E.GL_LEQUAL, E.GL_EQUAL])
 def test_alpha_test_precision(mesa, internal, func):
     """lp_bld_alpha: in 8 bits into an RGBA8 variant (RGBA8, RGB8, SRGB8_ALPHA8), in float into any other
-    buffer 0 (R8, RG8, ALPHA8, LUMINANCE8, ..., RGB565, float, RGB10_A2, RGBA16).
-
-    The RGBA16F cases run in a process of their own. Measured: after the alpha test into an RGBA16F
-    attachment, llvmpipe (its rasteriser threads are the screen's, shared by every context of the
-    process, a new context included) samples a negative denormal coordinate (-1e-45) under
-    CLAMP_TO_BORDER as negative, the border colour, where it flushed it to zero before (the texel):
-    28 cases of tests/test_sampler_probe.py failed after it in one process.
-    """
-    if internal == E.GL_RGBA16F and not os.environ.get("PYGL_ISOLATED"):
-        run = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
-                              f"{__file__}::test_alpha_test_precision[{func}-{internal}]"],
-                             env={**os.environ, "PYGL_ISOLATED": "1"}, capture_output=True, text=True)
-        assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-2000:]
-        return
+    buffer 0 (R8, RG8, ALPHA8, LUMINANCE8, ..., RGB565, float, RGB10_A2, RGBA16)."""
     def body(g):
         _color_fbo(g, internal)
         g.glClearColor(0.1, 0.2, 0.3, 0.4)
