@@ -241,14 +241,17 @@ class _Grid:
 
     def per_cell(self, a: np.ndarray) -> np.ndarray:
         """(n,) per fragment: each fragment's cell's value of ``a`` (one per cell, padded cells included)."""
-        a = a.reshape(self.rows, 1, self.per_row, 1)
-        return np.broadcast_to(a, (self.rows, 2, self.per_row, self.w)).reshape(-1)
+        a = np.repeat(np.asarray(a), self.w).reshape(self.rows, 1, self.width)
+        return np.broadcast_to(a, (self.rows, 2, self.width)).reshape(-1)
 
     def pixels(self, fb_width: int) -> np.ndarray:
         """(n,) int64 flat framebuffer index ``y * fb_width + x`` of every fragment."""
-        base = (self.cy * fb_width + self.cx).reshape(self.rows, 1, self.per_row, 1)
-        off = (np.arange(2) * fb_width)[None, :, None, None] + np.arange(self.w)[None, None, None, :]
-        return (base + off).reshape(-1)
+        base = (self.cy * fb_width + self.cx).reshape(self.rows, self.per_row)
+        out = np.empty((self.rows, 2, self.per_row, self.w), np.int64)
+        for dy in (0, 1):  # (long strided loops: numpy is slow on a short innermost axis)
+            for dx in range(self.w):
+                np.add(base, dy * fb_width + dx, out=out[:, dy, :, dx])
+        return out.reshape(-1)
 
     @classmethod
     def of_groups(cls, tri, gx, gy, cov, quads: bool):
