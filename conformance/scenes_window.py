@@ -31,7 +31,7 @@ def run_stream_window(fn, viewport, keep_images: bool = False, replay=None, buff
     """
     import time
 
-    from pygl_soft.reference import open_mesa, replace_context
+    from pygl_soft.reference import clear_window, open_mesa, replace_context
     from pygl_soft.reference.calls import call
 
     vw, vh = viewport
@@ -45,11 +45,7 @@ def run_stream_window(fn, viewport, keep_images: bool = False, replay=None, buff
     replace_context(vw, vh)
     gl.glViewport(0, 0, vw, vh)
     gl.glScissor(0, 0, vw, vh)
-    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
-    gl.glClearDepth(1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
-    while gl.glGetError():
-        pass
+    clear_window(gl)
     theirs = None
     start = time.perf_counter()
     for name, args in ctx.call_log:

@@ -9,7 +9,7 @@ here (:func:`scale_bias_rgba`, :func:`scale_bias_depth`,
 glTexImage / glTexSubImage (:mod:`.teximage`) and glCopyTexImage /
 glCopyTexSubImage (:mod:`.framebuffer`); glGetTexImage applies none
 (texgetimage.c). The few cases those modules do not model raise
-NotImplementedError; :func:`require_default` remains for any other caller. GL_MAP_COLOR,
+NotImplementedError. GL_MAP_COLOR,
 GL_MAP_STENCIL, GL_INDEX_SHIFT and GL_INDEX_OFFSET other than their defaults,
 and glPixelMap, raise NotImplementedError at once.
 
@@ -112,14 +112,6 @@ def scale_bias_depth_uint(ps: PixelState, z32: np.ndarray) -> np.ndarray:
     top = float(0xFFFFFFFF)
     d = z32.astype(np.float64) * ps.values[E.GL_DEPTH_SCALE] + ps.values[E.GL_DEPTH_BIAS] * top
     return np.minimum(np.maximum(d, 0.0), top).astype(np.uint32)
-
-
-def require_default(ctx, name: str) -> None:
-    """Raise NotImplementedError when a path that does not model scale/bias would need it."""
-    ps = getattr(ctx.ff, "pixel", None)
-    if ps is not None and (ps.color_transfer or ps.depth_transfer):
-        raise NotImplementedError(f"{name} with a non-default glPixelTransfer scale/bias is not modelled "
-                                  "(only glDrawPixels and glCopyPixels apply it)")
 
 
 def _pixel_transfer(ctx, pname, value: float, name: str) -> None:

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from .egl import EGLContext, MesaUnavailable
 
-__all__ = ["open_mesa", "fresh_mesa", "replace_context", "replay", "MesaUnavailable", "WINDOW_FBO", "WINDOW_RENDERBUFFERS"]
+__all__ = ["open_mesa", "fresh_mesa", "replace_context", "clear_window", "replay", "MesaUnavailable", "WINDOW_FBO",
+           "WINDOW_RENDERBUFFERS"]
 
 _state = {}
 
@@ -118,7 +119,12 @@ def attach_window(gl, width: int, height: int) -> None:
     if status != gl.GL_FRAMEBUFFER_COMPLETE:
         raise MesaUnavailable(f"the stand-in window framebuffer is incomplete (0x{int(status):04X})")
     gl.glViewport(0, 0, width, height)
-    # glClear writes every pixel; a fresh renderbuffer's content is undefined.
+    clear_window(gl)
+
+
+def clear_window(gl) -> None:
+    """Clear the bound framebuffer to 0 colour, depth 1 and stencil 0 (a fresh buffer's content is
+    undefined: glClear writes every pixel), and drain the error flag."""
     gl.glClearColor(0.0, 0.0, 0.0, 0.0)
     gl.glClearDepth(1.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
