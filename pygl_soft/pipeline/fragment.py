@@ -85,7 +85,7 @@ def sampler_inputs(target, tex, state, verdict, levels: bool = True):
 
 
 def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, unit_bias: float = 0.0,
-                seamless: bool = False):
+                seamless: bool = False, packed: bool = False):
     """(N, 4) float32 texels for fragments laid out in rows of ``width`` (whole 2x2 quads).
 
     ``coords`` are the projected (s, t, r[, q]); the target keeps the ones
@@ -99,6 +99,9 @@ def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, uni
     ``q * (1/q)`` for a cube map (``nir_lower_tex`` ``project_src``
     multiplies it by ``1/q`` too); the
     result follows DEPTH_TEXTURE_MODE (GLSL 1.20 shadow functions).
+
+    ``packed``: the lookup may return (N,) uint64 unorm8 codes in 16-bit
+    lanes where llvmpipe's 8-bit path serves it (:meth:`.SamplerPlan.sample`).
     """
     if target not in TARGET_NAMES:
         raise NotImplementedError(f"fixed-function texturing of target 0x{target:04X} is not implemented yet")
@@ -113,7 +116,9 @@ def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, uni
     plan = _unit_plan(name, fmt, tex, state, params, shadow, seamless)
     refs = np.ascontiguousarray(coords[:, dims], F32) if shadow else None
     out = plan.sample(levels, np.ascontiguousarray(coords[:, :dims], F32), width=width,
-                      unit_bias=float(unit_bias), refs=refs)
+                      unit_bias=float(unit_bias), refs=refs, packed=packed)
+    if packed and out.dtype == np.uint64:
+        return out
     if out.dtype != F32:
         raise NotImplementedError("fixed-function texturing of integer textures is undefined")
     return out
@@ -145,7 +150,9 @@ def unit_quad_local(target, tex, state, verdict, unit_bias: float = 0.0, seamles
 
 
 def to_unorm8(c: np.ndarray) -> np.ndarray:
-    """float32 colours -> uint8 as llvmpipe stores them."""
+    """float32 colours -> uint8 as llvmpipe stores them (uint8 ones, already stored bytes, as they are)."""
+    if isinstance(c, np.ndarray) and c.dtype == np.uint8:
+        return c
     c = np.asarray(c, F32)
     flat = np.ascontiguousarray(c).reshape(-1)
     out = np.empty(flat.shape, np.uint8)

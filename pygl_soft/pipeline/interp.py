@@ -29,7 +29,7 @@ from ..soft.linearf import fma_f32 as _fma_exact
 F32 = np.float32
 
 __all__ = ["plane_setup", "planes", "evaluate", "fma_f32", "plane_setup_batch", "planes_batch", "evaluate_rows",
-           "evaluate_at", "fma_f32_flat", "exact_columns"]
+           "evaluate_at", "fma_f32_flat", "exact_columns", "plane_grain"]
 
 _MID_MASK = np.int64(0x1FFFFFFF)   # the float64 mantissa bits below float32's
 _MID = np.int64(0x10000000)        # ... holding exactly half a float32 ulp
@@ -70,19 +70,20 @@ def _flat_getter(v: np.ndarray, shape):
     return lambda i: full[np.unravel_index(i, shape)]
 
 
-def _fix_flat(get_a, get_b, get_c, s: np.ndarray, r: np.ndarray) -> None:
+def _fix_flat(get_a, get_b, get_c, s: np.ndarray, r: np.ndarray, tiny: bool = True) -> None:
     """:func:`_fix_fma` on 1-D views ``s``, ``r``; ``get_x(i)`` gives an operand's values at flat indices ``i``.
 
     Candidates: sums on a float32 midpoint, and sums in float32's denormal
-    range (whose midpoints sit elsewhere). A candidate whose float64 sum was
-    exact (its TwoSum error is zero) was rounded once, correctly: common, as
-    ``x*dadx + a0`` with ``x`` a power of two; only the rest take the exact
-    round-to-odd form.
+    range (whose midpoints sit elsewhere; ``tiny=False``: the caller knows
+    there are none). A candidate whose float64 sum was exact (its TwoSum
+    error is zero) was rounded once, correctly: common, as ``x*dadx + a0``
+    with ``x`` a power of two; only the rest take the exact round-to-odd form.
     """
     suspect = (s.view(np.int64) & _MID_MASK) == _MID
-    tiny = (r.view(np.uint32) & _EXP32) == 0
-    if tiny.any():
-        suspect |= tiny & (s != 0)
+    if tiny:
+        small = (r.view(np.uint32) & _EXP32) == 0
+        if small.any():
+            suspect |= small & (s != 0)
     if not suspect.any():
         return
     i = np.flatnonzero(suspect)
@@ -211,24 +212,44 @@ def exact_columns(plane, xmax: float, ymax: float) -> np.ndarray:
     The float64 sums of ``fma(dady, y, fma(dadx, x, a0))`` are then exact for
     every triangle and every pixel ``0 <= x <= xmax``, ``0 <= y <= ymax``, so
     their one rounding to float32 is the fused result. With ``g`` the least
-    ulp of the three coefficients, every partial sum is a multiple of ``g``
-    (``dadx*x`` of ulp(dadx) for integer x; the inner result, exact or
-    rounded, of min(ulp(a0), ulp(dadx)); ``dady*y`` of ulp(dady)), and a
-    multiple of ``g`` below ``2^53 g`` in magnitude is a float64. The bound
-    ``B = |a0| + |dadx| xmax + |dady| ymax`` is doubled for the rounding of
-    the inner result and of ``B`` itself. A zero coefficient adds nothing
-    (its ulp is taken as infinite); NaN or infinite ones fail the test.
+    ulp of the three coefficients (:func:`plane_grain`), every partial sum is
+    a multiple of ``g``, and a multiple of ``g`` below ``2^53 g`` in magnitude
+    is a float64. The bound ``B = |a0| + |dadx| xmax + |dady| ymax`` is
+    doubled for the rounding of the inner result and of ``B`` itself. NaN or
+    infinite coefficients fail the test.
     """
-    coeffs = [np.abs(np.asarray(v, F32).astype(np.float64)) for v in plane]
+    return _exact_columns(plane, xmax, ymax)[0]
+
+
+def plane_grain(plane) -> tuple:
+    """(coefficients, g): the (3, T, K) float64 ``|a0|, |dadx|, |dady|`` and (T, K) ``g``, their least float32 ulp.
+
+    For integer pixels every partial sum of ``fma(dady, y, fma(dadx, x, a0))``
+    is a multiple of ``g`` (``dadx*x`` of ulp(dadx); the inner result, exact
+    or rounded, of min(ulp(a0), ulp(dadx)); ``dady*y`` of ulp(dady)). A zero
+    coefficient adds nothing (its ulp is taken as infinite); a denormal's
+    ulp is 2^-149.
+    """
+    coeffs = np.abs(np.stack([np.asarray(v, F32) for v in plane]).astype(np.float64))
+    with np.errstate(all="ignore"):
+        _, e = np.frexp(coeffs)
+        ulp = np.where(coeffs == 0, np.inf, np.ldexp(1.0, np.maximum(e - 24, -149)))
+    return coeffs, ulp.min(axis=0)
+
+
+def _exact_columns(plane, xmax: float, ymax: float) -> tuple:
+    """(exact, normal), each (K,) bool: :func:`exact_columns`, and "no result is a nonzero denormal".
+
+    ``normal``: every coefficient finite and ``g >= 2^-126``, so that a
+    nonzero fused result (a multiple of ``g``) is at least the least normal
+    float32: :func:`_fix_flat` need not look for denormal sums.
+    """
+    coeffs, g = plane_grain(plane)
     with np.errstate(all="ignore"):
         bound = coeffs[0] + coeffs[1] * float(xmax) + coeffs[2] * float(ymax)
-        ulp = np.full(bound.shape, np.inf)
-        for c in coeffs:
-            _, e = np.frexp(c)
-            u = np.ldexp(1.0, np.maximum(e - 24, -149))     # float32 ulp of c (denormals: 2^-149)
-            ulp = np.minimum(ulp, np.where(c == 0, np.inf, u))
-        ok = 2 * bound < np.ldexp(ulp, 53)
-    return ok.all(axis=0)
+        ok = 2 * bound < np.ldexp(g, 53)
+        normal = np.isfinite(coeffs).all(axis=0) & (g >= 2.0 ** -126)
+    return ok.all(axis=0), normal.all(axis=0)
 
 
 def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np.ndarray:
@@ -245,7 +266,8 @@ def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np
     a0, dadx, dady = (np.asarray(v, F32) for v in plane)
     k = a0.shape[1]
     rows, length = tri4.shape
-    exact = exact_columns(plane, float(x4.max()), float(y4.max()) + 1) if rows else np.ones(k, bool)
+    exact, normal = (_exact_columns(plane, float(x4.max()), float(y4.max()) + 1) if rows
+                     else (np.ones(k, bool), np.ones(k, bool)))
     y2 = np.stack([y4, y4 + F32(1)], axis=1)                        # (R, 2, L)
     rb = max(1, FMA_BLOCK // (2 * length))
     out = np.empty((k, rows, 2, length), F32)
@@ -267,7 +289,8 @@ def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np
                 xb = x4[r0:r1]
                 if not exact[j]:
                     fa, fx, fc = ax.reshape(-1), xb.reshape(-1), a.reshape(-1)
-                    _fix_flat(fa.__getitem__, fx.__getitem__, fc.__getitem__, si.reshape(-1), inn.reshape(-1))
+                    _fix_flat(fa.__getitem__, fx.__getitem__, fc.__getitem__, si.reshape(-1), inn.reshape(-1),
+                              tiny=not normal[j])
                 yb = y2[r0:r1]
                 np.multiply(ay[:, None, :], yb, out=so, dtype=np.float64)
                 np.add(so, inn[:, None, :], out=so)
@@ -278,7 +301,7 @@ def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np
                 fy, fi, fyb = ay.reshape(-1), inn.reshape(-1), yb.reshape(-1)
                 half = lambda i: (i // (2 * length)) * length + i % length  # noqa: E731
                 _fix_flat(lambda i: fy[half(i)], fyb.__getitem__, lambda i: fi[half(i)], so.reshape(-1),
-                          o.reshape(-1))
+                          o.reshape(-1), tiny=not normal[j])
     return out
 
 

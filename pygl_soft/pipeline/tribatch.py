@@ -52,6 +52,7 @@ from .fragment import (FLAT_EXTRAS, TARGET_NAMES, alpha_passes, apply_units, col
 from .geomstate import culled, geom_state, is_front
 from .depthstore import DEPTH_TESTS, depth_mrd, depth_values, float_depth_units
 from .stencil import stencil_depth
+from .texel_lut import texel_table
 from ..soft.sampler.filter8 import levels_scope
 
 F32 = np.float32
@@ -188,6 +189,9 @@ def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(
         return
     # each sampling unit's coordinates as their own (N, 4) rows, gathered per batch
     tc = {u: _unit_rows(tc, u) for u, _ in units}
+    extras = extras or {}
+    # the stored colour as a function of one unit's texel codes, where it is one (pipeline/texel_lut.py)
+    table = texel_table(ctx, units, const[0], {k: v for k, v in extras.items() if k in _FRAGMENT_EXTRAS})
     csum = np.cumsum(raster.group_counts(box))
     start = 0
     with levels_scope():  # the textures' 8-bit layouts are built once for the draw's batches
@@ -195,7 +199,7 @@ def draw_triangles(ctx, tris, win, colors, tc, units, flat, extras=None, const=(
             base = int(csum[start - 1]) if start else 0
             end = max(int(np.searchsorted(csum, base + CHUNK_GROUPS, side="right")), start + 1)
             _draw_chunk(ctx, s.take(slice(start, end)), front[start:end], box[start:end], win, colors, tc, units,
-                        flat, extras or {}, const, g)
+                        flat, extras, const, g, table)
             start = end
 
 
@@ -278,7 +282,7 @@ class _Grid:
 SHADE_GROUPS = 1 << 13
 
 
-def _draw_chunk(ctx, s, front, box, win, colors, tc, units, flat, extras, const, g) -> None:
+def _draw_chunk(ctx, s, front, box, win, colors, tc, units, flat, extras, const, g, table) -> None:
     tri, gx, gy, cov = raster.triangle_groups(s, box)
     if tri.size == 0:
         return
@@ -296,12 +300,16 @@ def _draw_chunk(ctx, s, front, box, win, colors, tc, units, flat, extras, const,
         b = min(a + SHADE_GROUPS, tri.size)
         t0, t1 = int(tri[a]), int(tri[b - 1]) + 1   # the groups come triangle by triangle
         _shade(ctx, s.take(slice(t0, t1)), front[t0:t1], tri[a:b] - t0, gx[a:b], gy[a:b], cov[a:b], quads,
-               seamless, win, colors, tc, units, flat, extras, const, g)
+               seamless, win, colors, tc, units, flat, extras, const, g, table)
 
 
 def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, units, flat, extras, const,
-           g) -> None:
-    """Shade and resolve the covered groups ``(tri, gx, gy, cov)`` of the triangles ``s`` (in order)."""
+           g, table) -> None:
+    """Shade and resolve the covered groups ``(tri, gx, gy, cov)`` of the triangles ``s`` (in order).
+
+    ``table``: a :class:`.texel_lut.TexelTable` or None; where the unit's
+    lookup returns packed codes, the table gives the stored bytes.
+    """
     enables = ctx.ff.enables
     rows = lambda a: np.take(a, s.order, axis=0)  # noqa: E731 (per-vertex rows in setup order)
     p = rows(win)                                      # (T, 3, 4) setup order
@@ -359,14 +367,20 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
                 coords = np.column_stack([coords, q * rq])
         texels[unit] = sample_unit(target, tex, state, verdict, _c_order(coords), grid.width,
                                    ctx.ff.unit_lod_bias.get(unit, 0.0),
-                                   seamless=seamless)
-    out = apply_units(ctx, units, texels, np.asarray(color, F32))
-    # the varyings the colour sum and fog read (a point size for GL_POINT polygons is not one)
-    ex = {k: provoking(v) if flat and k in FLAT_EXTRAS else smooth(rows(v)[:, :, :_FRAGMENT_EXTRAS[k]])
-          for k, v in extras.items() if k in _FRAGMENT_EXTRAS}
-    out = color_ops(ctx, out, ex)
+                                   seamless=seamless, packed=table is not None)
+    packed = texels[units[0][0]] if table is not None else None
+    if packed is not None and packed.dtype == np.uint64:
+        out = None
+        passed = table.passes(packed)
+    else:
+        packed = None
+        out = apply_units(ctx, units, texels, np.asarray(color, F32))
+        # the varyings the colour sum and fog read (a point size for GL_POINT polygons is not one)
+        ex = {k: provoking(v) if flat and k in FLAT_EXTRAS else smooth(rows(v)[:, :, :_FRAGMENT_EXTRAS[k]])
+              for k, v in extras.items() if k in _FRAGMENT_EXTRAS}
+        out = color_ops(ctx, out, ex)
+        passed = alpha_passes(ctx, out)
     keep = grid.cov
-    passed = alpha_passes(ctx, out)
     if passed is not None:
         keep = keep & passed
     sel = np.nonzero(keep)[0]
@@ -374,7 +388,8 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
         return
     fb_w = ctx.width
     lin = grid.pixels(fb_w)[sel]
-    out = _rows(out, sel)
+    # (N, 4) float32 colours, or the bytes to store (uint8) from the packed texels
+    out = _rows(out, sel) if packed is None else table.stored(packed[sel])
     if early:  # one fragment a pixel, its depth test passed and its depth stored
         _resolve(ctx, slice(None), lin, out, None, None)
         return

@@ -151,7 +151,7 @@ class SamplerPlan:
         return self.compare_func, np.broadcast_to(np.asarray(refs, F32), (n,))
 
     def sample(self, levels, coords, lod=None, *, width: int | None = None, bias=None, grads=None,
-               refs=None, offsets=None, unit_bias: float = 0.0, groups=None) -> np.ndarray:
+               refs=None, offsets=None, unit_bias: float = 0.0, groups=None, packed: bool = False) -> np.ndarray:
         """Sample ``levels`` at ``coords`` -> (N, 4) float32 (int32 / uint32 for integer formats).
 
         Parameters
@@ -179,6 +179,10 @@ class SamplerPlan:
             The texture unit's GL_TEXTURE_LOD_BIAS.
         groups : numpy.ndarray, optional
             SIMD-vector ids (default: those of the fragment grid).
+        packed : bool
+            Where the 8-bit quad-plane path serves ``texture()``, return its
+            (N,) uint64 unorm8 codes in 16-bit lanes instead of floats
+            (:func:`.sample2d.sample_2d_implicit`); the caller checks the dtype.
         """
         n = len(coords)
         width = 256 if width is None else width
@@ -203,7 +207,7 @@ class SamplerPlan:
         simple = offsets is None and compare is None and not self.aniso and unit_bias == 0.0
         if self.fast_2d and simple and bias is None and grads is None and implicit:
             from .sample2d import sample_2d_implicit
-            return sample_2d_implicit(levels, self.params, coords, width=width)
+            return sample_2d_implicit(levels, self.params, coords, width=width, packed=packed)
         if groups is None:
             from .sample2d import fragment_groups
             groups = fragment_groups(np.arange(n), width)

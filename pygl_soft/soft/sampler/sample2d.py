@@ -151,7 +151,7 @@ def _sample_2d(levels, params, coords, lod, groups):
     return _filter(levels, params, coords, sel, groups, uses_aos(params), None)
 
 
-def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> np.ndarray:
+def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256, packed: bool = False) -> np.ndarray:
     """llvmpipe's ``texture(tex, st)`` for samples laid out as fragments, row-major.
 
     The LOD comes from each 2x2 quad's coordinate differences
@@ -160,6 +160,10 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> 
     ``(i % width, i // width)``. Per-quad LOD lets the 8-bit path take
     different min and mag filters, chosen per quad (it samples one quad at
     a time).
+
+    ``packed``: where the quad-plane 8-bit path serves the lookup, return
+    its (N,) uint64 texels (unorm8 codes in 16-bit lanes, before the
+    conversion to float); otherwise (N, 4) float32 as always.
     """
     from .implicit import expand_quads, ftz, implicit_levels, quad_rho2_grid
 
@@ -183,7 +187,7 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256) -> 
         rho2 = quad_rho2_grid(coords, width, (wb, hb), flushed=True)
         per_quad = implicit_levels(rho2.reshape(-1), params, len(levels))
         if _quads_path(levels, params, per_quad):
-            return _filter_aos_quads(levels, params, coords, width, per_quad)
+            return _filter_aos_quads(levels, params, coords, width, per_quad, packed)
         expanded = {}
         sel = []
         for v in per_quad:
@@ -287,14 +291,15 @@ def _quads_path(levels, params, per_quad) -> bool:
     return filter8.PaddedLevels.supports(levels, 0, 0) and filter8.PaddedLevels.supports(levels, lo, hi)
 
 
-def _filter_aos_quads(levels, params, coords, width, per_quad):
+def _filter_aos_quads(levels, params, coords, width, per_quad, packed: bool = False):
     """The AoS 8-bit path for ``texture()`` with LINEAR filters and POT REPEAT, a quad at a time.
 
     The integers of :func:`_filter_aos` (per-sample levels expanded from the
     quads): each block of quad rows is filtered as four planes of quad
     corners sharing per-quad level data (:func:`.filter8.filter_quads`),
     the mip blend ``lerp(c0, c1, trunc(frac * 256))`` (``lp_build_sample_mipmap``)
-    weighted per quad, and the result put back in row-major order.
+    weighted per quad, and the result put back in row-major order: (N, 4)
+    float32, or with ``packed`` the (N,) uint64 codes in 16-bit lanes.
     """
     _, l0, l1, frac = per_quad
     n = coords.shape[0]
@@ -314,7 +319,7 @@ def _filter_aos_quads(levels, params, coords, width, per_quad):
     # planes: s[a, b, i, j] is the sample at pixel (2j + b, 2i + a)
     s = np.ascontiguousarray(coords[:, 0].reshape(h2, 2, w2, 2).transpose(1, 3, 0, 2))
     t = np.ascontiguousarray(coords[:, 1].reshape(h2, 2, w2, 2).transpose(1, 3, 0, 2))
-    out = np.empty((n, 4), F32)
+    out = np.empty(n, np.uint64) if packed else np.empty((n, 4), F32)
     rb = max(1, QUAD_BLOCK // (4 * w2))
     # each block's largest |coordinate| (NaN if one is NaN), for the
     # magic-number rounding's range check (filter8.filter_quads)
@@ -324,18 +329,23 @@ def _filter_aos_quads(levels, params, coords, width, per_quad):
     rows = np.empty((rb, 2, w2, 2), np.uint64)
     scratch = {}
     lv = np.stack([l0, l1]) if blend else l0[None]
+    # a blend of weight 0 is its first level exactly ((a*256 + b*0 + 128) >> 8 == a): blocks where
+    # every quad has weight 0 (magnified ones, l0 == l1) filter one level
+    mixed = w8.view(np.uint64).any(axis=1) if blend else None
     for r0 in range(0, h2, rb):
         r1 = min(r0 + rb, h2)
         sb, tb = s[:, :, r0:r1], t[:, :, r0:r1]
-        c = filter8.filter_quads(padded, sb, tb, lv[:, r0:r1], bounds[r0 // rb], scratch)
-        if blend:
+        mix = blend and bool(mixed[r0:r1].any())
+        c = filter8.filter_quads(padded, sb, tb, lv[:2 if mix else 1, r0:r1], bounds[r0 // rb], scratch)
+        if mix:
             filter8.lerp16_into(c[0].view(np.uint16), c[1].view(np.uint16), w8[r0:r1], iw8[r0:r1])
         c = c[0]
-        blk = rows[:r1 - r0]
+        blk = out[2 * width * r0:2 * width * r1].reshape(r1 - r0, 2, w2, 2) if packed else rows[:r1 - r0]
         for a in (0, 1):            # back to row-major order (four copies with
             for b in (0, 1):        # long inner loops beat one transposed copy)
                 blk[:, a, :, b] = c[a, b]
-        filterf.to_float(filter8.unpack(blk.reshape(-1)), out=out[2 * width * r0:2 * width * r1])
+        if not packed:
+            filterf.to_float(filter8.unpack(blk.reshape(-1)), out=out[2 * width * r0:2 * width * r1])
     return out
 
 
