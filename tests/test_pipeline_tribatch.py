@@ -259,3 +259,32 @@ def test_exact_columns_never_wrong():
         a0, dx, dy = (p[tri, j] for p in plane)
         want = fma_exact(dy, ys.astype(F32), fma_exact(dx, xs.astype(F32), a0))
         assert _bits_equal(got[:, j], want), j
+
+
+def test_evaluate_rows_shortcuts_never_wrong():
+    # evaluate_rows' shortcuts (a column constant along x, no denormal check of a normal grain, exact
+    # columns) against the exact fma, over columns with dadx = +-0, a0 = +-0, denormal and non-finite
+    # coefficients, wide and narrow exponent spreads
+    rng = np.random.default_rng(21)
+    t, k = 6, 24
+    a0 = (rng.standard_normal((t, k)) * 2.0 ** rng.integers(-30, 20, (t, k))).astype(F32)
+    dx = (rng.standard_normal((t, k)) * 2.0 ** rng.integers(-60, 0, (t, k))).astype(F32)
+    dy = (rng.standard_normal((t, k)) * 2.0 ** rng.integers(-60, 0, (t, k))).astype(F32)
+    dx[:, :12] = F32(0)
+    dx[::2, :6] = F32(-0.0)
+    a0[0, 3], a0[:, 4] = F32(-0.0), F32(0)
+    a0[1, 7], a0[2, 8], dy[:, 9] = np.inf, np.nan, F32(0)
+    a0[:, 10], dy[:, 10] = F32(1e-40), F32(1e-41)
+    dx[:, 13], a0[:, 13] = F32(3e-39), F32(-2e-39)
+    dy[:, 14] = F32(-(dx[0, 14]))
+    plane = (a0, dx, dy)
+    tri4 = np.repeat(rng.integers(0, t, (3, 64)), 2, axis=1)
+    x4 = rng.integers(0, 600, (3, 128)).astype(F32)
+    y4 = rng.integers(0, 600, (3, 128)).astype(F32)
+    got = interp.evaluate_rows(plane, tri4, x4, y4)
+    for dyy in (0, 1):
+        ys = (y4 + F32(dyy)).reshape(-1)
+        tr = tri4.reshape(-1)
+        for j in range(k):
+            want = fma_exact(dy[tr, j], ys, fma_exact(dx[tr, j], x4.reshape(-1), a0[tr, j]))
+            assert _bits_equal(got[j, :, dyy].reshape(-1), want), j

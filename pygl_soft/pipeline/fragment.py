@@ -115,7 +115,7 @@ def sample_unit(target, tex, state, verdict, coords: np.ndarray, width: int, uni
     levels, params = sampler_inputs(target, tex, state, verdict)
     plan = _unit_plan(name, fmt, tex, state, params, shadow, seamless)
     refs = np.ascontiguousarray(coords[:, dims], F32) if shadow else None
-    out = plan.sample(levels, np.ascontiguousarray(coords[:, :dims], F32), width=width,
+    out = plan.sample(levels, np.asarray(coords[:, :dims], F32), width=width,
                       unit_bias=float(unit_bias), refs=refs, packed=packed)
     if packed and out.dtype == np.uint64:
         return out

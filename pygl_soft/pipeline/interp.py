@@ -252,13 +252,15 @@ def _exact_columns(plane, xmax: float, ymax: float) -> tuple:
     return ok.all(axis=0), normal.all(axis=0)
 
 
-def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np.ndarray:
+def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray, y2: np.ndarray | None = None
+                  ) -> np.ndarray:
     """(K, R, 2, L) float32 plane values over rows of 4x2 pixel groups laid side by side.
 
     ``plane`` holds (T, K) arrays (:func:`planes_batch`); ``tri4``, ``x4``,
     ``y4`` are (R, L) arrays giving, for each pixel of a group's first row,
     its triangle and framebuffer column and row (float32); the second row
-    is the next framebuffer row. The values are :func:`evaluate`'s,
+    is the next framebuffer row (``y2``, optional: the (R, 2, L) rows
+    ``y4, y4 + 1``). The values are :func:`evaluate`'s,
     ``fma(dady, y, fma(dadx, x, a0))``: the inner fma once per pixel of the
     first rows, the outer once per pixel; a plane column and a few rows at
     a time, so that the float64 scratch stays in cache.
@@ -268,37 +270,42 @@ def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray) -> np
     rows, length = tri4.shape
     exact, normal = (_exact_columns(plane, float(x4.max()), float(y4.max()) + 1) if rows
                      else (np.ones(k, bool), np.ones(k, bool)))
-    y2 = np.stack([y4, y4 + F32(1)], axis=1)                        # (R, 2, L)
+    if y2 is None:
+        y2 = np.stack([y4, y4 + F32(1)], axis=1)                    # (R, 2, L)
     rb = max(1, FMA_BLOCK // (2 * length))
     out = np.empty((k, rows, 2, length), F32)
-    s_in = np.empty((min(rb, rows), length), np.float64)
-    s_out = np.empty((min(rb, rows), 2, length), np.float64)
-    inner = np.empty((min(rb, rows), length), F32)
+    m = min(rb, rows)
+    s_in, s_out = np.empty((m, length), np.float64), np.empty((m, 2, length), np.float64)
+    inner, ax, ay, a = (np.empty((m, length), F32) for _ in range(4))
     with np.errstate(invalid="ignore", over="ignore"):
         for j in range(k):
             cx, cy, c0 = (np.ascontiguousarray(v[:, j]) for v in (dadx, dady, a0))
+            # fma(+-0, x, a0) is a0 itself for a finite nonzero a0 (a plane constant along x)
+            flat_x = bool((cx == 0).all() and (c0 != 0).all() and np.isfinite(c0).all())
             for r0 in range(0, rows, rb):
                 r1 = min(r0 + rb, rows)
-                t = tri4[r0:r1]
-                ay = cy[t]
-                so, inn, o = s_out[:r1 - r0], inner[:r1 - r0], out[j, r0:r1]
-                ax, a, si = cx[t], c0[t], s_in[:r1 - r0]
-                np.multiply(ax, x4[r0:r1], out=si, dtype=np.float64)
-                np.add(si, a, out=si)
-                np.copyto(inn, si, casting="same_kind")
-                xb = x4[r0:r1]
-                if not exact[j]:
-                    fa, fx, fc = ax.reshape(-1), xb.reshape(-1), a.reshape(-1)
+                t, xb, yb = tri4[r0:r1], x4[r0:r1], y2[r0:r1]
+                n = r1 - r0
+                si, so, o = s_in[:n], s_out[:n], out[j, r0:r1]
+                # each pixel's triangle's coefficients (indices in range: "wrap" only skips the check)
+                ayb = cy.take(t, out=ay[:n], mode="wrap")
+                inn = c0.take(t, out=inner[:n], mode="wrap")
+                if not flat_x:
+                    axb, ab = (c.take(t, out=buf[:n], mode="wrap") for c, buf in ((cx, ax), (c0, a)))
+                    np.multiply(axb, xb, out=si, dtype=np.float64)
+                    np.add(si, ab, out=si)
+                    np.copyto(inn, si, casting="same_kind")
+                if not exact[j] and not flat_x:
+                    fa, fx, fc = axb.reshape(-1), xb.reshape(-1), ab.reshape(-1)
                     _fix_flat(fa.__getitem__, fx.__getitem__, fc.__getitem__, si.reshape(-1), inn.reshape(-1),
                               tiny=not normal[j])
-                yb = y2[r0:r1]
-                np.multiply(ay[:, None, :], yb, out=so, dtype=np.float64)
+                np.multiply(ayb[:, None, :], yb, out=so, dtype=np.float64)
                 np.add(so, inn[:, None, :], out=so)
                 np.copyto(o, so, casting="same_kind")
                 if exact[j]:
                     continue
                 # (row, dy, column) -> (row, column) of the operands broadcast over dy
-                fy, fi, fyb = ay.reshape(-1), inn.reshape(-1), yb.reshape(-1)
+                fy, fi, fyb = ayb.reshape(-1), inn.reshape(-1), yb.reshape(-1)
                 half = lambda i: (i // (2 * length)) * length + i % length  # noqa: E731
                 _fix_flat(lambda i: fy[half(i)], fyb.__getitem__, lambda i: fi[half(i)], so.reshape(-1),
                           o.reshape(-1), tiny=not normal[j])

@@ -139,14 +139,6 @@ def _rows(a: np.ndarray, sel: np.ndarray) -> np.ndarray:
     return a.view(np.complex128)[:, 0][sel].view(F32).reshape(-1, 4)
 
 
-def _c_order(a: np.ndarray) -> np.ndarray:
-    """``np.ascontiguousarray`` of a 2-D array, column by column (numpy's own copy of a transposed
-    array with a short row is an order of magnitude slower)."""
-    if a.flags.c_contiguous:
-        return a
-    return np.stack([a[:, k] for k in range(a.shape[1])], axis=1)
-
-
 def _unit_rows(tc: np.ndarray, unit: int) -> np.ndarray:
     """``tc[:, unit]`` ((N, units, 4) float32) as contiguous (N, 4) rows, each copied as one 16-byte item."""
     if tc.flags.c_contiguous and tc.dtype == F32 and tc.shape[-1] == 4:
@@ -238,6 +230,7 @@ class _Grid:
             x[:, dx] += F32(dx)
         self.x4f = x.reshape(shape)
         self.y4f = np.repeat(cy.astype(F32), w).reshape(shape)
+        self.y2f = np.stack([self.y4f, self.y4f + F32(1)], axis=1)   # both rows of each cell row
         # (cell, dy, dx) -> (row pair, dy, cell in row, dx): a cell row's w coverage bytes moved as one item
         row = {2: np.uint16, 4: np.uint32}[w]
         self.cov = np.ascontiguousarray(cov.reshape(-1, w).view(row).reshape(rows, per, 2).transpose(0, 2, 1)
@@ -273,7 +266,7 @@ class _Grid:
 
     def evaluate(self, plane) -> np.ndarray:
         """(n, K) plane values (a transposed view of a (K, n) array)."""
-        v = interp.evaluate_rows(plane, self.tri4, self.x4f, self.y4f)
+        v = interp.evaluate_rows(plane, self.tri4, self.x4f, self.y4f, self.y2f)
         return v.reshape(v.shape[0], -1).T
 
 
@@ -365,7 +358,7 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
             if len(cols) == 4:
                 # all projected: a cube map's shadow reference is q * (1/q) (pipeline/fragment.py)
                 coords = np.column_stack([coords, q * rq])
-        texels[unit] = sample_unit(target, tex, state, verdict, _c_order(coords), grid.width,
+        texels[unit] = sample_unit(target, tex, state, verdict, coords, grid.width,
                                    ctx.ff.unit_lod_bias.get(unit, 0.0),
                                    seamless=seamless, packed=table is not None)
     packed = texels[units[0][0]] if table is not None else None

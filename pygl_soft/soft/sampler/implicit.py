@@ -57,7 +57,7 @@ def ftz(x: np.ndarray, inplace: bool = False) -> np.ndarray:
     if not _has_denormal(x):
         return x
     if not inplace:
-        x = x.copy()
+        x = x.copy(order="K")  # (keeps the layout: columns of an (N, 2) array stay contiguous)
     # a denormal times zero is the zero of its sign (and a zero stays itself)
     np.multiply(x, F32(0), out=x, where=np.abs(x) < _TINY)
     return x

@@ -38,6 +38,15 @@ from .state import CLAMP, CLAMP_TO_BORDER, CLAMP_TO_EDGE, LINEAR, REPEAT, Sample
 
 F32 = np.float32
 
+
+def c_order(a: np.ndarray) -> np.ndarray:
+    """``np.ascontiguousarray`` of a 2-D array, column by column (numpy's own copy of a transposed
+    array with a short row is an order of magnitude slower)."""
+    a = np.asarray(a)
+    if a.flags.c_contiguous or a.ndim != 2:
+        return np.ascontiguousarray(a)
+    return np.stack([a[:, k] for k in range(a.shape[1])], axis=1)
+
 __all__ = ["SamplerPlan", "plan_for", "linear_twin", "PROFILES"]
 
 PROFILES = ("llvmpipe", "spec")
@@ -186,6 +195,12 @@ class SamplerPlan:
         """
         n = len(coords)
         width = 256 if width is None else width
+        # texture() on the 2-D fast path reads the coordinates by column (either memory order of an
+        # (N, 2) array serves it); every other path reads them by row
+        if not (self.profile != "spec" and self.fast_2d and self.lod != "none" and lod is None and bias is None
+                and grads is None and offsets is None and self.compare_func is None and not self.aniso
+                and unit_bias == 0.0):
+            coords = c_order(coords)
         if self.profile == "spec":
             return self._sample_spec(levels, coords, lod, width, bias, grads, refs, offsets, unit_bias)
         if not levels:

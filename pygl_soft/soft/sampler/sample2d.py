@@ -163,7 +163,9 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256, pac
 
     ``packed``: where the quad-plane 8-bit path serves the lookup, return
     its (N,) uint64 texels (unorm8 codes in 16-bit lanes, before the
-    conversion to float); otherwise (N, 4) float32 as always.
+    conversion to float); otherwise (N, 4) float32 as always. ``coords``
+    may be in either memory order (N, 2): columns (s and t each contiguous)
+    are what the quad paths read.
     """
     from .implicit import expand_quads, ftz, implicit_levels, quad_rho2_grid
 
@@ -174,7 +176,7 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256, pac
             levels = [levels]
         # DAZ as _prepare, without a copy when there is no denormal (nothing
         # below writes to the coordinates)
-        coords = ftz(np.ascontiguousarray(np.asarray(coords, F32).reshape(-1, 2)))
+        coords = ftz(np.asarray(coords, F32).reshape(-1, 2))
         n = coords.shape[0]
         if n % (2 * width):
             raise ValueError("sample_2d_implicit: coords must fill whole rows of quads")
@@ -188,6 +190,7 @@ def sample_2d_implicit(levels, params, coords: np.ndarray, width: int = 256, pac
         per_quad = implicit_levels(rho2.reshape(-1), params, len(levels))
         if _quads_path(levels, params, per_quad):
             return _filter_aos_quads(levels, params, coords, width, per_quad, packed)
+        coords = np.ascontiguousarray(coords)
         expanded = {}
         sel = []
         for v in per_quad:
@@ -323,9 +326,9 @@ def _filter_aos_quads(levels, params, coords, width, per_quad, packed: bool = Fa
     rb = max(1, QUAD_BLOCK // (4 * w2))
     # each block's largest |coordinate| (NaN if one is NaN), for the
     # magic-number rounding's range check (filter8.filter_quads)
-    starts = np.arange(0, n * 2, 4 * width * rb)
-    flat = coords.reshape(-1)
-    bounds = np.maximum(np.maximum.reduceat(flat, starts), -np.minimum.reduceat(flat, starts)).tolist()
+    starts = np.arange(0, n, 2 * width * rb)
+    bounds = np.maximum.reduce([np.maximum(np.maximum.reduceat(c, starts), -np.minimum.reduceat(c, starts))
+                                for c in (coords[:, 0], coords[:, 1])]).tolist()
     rows = np.empty((rb, 2, w2, 2), np.uint64)
     scratch = {}
     lv = np.stack([l0, l1]) if blend else l0[None]
