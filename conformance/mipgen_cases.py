@@ -12,7 +12,13 @@ level 0 (so the upload conversion does not matter).
 Known inexact cases live in EXPECTED_FAILURES with their figures: the test
 checks they do not get worse and that they still fail (a fix must update
 the table).  ``PYGL_LONG=1`` widens the sweep (more sizes, every target for
-every format).  Run this file as a script for a per-case table.
+every format).  ``python -m conformance.mipgen_cases [--long] [--table]``
+prints the family's figures (``--table``: one line per case).
+
+Fresh mutable 1-D arrays with an odd width and several layers hit a Mesa
+bug (their generated levels stay in a stale resource): the model's levels
+are zeros on the blit path (``generate_mipmaps``) and go through
+``stale_1d_array_readback`` on the CPU path (pygl_soft.core.mipmap_mesa_bugs).
 """
 from __future__ import annotations
 
@@ -23,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pygl_soft.core import enums as E
+from pygl_soft.core.mipmap_mesa_bugs import stale_1d_array_readback, uses_cpu_fallback
 from pygl_soft.formats.internal import lookup
 from pygl_soft.soft.mipgen import generate_mipmaps, mipmap_path
 
@@ -363,6 +370,8 @@ def run_case(gl, case: Case, seed: int = 1) -> Figures:
         target = E.GL_TEXTURE_CUBE_MAP_POSITIVE_X if case.target == E.GL_TEXTURE_CUBE_MAP else case.target
         model = generate_mipmaps(_format(case), target, stored[0], len(stored) - 1,
                                  srgb_decode=not case.srgb_skip, immutable=case.immutable)
+        if stale_1d_array_levels(case) and uses_cpu_fallback(_format(case), not case.srgb_skip):
+            model = stale_1d_array_readback(model)  # the blit path's zeros come from generate_mipmaps
         assert len(model) == len(stored) - 1
         for mine, ref in zip(model, stored[1:]):
             assert mine.shape == ref.shape, f"{case.id}: shape {mine.shape} vs {ref.shape}"
@@ -375,6 +384,17 @@ def run_case(gl, case: Case, seed: int = 1) -> Figures:
             if diff.size and not same.all():
                 max_diff = max(max_diff, float(np.nanmax(np.where(same, 0, np.nan_to_num(diff, nan=np.inf)))))
     return Figures(compared, exact, max_diff)
+
+
+def stale_1d_array_levels(case: Case) -> bool:
+    """Does Mesa leave this fresh texture's generated levels in a stale resource?
+
+    A mutable 1-D array with more than one layer and an odd width, uploaded
+    with the default MIN_FILTER and MAX_LEVEL (no mip chain allocated with
+    level 0): see :mod:`pygl_soft.core.mipmap_mesa_bugs`.
+    """
+    w, layers, _ = _dims(case.target, case.size)
+    return case.target == E.GL_TEXTURE_1D_ARRAY and not case.immutable and layers > 1 and w % 2 == 1
 
 
 def _format(case: Case):
@@ -396,6 +416,9 @@ def _sizes(long: bool):
         E.GL_TEXTURE_CUBE_MAP_ARRAY: [(5, 5, 12)] + ([(16, 16, 6)] if long else []),
     }
     return sizes_2d, target_sizes
+_CPU_FALLBACK_NAMES = ("SLUMINANCE8", "SLUMINANCE8_ALPHA8", "SR8", "SRG8", "RGB9_E5")
+_STALE_1D_SIZES = [(7, 1), (7, 2), (13, 3), (13, 5), (15, 2), (9, 5), (3, 3), (33, 2), (8, 3), (16, 5),
+                   (2, 2), (64, 1)]
 TARGET_FORMATS = ["RGBA8", "RGBA32F", "RGB565", "SRGB8_ALPHA8", "SLUMINANCE8", "RGB9_E5",
                   "RGBA16F", "DEPTH_COMPONENT24"]
 
@@ -421,6 +444,23 @@ def cases(long: bool = LONG):
     for name in ("RGBA8", "RGBA32F", "SLUMINANCE8"):
         out.append(Case(name, E.GL_TEXTURE_1D_ARRAY, (7, 3), immutable=True))
         out.append(Case(name, E.GL_TEXTURE_1D_ARRAY, (7, 3)))
+    # the stale 1-D array levels on the CPU path (scrambled) and the blit path
+    # (zeros): odd and even widths, 1, 2, 3 and 5 layers
+    seen = {c.id for c in out}
+    for name in _CPU_FALLBACK_NAMES + ("RGBA8", "RGBA16F"):
+        for size in _STALE_1D_SIZES:
+            for immutable in (False, True) if size == (13, 5) else (False,):
+                case = Case(name, E.GL_TEXTURE_1D_ARRAY, size, immutable=immutable)
+                if case.id not in seen:
+                    out.append(case)
+                    seen.add(case.id)
+        # 2-D and cube-map arrays take the same allocation path and are not hit
+        for target, size in ((E.GL_TEXTURE_2D_ARRAY, (7, 5, 3)), (E.GL_TEXTURE_2D_ARRAY, (13, 3, 2)),
+                             (E.GL_TEXTURE_2D_ARRAY, (5, 1, 5)), (E.GL_TEXTURE_CUBE_MAP_ARRAY, (5, 5, 12))):
+            case = Case(name, target, size)
+            if case.id not in seen:
+                out.append(case)
+                seen.add(case.id)
     out.append(Case("RGBA8", E.GL_TEXTURE_2D, (33, 20), immutable=True))
     for name in ("SRGB8_ALPHA8", "SRGB8", "SLUMINANCE8", "SLUMINANCE8_ALPHA8"):
         out.append(Case(name, E.GL_TEXTURE_2D, (33, 20), srgb_skip=True))
@@ -430,11 +470,44 @@ def cases(long: bool = LONG):
 CASES = cases()
 
 #: Known inexact cases: id -> (exact share, max difference, reason).
-EXPECTED_FAILURES = {
-    "SLUMINANCE8/1D_ARRAY/7x3": (
-        0.75, 46.0,
-        "Mesa 22.3 bug: a mutable 1D array with an odd base width and several layers gets "
-        "scrambled levels from the CPU fallback (the blit path gives zeros, which is modelled)"),
-}
+EXPECTED_FAILURES: dict = {}
 
 
+
+
+def main(argv=None) -> int:
+    """``python -m conformance.mipgen_cases [--long] [--table]``: the family's figures.
+
+    Prints every inexact case (and with ``--table`` every case), then the
+    totals; returns 1 if a case not in EXPECTED_FAILURES is inexact.
+    """
+    import argparse
+
+    from pygl_soft.reference import fresh_mesa
+
+    parser = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
+    parser.add_argument("--long", action="store_true", default=LONG, help="the long sweep (PYGL_LONG=1)")
+    parser.add_argument("--table", action="store_true", help="one line per case")
+    args = parser.parse_args(argv)
+    gl = fresh_mesa()
+    all_cases = cases(args.long)
+    compared = exact = exact_cases = new = 0
+    for case in all_cases:
+        figures = run_case(gl, case)
+        compared += figures.compared
+        exact += figures.exact
+        exact_cases += figures.exact == figures.compared
+        inexact = figures.exact != figures.compared
+        if inexact and case.id not in EXPECTED_FAILURES:
+            new += 1
+        if args.table or inexact:
+            tag = "" if not inexact else ("  expected failure" if case.id in EXPECTED_FAILURES else "  NEW")
+            print(f"{case.id:48s} {figures}{tag}")
+    print(f"{'long sweep' if args.long else 'default slice'}: {exact_cases}/{len(all_cases)} cases exact, "
+          f"{exact}/{compared} stored values exact, {len(EXPECTED_FAILURES)} expected failures, "
+          f"{new} new inexact")
+    return 1 if new else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

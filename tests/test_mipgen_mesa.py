@@ -9,6 +9,8 @@ conformance command also runs.
 """
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 import pytest
 
@@ -127,6 +129,118 @@ def test_generate_mipmap_parameter(mesa_clean, name, size):
     model = generate_mipmaps(f, E.GL_TEXTURE_2D, stored[0], len(stored) - 1)
     for mine, ref in zip(model, stored[1:]):
         assert np.array_equal(mine.view(np.uint8), ref.view(np.uint8))
+
+
+# ------------------------------------------------------------ the emulator, stale 1-D array levels
+_1D = E.GL_TEXTURE_1D_ARRAY
+_PRESETS = {  # texture parameters set before the level-0 upload
+    "default": [],
+    "min-lml": [(E.GL_TEXTURE_MIN_FILTER, E.GL_LINEAR_MIPMAP_LINEAR)],  # allocate_full_mipmap: chain
+    "min-linear": [(E.GL_TEXTURE_MIN_FILTER, E.GL_LINEAR)],
+    "max-level-3": [(E.GL_TEXTURE_MAX_LEVEL, 3)],  # allocate_full_mipmap: chain
+    "max-level-1": [(E.GL_TEXTURE_MAX_LEVEL, 1)],
+    "generate-mipmap": [(E.GL_GENERATE_MIPMAP, E.GL_TRUE)],  # the upload generates (full chain)
+}
+
+
+def _emulate_1d_array(gl, soft, name, size, preset, twice, sub_level1=False):
+    """Run the same calls on Mesa (``soft`` False) or pygl_soft; every level's bytes."""
+    ifmt_enum, fmt, typ, kind = FORMATS[name]
+    w, layers = size
+    data = np.ascontiguousarray(_random_client(np.random.default_rng(3), kind, fmt, typ, w * layers))
+    tex = 1 if soft else int(gl.glGenTextures(1))
+    gl.glBindTexture(_1D, tex)
+    try:
+        gl.glPixelStorei(E.GL_UNPACK_ALIGNMENT, 1)
+        gl.glPixelStorei(E.GL_PACK_ALIGNMENT, 1)
+        for pname, value in _PRESETS[preset]:
+            gl.glTexParameteri(_1D, pname, value)
+        if soft:
+            gl.glTexImage2D(_1D, 0, ifmt_enum, w, layers, 0, fmt, typ, data)
+        else:
+            _upload(gl, _1D, 0, ifmt_enum, w, layers, 1, fmt, typ, data)
+        for i in range(1 + twice):
+            gl.glGenerateMipmap(_1D)
+            if sub_level1 and i == 0:  # texels 1-2 of level 1, every layer
+                patch = np.ascontiguousarray(data.reshape(layers, w, -1)[:, -2:][::-1])
+                if soft:
+                    gl.glTexSubImage2D(_1D, 1, 1, 0, 2, layers, fmt, typ, patch)
+                else:
+                    from OpenGL.raw.GL.VERSION.GL_1_1 import glTexSubImage2D
+                    glTexSubImage2D(_1D, 1, 1, 0, 2, layers, fmt, typ, patch.ctypes.data_as(ctypes.c_void_p))
+        assert gl.glGetError() == 0
+        out, level = [], 0
+        while True:
+            if soft:
+                lw = int(gl.glGetTexLevelParameteriv(_1D, level, E.GL_TEXTURE_WIDTH))
+                if lw == 0:
+                    break
+                buf = np.zeros((layers, lw) + data.shape[1:], data.dtype)
+                gl.glGetTexImage(_1D, level, fmt, typ, buf)
+            else:
+                buf = _read_level(gl, _1D, level, fmt, typ)
+                if buf is None:
+                    break
+            out.append(buf.tobytes())
+            level += 1
+        return out
+    finally:
+        if not soft:
+            gl.glDeleteTextures([tex])
+        gl.glPixelStorei(E.GL_UNPACK_ALIGNMENT, 4)
+        gl.glPixelStorei(E.GL_PACK_ALIGNMENT, 4)
+
+
+@pytest.mark.parametrize("twice", [False, True], ids=["once", "twice"])
+@pytest.mark.parametrize("preset", list(_PRESETS))
+@pytest.mark.parametrize("size", [(13, 2), (7, 5), (8, 3), (7, 1)], ids=lambda s: "x".join(map(str, s)))
+@pytest.mark.parametrize("name", ["SLUMINANCE8", "SRG8", "RGB9_E5", "LUMINANCE8", "RGBA16F"])
+def test_emulator_1d_array_levels(mesa_clean, soft, name, size, preset, twice):
+    """pygl_soft's glGenerateMipmap on 1-D arrays reads back as Mesa's, byte for byte.
+
+    Where Mesa leaves the levels in a stale resource (odd width, several
+    layers, no chain allocated with level 0) they read as zeros on the blit
+    path and scrambled on the CPU path; a MIN_FILTER with mipmaps or a
+    MAX_LEVEL set before the upload allocates the chain and avoids it.
+    """
+    ref = _emulate_1d_array(mesa_clean, False, name, size, preset, twice)
+    mine = _emulate_1d_array(soft, True, name, size, preset, twice)
+    assert len(mine) == len(ref)
+    assert mine == ref
+
+
+@pytest.mark.parametrize("size", [(13, 2), (8, 3)], ids=lambda s: "x".join(map(str, s)))
+@pytest.mark.parametrize("name", ["SLUMINANCE8", "LUMINANCE8"])
+def test_emulator_1d_array_subimage_into_stale_level(mesa_clean, soft, name, size):
+    """glTexSubImage into a stale level 1 writes the rows levels 2, 3... share
+    too, and a second blit glGenerateMipmap leaves them (it renders into the
+    object's resource); the CPU path rewrites them from level 0."""
+    ref = _emulate_1d_array(mesa_clean, False, name, size, "default", True, sub_level1=True)
+    mine = _emulate_1d_array(soft, True, name, size, "default", True, sub_level1=True)
+    assert mine == ref
+
+
+def test_stale_readback_shows_the_smallest_level_reaching_each_texel():
+    """The measured 13-texel pattern: level 1 reads [L3[0], L2[1], L2[2], L1[3], L1[4], L1[5]]."""
+    from pygl_soft.core.mipmap_mesa_bugs import stale_1d_array_readback
+
+    levels = [np.full((1, 2, w, 1), lvl, np.uint8) for lvl, w in ((1, 6), (2, 3), (3, 1))]
+    out = stale_1d_array_readback(levels)
+    assert out[0][0, 0, :, 0].tolist() == [3, 2, 2, 1, 1, 1]
+    assert out[1][0, 1, :, 0].tolist() == [3, 2, 2]
+    assert out[2][0, 0, :, 0].tolist() == [3]
+
+
+@pytest.mark.parametrize("srgb_decode", [True, False])
+def test_cpu_fallback_agrees_with_the_device(srgb_decode):
+    """core's blit-or-CPU decision is the one the soft device filters by."""
+    from pygl_soft.core.mipmap_mesa_bugs import uses_cpu_fallback
+
+    for name, (ifmt_enum, fmt, typ, _) in FORMATS.items():
+        f = lookup(ifmt_enum, fmt, typ)
+        path = mipmap_path(f, srgb_decode)
+        if path != "none":
+            assert uses_cpu_fallback(f, srgb_decode) == path.startswith("cpu"), name
 
 
 if __name__ == "__main__":  # a per-case table: python tests/test_mipgen_mesa.py

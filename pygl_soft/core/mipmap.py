@@ -3,11 +3,14 @@
 Validation follows Mesa's ``genmipmap.c`` (``_mesa_GenerateMipmap``,
 ``generate_texture_mipmap``) and the level range ``st_generate_mipmap``
 (``state_tracker/st_gen_mipmap.c``) computes; the texels come from the
-device (``ctx.device.generate_mipmaps``), which filters as llvmpipe does.
+device (``ctx.device.generate_mipmaps``), which filters as llvmpipe does,
+and land where Mesa's blit or CPU path puts them (:mod:`.mipmap_mesa_bugs`:
+a mutable 1-D array's stale levels read as zeros or scrambled).
 """
 from __future__ import annotations
 
 from . import enums as E
+from . import mipmap_mesa_bugs as bugs
 from . import targets as T
 from .entry import entry
 from .errors import invalid_enum, invalid_operation
@@ -37,8 +40,9 @@ def generate(ctx, tex, faces) -> None:
 
     As Mesa does: the missing levels get images (``_mesa_prepare_mipmap_levels``,
     allocated as for a full chain), the texture is finalized so that every
-    level lives in the object's resource, and the device filters level after
-    level into it. A texture with no resource of its own generates nothing.
+    level lives in the object's resource (except the 1-D array levels Mesa's
+    finalize leaves out), and the device filters level after level into it.
+    A texture with no resource of its own generates nothing.
     """
     from . import residency
 
@@ -62,14 +66,22 @@ def generate(ctx, tex, faces) -> None:
                 img = TextureImage(w, h, d, 0, src.internal_format, src.fmt, level, face, tex)
                 tex.images[face][level] = img
                 residency.allocate(tex, img, full=True)
+        before = bugs.snapshot(tex, [face], base, last)
         residency.finalize(tex, last)
+        kept = bugs.keep_unpulled_levels(tex, before)  # Mesa's stale 1-D array levels
+        srgb_decode = tex.sampler.srgb_decode != E.GL_SKIP_DECODE_EXT
+        # The device filters the chain; where each level lands (the stale
+        # 1-D array levels above) is decided here from the residency, so the
+        # device is asked for the plain chain (immutable=True: no quirk).
         levels = ctx.device.generate_mipmaps(src.fmt, tex.target, src.data, last - base,
-                                             srgb_decode=tex.sampler.srgb_decode != E.GL_SKIP_DECODE_EXT,
-                                             immutable=tex.immutable_format)
+                                             srgb_decode=srgb_decode, immutable=True)
+        cpu = bugs.uses_cpu_fallback(src.fmt, srgb_decode)
         for offset, data in enumerate(levels, start=1):
             img = tex.images[face][base + offset]
-            img.resource = tex.resource
-            img.data[...] = data
+            if (face, base + offset) not in kept:
+                img.resource = tex.resource
+            # in order: the CPU path's levels may share memory (mipmap_mesa_bugs)
+            bugs.store_level(tex, img, data, cpu)
         ctx.on_texture_changed(tex, face, None)
 
 
