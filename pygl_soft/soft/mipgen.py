@@ -28,11 +28,13 @@ Targets: 1D and 2D images, cube faces, and each layer of 1D / 2D / cube-map
 arrays are filtered as 2D images (layers do not shrink); 3D levels are one
 trilinear blit per destination slice (:func:`.blitquad.layer_coords_3d`).
 
-Mesa quirk reproduced: a *mutable* GL_TEXTURE_1D_ARRAY with more than one
-layer and an odd base width gets all-zero generated levels on the blit path
-(any previous contents of those levels are lost too); glTexStorage textures
-are unaffected.  (On the CPU path the levels come out scrambled instead;
-that is not modelled.)
+Where the levels land is not decided here: a *mutable* GL_TEXTURE_1D_ARRAY
+with more than one layer and an odd base width keeps its generated levels in
+a stale resource (zeros on the blit path, levels written over each other on
+the CPU path), which :mod:`pygl_soft.core.mipmap_mesa_bugs` models from the
+texture's residency; the emulator's glGenerateMipmap asks for the plain chain
+(``immutable=True``). The ``immutable=False`` zeros rule below serves the
+conformance model's blit-path cases.
 """
 from __future__ import annotations
 
