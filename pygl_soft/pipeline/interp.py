@@ -252,15 +252,15 @@ def _exact_columns(plane, xmax: float, ymax: float) -> tuple:
     return ok.all(axis=0), normal.all(axis=0)
 
 
-def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray, y2: np.ndarray | None = None
-                  ) -> np.ndarray:
+def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray, y2: np.ndarray | None = None,
+                  extent: tuple | None = None) -> np.ndarray:
     """(K, R, 2, L) float32 plane values over rows of 4x2 pixel groups laid side by side.
 
     ``plane`` holds (T, K) arrays (:func:`planes_batch`); ``tri4``, ``x4``,
     ``y4`` are (R, L) arrays giving, for each pixel of a group's first row,
     its triangle and framebuffer column and row (float32); the second row
     is the next framebuffer row (``y2``, optional: the (R, 2, L) rows
-    ``y4, y4 + 1``). The values are :func:`evaluate`'s,
+    ``y4, y4 + 1``; ``extent``, optional: ``(x4.max(), y4.max() + 1)``). The values are :func:`evaluate`'s,
     ``fma(dady, y, fma(dadx, x, a0))``: the inner fma once per pixel of the
     first rows, the outer once per pixel; a plane column and a few rows at
     a time, so that the float64 scratch stays in cache.
@@ -268,8 +268,9 @@ def evaluate_rows(plane, tri4: np.ndarray, x4: np.ndarray, y4: np.ndarray, y2: n
     a0, dadx, dady = (np.asarray(v, F32) for v in plane)
     k = a0.shape[1]
     rows, length = tri4.shape
-    exact, normal = (_exact_columns(plane, float(x4.max()), float(y4.max()) + 1) if rows
-                     else (np.ones(k, bool), np.ones(k, bool)))
+    if rows and extent is None:
+        extent = (float(x4.max()), float(y4.max()) + 1)
+    exact, normal = _exact_columns(plane, *extent) if rows else (np.ones(k, bool), np.ones(k, bool))
     if y2 is None:
         y2 = np.stack([y4, y4 + F32(1)], axis=1)                    # (R, 2, L)
     rb = max(1, FMA_BLOCK // (2 * length))

@@ -231,6 +231,7 @@ class _Grid:
         self.x4f = x.reshape(shape)
         self.y4f = np.repeat(cy.astype(F32), w).reshape(shape)
         self.y2f = np.stack([self.y4f, self.y4f + F32(1)], axis=1)   # both rows of each cell row
+        self.extent = (float(cx.max()) + w - 1, float(cy.max()) + 1)     # the largest pixel x and y
         # (cell, dy, dx) -> (row pair, dy, cell in row, dx): a cell row's w coverage bytes moved as one item
         row = {2: np.uint16, 4: np.uint32}[w]
         self.cov = np.ascontiguousarray(cov.reshape(-1, w).view(row).reshape(rows, per, 2).transpose(0, 2, 1)
@@ -266,7 +267,7 @@ class _Grid:
 
     def evaluate(self, plane) -> np.ndarray:
         """(n, K) plane values (a transposed view of a (K, n) array)."""
-        v = interp.evaluate_rows(plane, self.tri4, self.x4f, self.y4f, self.y2f)
+        v = interp.evaluate_rows(plane, self.tri4, self.x4f, self.y4f, self.y2f, self.extent)
         return v.reshape(v.shape[0], -1).T
 
 
@@ -318,9 +319,29 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
     grid = _Grid.of_groups(tri, gx, gy, cov, quads)
     n = grid.n
     oow = p[:, :, 3:4]
-    w_eval = grid.evaluate(interp.planes_batch(terms, oow))
+    const_color, const_tc = const
+    # the perspective-correct inputs evaluated at once (one set of checks and buffers; the columns
+    # are independent): 1/w, then the smooth colour and each unit's (s, t, r[, q]) over w
+    inputs = {}
+    if const_color is None and not flat:
+        inputs["color"] = rows(colors)
+    used = {}
+    for unit, (target, tex, state, verdict) in units:
+        used[unit] = cols = _used_coords(target, tex, state, verdict)
+        if unit not in const_tc:  # (filter_fp_input_mask: a constant coordinate is the current one)
+            vals = rows(tc[unit])[:, :, cols]
+            # q = 1 at every vertex (glTexCoord2f): q's plane is 1/w's (1 * oow == oow), its values w_eval's
+            inputs[unit] = vals[..., :-1] if np.all(vals[..., -1] == 1) else vals
+    with np.errstate(all="ignore"):
+        planes = np.concatenate([oow] + [v * oow for v in inputs.values()], axis=2)
+    values = grid.evaluate(interp.planes_batch(terms, planes))
+    w_eval = values[:, :1]
     with np.errstate(all="ignore"):
         r = F32(1) / w_eval
+        at, k = {}, 1
+        for key, v in inputs.items():
+            at[key] = values[:, k:k + v.shape[2]] * r
+            k += v.shape[2]
 
     def smooth(values):  # (T, 3, K) vertex values -> (n, K) perspective-correct at the fragments
         with np.errstate(all="ignore"):
@@ -329,29 +350,24 @@ def _shade(ctx, s, front, tri, gx, gy, cov, quads, seamless, win, colors, tc, un
     def provoking(values):  # the last vertex's values, per fragment
         return values[s.order[:, 2]][grid.per_cell(grid.tri)]
 
-    const_color, const_tc = const
     if const_color is not None:  # filter_fp_input_mask: the current colour, a constant
         color = np.broadcast_to(np.asarray(const_color, F32), (n, 4))
     elif flat:
         color = provoking(colors)
     else:
-        color = smooth(rows(colors))
+        color = at["color"]
     texels = {}
     for unit, (target, tex, state, verdict) in units:
-        cols = _used_coords(target, tex, state, verdict)
+        cols = used[unit]
         if unit in const_tc:  # filter_fp_input_mask: the current coordinate, a constant
             st = np.broadcast_to(np.asarray(const_tc[unit], F32)[cols], (n, len(cols)))
             st, q = st[:, :-1], st[:, -1]
+        elif at[unit].shape[1] < len(cols):  # q = 1 at every vertex
+            st = at[unit]
+            with np.errstate(all="ignore"):
+                q = w_eval[:, 0] * r[:, 0]
         else:
-            vals = rows(tc[unit])[:, :, cols]
-            if np.all(vals[..., -1] == 1):
-                # q = 1 at every vertex (glTexCoord2f): q's plane is 1/w's (1 * oow == oow), its values w_eval's
-                st = smooth(vals[..., :-1])
-                with np.errstate(all="ignore"):
-                    q = w_eval[:, 0] * r[:, 0]
-            else:
-                st = smooth(vals)
-                st, q = st[:, :-1], st[:, -1]
+            st, q = at[unit][:, :-1], at[unit][:, -1]
         with np.errstate(all="ignore"):
             rq = F32(1) / q
             coords = st * rq[:, None]
