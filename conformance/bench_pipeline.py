@@ -7,7 +7,11 @@ glClear, the draw, glReadPixels) and issued through both devices:
 time is the draw plus the read-back (glReadPixels waits for llvmpipe to
 finish); each device's time is the median of ``repeat`` frames, after one
 warm-up frame, the two devices' frames alternating so that the machine's
-load moves both alike. Every benchmark also compares the last frame's two
+load moves both alike. On a shared machine the load still moves them apart
+now and then, so two steadier figures come with the ratio of medians: the
+ratio of the fastest frames (best of ``repeat``, what each device does when
+nothing else runs) and the median of the ratios of each soft frame to the
+Mesa frame that follows it. Every benchmark also compares the last frame's two
 images pixel by pixel: a fast wrong image is worthless.
 
 Benchmarks:
@@ -228,6 +232,8 @@ def bench(name: str, repeat: int = 5) -> dict:
     exact, max_diff, worst, _ = compare(bytes(ours), bytes(theirs), SIZE, SIZE)
     soft, mesa = float(np.median(soft_t)), float(np.median(mesa_t))
     return {"name": name, "soft_ms": 1e3 * soft, "mesa_ms": 1e3 * mesa, "ratio": soft / mesa,
+            "ratio_best": min(soft_t) / min(mesa_t),
+            "ratio_paired": float(np.median(np.asarray(soft_t) / np.asarray(mesa_t))),
             "soft_ms_all": [1e3 * t for t in soft_t], "mesa_ms_all": [1e3 * t for t in mesa_t],
             "pixels": SIZE * SIZE, "exact": exact, "exact_share": exact / (SIZE * SIZE), "max_diff": max_diff,
             "worst": worst, "errors": errors}
@@ -238,6 +244,8 @@ def run(repeat: int = 5, only=None) -> dict:
 
     Each figures dict holds ``soft_ms`` / ``mesa_ms`` (medians over
     ``repeat`` frames of draw + glReadPixels), ``ratio`` (soft / mesa),
+    ``ratio_best`` (fastest frame against fastest frame), ``ratio_paired``
+    (the median of the frame-by-frame ratios),
     ``exact_share`` (the share of pixel-identical pixels of the last
     frame), ``max_diff`` and the per-frame times.
     """
@@ -251,7 +259,7 @@ def main(repeat: int = 5, only=None) -> dict:
         f = bench(name, repeat)
         figures[name] = f
         print(f"{name:16s} soft {f['soft_ms']:9.1f} ms  mesa {f['mesa_ms']:7.1f} ms  ratio {f['ratio']:7.1f}x  "
-              f"exact {f['exact']}/{f['pixels']} ({100 * f['exact_share']:.3f}%) max diff {f['max_diff']}"
+              f"(best {f['ratio_best']:.1f}x, paired {f['ratio_paired']:.1f}x)  exact {f['exact']}/{f['pixels']} ({100 * f['exact_share']:.3f}%) max diff {f['max_diff']}"
               + (f" errors {f['errors']}" if any(f["errors"]) else ""), flush=True)
     return figures
 

@@ -128,7 +128,8 @@ def run_pipeline_bench(repeat: int) -> list:
         r = FamilyResult(f"bench:{name}", cases=repeat, compared=fig["pixels"], agreed=fig["exact"],
                          soft_seconds=fig["soft_ms"] / 1e3, mesa_seconds=fig["mesa_ms"] / 1e3)
         r.notes = (f"median of {repeat} frames: pygl_soft {fig['soft_ms']:.1f} ms, Mesa {fig['mesa_ms']:.1f} ms, "
-                   f"ratio {fig['ratio']:.1f}x (goal 10x); max diff {fig['max_diff']}")
+                   f"ratio {fig['ratio']:.1f}x (goal 10x; best frames {fig['ratio_best']:.1f}x, frame by frame "
+                   f"{fig['ratio_paired']:.1f}x); max diff {fig['max_diff']}")
         if fig["exact"] != fig["pixels"]:
             r.mismatches.append((name, f"{fig['exact']}/{fig['pixels']} exact, max diff {fig['max_diff']}", "NEW"))
         out.append(r)
