@@ -95,18 +95,21 @@ def test_ftz_equals_flush_denormals():
     assert ftz(normal) is normal  # nothing to flush: no copy
 
 
-@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("seed", range(12))
 def test_rho2_grid_equals_the_flush_every_step_formula(seed):
+    # scales from 1e-40 to 1e2 (differences whose squares are denormal among them: the exact
+    # fallback), special values, both memory orders of the (N, 2) coordinates
     rng = np.random.default_rng(seed)
     width = 32
     base = (rng.standard_normal((width * 8, 2)) * 10.0 ** rng.integers(-40, 3)).astype(F32)
     if seed % 2:
         base = _special_floats(rng, width * 8)
-    for size in [(256, 256), (64, 8), (1, 1)]:
+    for size in [(256, 256), (64, 8), (1, 1), (16384, 2)]:
         with np.errstate(invalid="ignore", over="ignore"):
-            assert _same_bits(quad_rho2_grid(base, width, size), _ref_rho2_grid(base, width, size))
-            assert _same_bits(quad_rho2_grid(ftz(base), width, size, flushed=True),
-                              _ref_rho2_grid(base, width, size))
+            want = _ref_rho2_grid(base, width, size)
+            assert _same_bits(quad_rho2_grid(base, width, size), want)
+            assert _same_bits(quad_rho2_grid(ftz(base), width, size, flushed=True), want)
+            assert _same_bits(quad_rho2_grid(np.asfortranarray(ftz(base)), width, size, flushed=True), want)
 
 
 @pytest.mark.parametrize("rows", [(0, 24), (200, 232), (488, 512)])

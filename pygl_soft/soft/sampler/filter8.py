@@ -48,6 +48,9 @@ def cvt_i32(x: np.ndarray) -> np.ndarray:
     outside the int32 range (and NaN) give the "integer indefinite" INT32_MIN.
     ``x`` must already be integral; returns int64."""
     with np.errstate(invalid="ignore"):
+        x = np.asarray(x)
+        if x.size and np.abs(x).max() < 2.0 ** 31:  # (False with a NaN) every value converts as it is
+            return x.astype(np.int64)
         bad = ~(np.abs(x) < F32(2.0 ** 31))
         # (np.copyto with a mask: np.where with a scalar costs ~4 ns a sample)
         y = np.array(x)

@@ -67,6 +67,7 @@ def quad_rho2_grid(coords: np.ndarray, width: int, size, flushed: bool = False) 
     """(rows / 2, width / 2) float32 rho^2, one per 2x2 quad; N a multiple of 2 * width.
 
     ``flushed``: the caller has already flushed denormal coordinates (DAZ).
+    ``coords`` (N, 2) may be in either memory order.
     """
     W, H = size
     c = np.asarray(coords, F32).reshape(-1, width, 2)
@@ -74,12 +75,30 @@ def quad_rho2_grid(coords: np.ndarray, width: int, size, flushed: bool = False) 
         c = ftz(c)
     # s and t apart: (rows / 2, width / 2) views with long inner loops
     s, t = c[..., 0], c[..., 1]
+    s_tl, t_tl = s[0::2, 0::2], t[0::2, 0::2]
+    # ddx = TR - TL, ddy = BL - TL, scaled: fl(W*ds), fl(H*dt), then squared
+    v = np.empty((4,) + s_tl.shape, F32)
+    for k, (u, tl, size_k) in enumerate(((s[0::2, 1::2], s_tl, W), (t[0::2, 1::2], t_tl, H),
+                                         (s[1::2, 0::2], s_tl, W), (t[1::2, 0::2], t_tl, H))):
+        np.subtract(u, tl, out=v[k])
+        np.multiply(v[k], F32(size_k), out=v[k])
+    np.multiply(v, v, out=v)
+    # the JIT flushes denormals after each operation (FTZ / DAZ). Only a square can be one: a
+    # denormal difference times an integer size <= 2^14 is below 2^-112, whose square is 0 either
+    # way, and a sum of two non-negative normal or zero values is not one. So the flushes change
+    # nothing unless a square is a denormal, and then they are redone exactly.
+    if _has_denormal(v):
+        return _quad_rho2_ftz(s, t, W, H)
+    a = np.add(v[0], v[1], out=v[0])
+    b = np.add(v[2], v[3], out=v[2])
+    # x86 maxps: a NaN rho_x gives rho_y (measured)
+    return np.where(a > b, a, b).astype(F32)
 
+
+def _quad_rho2_ftz(s, t, W, H) -> np.ndarray:
+    """:func:`quad_rho2_grid` with every intermediate flushed (its exact form where squares are denormal)."""
     def sq(d0, d1):
-        # fl(W*ds)^2 + fl(H*dt)^2 with the JIT's FTZ after each operation;
-        # only the differences and the squares can be denormal: a normal or
-        # zero d times an integer size >= 1 is not, nor a sum of two
-        # non-negative normal or zero values
+        # fl(W*ds)^2 + fl(H*dt)^2 with the JIT's FTZ after each operation
         v0 = np.multiply(ftz(d0, True), F32(W), out=d0)
         v1 = np.multiply(ftz(d1, True), F32(H), out=d1)
         v0 = ftz(np.multiply(v0, v0, out=v0), True)
@@ -87,10 +106,8 @@ def quad_rho2_grid(coords: np.ndarray, width: int, size, flushed: bool = False) 
         return np.add(v0, v1, out=v0)
 
     s_tl, t_tl = s[0::2, 0::2], t[0::2, 0::2]
-    # ddx = TR - TL, ddy = BL - TL
     a = sq(s[0::2, 1::2] - s_tl, t[0::2, 1::2] - t_tl)
     b = sq(s[1::2, 0::2] - s_tl, t[1::2, 0::2] - t_tl)
-    # x86 maxps: a NaN rho_x gives rho_y (measured)
     return np.where(a > b, a, b).astype(F32)
 
 
@@ -148,7 +165,7 @@ def implicit_levels(rho2: np.ndarray, params: SamplerParams, n_levels: int):
     # below the first level: first, frac 0; at or past the last: last, frac 0
     # (np.clip and masked np.copyto rather than np.where with scalars)
     edge = (l0 < first) | (l0 >= last)
-    l0 = np.clip(l0, first, last)
+    np.minimum(np.maximum(l0, first, out=l0), last, out=l0)   # (np.clip costs more on small arrays)
     l1 = l0 + 1
     np.copyto(l1, l0, where=edge)
     np.copyto(frac, F32(0), where=edge)
