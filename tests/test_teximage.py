@@ -183,3 +183,51 @@ def test_explain_texture(soft):
     soft.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_LINEAR)
     text = pygl_soft.explain_texture(1)
     assert "is complete" in text and "4x4 GL_RGBA8" in text
+
+
+_GENERIC_COMPRESSED = [E.GL_COMPRESSED_RGB, E.GL_COMPRESSED_RGBA, E.GL_COMPRESSED_ALPHA, E.GL_COMPRESSED_LUMINANCE,
+                       E.GL_COMPRESSED_LUMINANCE_ALPHA, E.GL_COMPRESSED_INTENSITY, E.GL_COMPRESSED_SRGB,
+                       E.GL_COMPRESSED_SRGB_ALPHA, E.GL_COMPRESSED_SLUMINANCE, E.GL_COMPRESSED_SLUMINANCE_ALPHA]
+_SPECIFIC_COMPRESSED = [E.GL_COMPRESSED_RED, E.GL_COMPRESSED_RG, E.GL_COMPRESSED_RGB_S3TC_DXT1_EXT,
+                        E.GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, E.GL_COMPRESSED_RED_RGTC1, E.GL_COMPRESSED_RG_RGTC2,
+                        E.GL_COMPRESSED_RGBA_BPTC_UNORM, E.GL_COMPRESSED_RGB_BPTC_UNSIGNED_FLOAT]
+_ETC2 = [E.GL_COMPRESSED_RGB8_ETC2, E.GL_COMPRESSED_RGBA8_ETC2_EAC, E.GL_COMPRESSED_R11_EAC]
+
+
+def test_compressed_internal_formats(soft, mesa_clean):
+    """Compressed internal formats: what Mesa answers, and pygl_soft's NotImplementedError (nothing changed).
+
+    Measured: glTexImage2D and glCopyTexImage2D take the generic, S3TC, RGTC and
+    BPTC formats with no error and refuse ETC2 / EAC with GL_INVALID_OPERATION;
+    glTexStorage2D takes all but the generic ALPHA ... SLUMINANCE_ALPHA ones
+    (GL_INVALID_ENUM, which pygl_soft gives too; COMPRESSED_RED and RG are taken).
+    """
+    from pygl_soft.reference import fresh_mesa
+    from pygl_soft.reference.calls import call
+    import pygl_soft
+
+    gl = fresh_mesa(16, 16)
+    pygl_soft.create_context(16, 16)
+    data = bytes(range(256))
+    for internal in _GENERIC_COMPRESSED + _SPECIFIC_COMPRESSED + _ETC2:
+        calls = [("glTexImage2D", E.GL_TEXTURE_2D, 0, internal, 8, 8, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data),
+                 ("glCopyTexImage2D", E.GL_TEXTURE_2D, 0, internal, 0, 0, 8, 8, 0),
+                 ("glTexStorage2D", E.GL_TEXTURE_2D, 1, internal, 8, 8)]
+        for k, (name, *args) in enumerate(calls):
+            call(gl, "glBindTexture", (E.GL_TEXTURE_2D, 30 + k))
+            call(gl, name, tuple(args))
+            err = int(gl.glGetError())
+            gl.glDeleteTextures([30 + k])
+            storage_enum = name == "glTexStorage2D" and internal in _GENERIC_COMPRESSED
+            expect = E.GL_INVALID_ENUM if storage_enum else (
+                E.GL_INVALID_OPERATION if internal in _ETC2 and name != "glTexStorage2D" else 0)
+            assert err == expect, (hex(internal), name)
+            soft.glBindTexture(E.GL_TEXTURE_2D, 30 + k)
+            if storage_enum:
+                getattr(soft, name)(*args)
+                assert int(soft.glGetError()) == E.GL_INVALID_ENUM
+                continue
+            with pytest.raises(NotImplementedError, match=f"0x{internal:04X}"):
+                getattr(soft, name)(*args)
+            assert int(soft.glGetError()) == 0
+            assert int(soft.glGetTexLevelParameteriv(E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_WIDTH)) == 0

@@ -194,6 +194,14 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
                 r = (z * np.float32(2.0 ** 31)).astype(np.float64).astype(np.uint64)
                 d = ((r << np.uint64(1)) - (r >> np.uint64(31))) & np.uint64(0xFFFFFFFF)
             stored[:, :1] = d.astype(stored.dtype)
+        if "S" in fmt.channel_names:
+            # st_get_blit_mask: a DEPTH_STENCIL texture from the read depth buffer, which is a packed
+            # depth-stencil one whenever the copy is legal (_no_source), copies the stencil too
+            # (PIPE_MASK_ZS; measured: tests/test_copyteximage.py::test_copy_depth_stencil)
+            st = np.zeros((height, width), dtype=np.uint8)
+            if x1 > x0 and y1 > y0:
+                st[y0 - y:y1 - y, x0 - x:x1 - x] = src.gl_rows(src.stencil)[y0:y1, x0:x1]
+            stored[:, fmt.channel_names.index("S")] = st.reshape(-1).astype(stored.dtype)
     else:
         if src.color is not None and (src.color.dtype != np.uint8 or getattr(src, "color_codec", None) is not None):
             raise NotImplementedError("glCopyTexImage from a float, RGB565, RGBA4, RGB5_A1, RGB10_A2 or RGBA16 "
@@ -201,10 +209,36 @@ def _framebuffer_texels(ctx, fmt, x, y, width, height, is_depth):
         region = np.zeros((height, width, 4), dtype=np.uint8)
         if x1 > x0 and y1 > y0:
             region[y0 - y:y1 - y, x0 - x:x1 - x] = src.gl_rows(src.color)[y0:y1, x0:x1]
-        stored = convert.to_storage(fmt, region.reshape(-1, 4), E.GL_RGBA, E.GL_UNSIGNED_BYTE)
+        stored = _blit_color_store(fmt, region.reshape(-1, 4))
     if x1 > x0 and y1 > y0:
         inside[y0 - y:y1 - y, x0 - x:x1 - x] = True
     return np.asarray(stored).reshape(height, width, fmt.channels), inside
+
+
+#: Destination formats whose blit store differs from texstore's: llvmpipe packs 5-, 3- and 2-bit
+#: channels from unorm8 by ``scale_bits`` (``u8 >> 3`` for 5 and 6 bits), where texstore rounds.
+_BLIT_STORE_8 = frozenset({"B5G6R5_UNORM", "B5G5R5A1_UNORM", "B5G5R5X1_UNORM", "B2G3R3_UNORM",
+                           "B4G4R4A4_UNORM", "B4G4R4X4_UNORM"})
+
+
+def _blit_color_store(fmt, rgba8: np.ndarray) -> np.ndarray:
+    """(N, 4) uint8 RGBA from the colour buffer stored into ``fmt`` as st_CopyTexSubImage's blit does.
+
+    The blit (``pipe->blit``: util_blitter's textured quad) samples the RGBA8
+    source as float and stores the fragment colour into the texture as a
+    render target, i.e. llvmpipe's colour store (lp_state_fs.c): for RGB565,
+    RGB5_A1, RGB5, R3_G3_B2 (and RGBA4, RGB4, RGBA2, where texstore agrees)
+    the unorm8 value scaled down by ``scale_bits`` (``u8 >> (8 - b)`` for 5
+    and 6 bits; :class:`pygl_soft.pipeline.depthstore.ColorCodec`), not
+    texstore's rounding (measured on all 256 values per channel:
+    tests/test_copyteximage.py::test_copy_packed_sweep). Every other
+    uncompressed colour format measured equal to texstore from
+    GL_RGBA / GL_UNSIGNED_BYTE on the same sweep.
+    """
+    if fmt.pipe in _BLIT_STORE_8:
+        from ..pipeline.depthstore import ColorCodec
+        return ColorCodec(fmt).to_stored(rgba8).astype(fmt.dtype)
+    return convert.to_storage(fmt, rgba8, E.GL_RGBA, E.GL_UNSIGNED_BYTE)
 
 
 def _fallback_texels(ctx, src, fmt, x, y, width, height, is_depth, ps):
@@ -278,6 +312,10 @@ def glCopyTexImage2D(ctx, target, level, internalformat, x, y, width, height, bo
 def _no_source(ctx, fmt) -> bool:
     """``_mesa_get_read_renderbuffer_for_format`` is NULL: no read colour buffer / depth buffer."""
     src = ctx.read_surfaces
+    if fmt.base_format == E.GL_DEPTH_STENCIL:
+        # renderbuffer_exists (framebuffer.c): a DEPTH_STENCIL copy needs both a depth and a stencil
+        # attachment (measured: INVALID_OPERATION from an FBO with a depth attachment only)
+        return src.depth is None or getattr(src, "stencil", None) is None
     if fmt.is_depth:
         return src.depth is None
     return src.color is None
@@ -301,6 +339,8 @@ def _copyteximage(ctx, dims, target, level, internalformat, x, y, width, height,
     if border < 0 or border > 1 or (base == E.GL_TEXTURE_RECTANGLE and border != 0):
         raise invalid_value(f"{name}(border={border})")
     if 1 <= internalformat <= 4 or internal.lookup(internalformat) is None:
+        from .teximage import check_not_compressed
+        check_not_compressed(internalformat, name)
         raise invalid_enum(f"{name}(internalFormat=0x{internalformat:04X})")
     tex = target_object(ctx, target)
     fmt = choose_format(tex, target, level, internalformat)

@@ -76,15 +76,67 @@ def _int(value, what: str) -> int:
         raise TypeError(f"{what} must be an integer, got {value!r}") from exc
 
 
-def _client_values(data, format, type, w, h, d, unpack, dims, what):
+#: Compressed internal formats (every GL_COMPRESSED_* enum but the glGet pname). Measured on Mesa
+#: 22.3: glTexImage2D / glCopyTexImage2D accept the generic ones, S3TC, RGTC and BPTC (no error)
+#: and refuse ETC2 / EAC with GL_INVALID_OPERATION (``_mesa_format_no_online_compression``);
+#: glTexStorage2D accepts all but the generic ALPHA, LUMINANCE(_ALPHA), INTENSITY, RGB(A),
+#: SRGB(_ALPHA), SLUMINANCE(_ALPHA) (GL_INVALID_ENUM). None of it is modelled.
+COMPRESSED_FORMATS = frozenset(getattr(E, n) for n in dir(E)
+                               if n.startswith("GL_COMPRESSED_") and n != "GL_COMPRESSED_TEXTURE_FORMATS")
+
+
+def check_not_compressed(internalformat: int, name: str) -> None:
+    """Raise NotImplementedError for a compressed internal format (Mesa takes it; pygl_soft has no codec).
+
+    Called where an unknown internal format gets its GL error, so every
+    check before that point is still exact.
+    """
+    if internalformat in COMPRESSED_FORMATS:
+        label = next((n for n in sorted(dir(E)) if n.startswith("GL_COMPRESSED_")
+                      and getattr(E, n) == internalformat), hex(internalformat))
+        raise NotImplementedError(f"{name} with the compressed internal format {label} (0x{internalformat:04X}) "
+                                  "is not modelled (texture compression is not emulated)")
+
+
+def _client_values(data, format, type, w, h, d, unpack, dims, what, fmt=None):
     """Read client pixels as raw client values, shape (count, components).
 
+    ``fmt`` is the destination format: a Z32F_S8 texture reads its rows with
+    Mesa's truncated row stride (:func:`_z32f_s8_rows`).
     Raises ValueError for a short buffer before anything changes.
     """
     lay = client.layout(format, type)
     tight = pixelstore.unpack_image(unpack, data, w, h, d, lay.bytes_per_pixel, lay.element_size,
                                     dims, type, what=what)
+    if fmt is not None and fmt.pipe == "Z32_FLOAT_S8X24_UINT" and tight is not None and w * h * d:
+        tight = _z32f_s8_rows(unpack, data, w, h, d, lay, dims, type, tight)
     return client.decode(np.ascontiguousarray(tight).reshape(-1), format, type, w * h * d)
+
+
+def _z32f_s8_rows(unpack, data, w, h, d, lay, dims, type, tight):
+    """The client rows as ``_mesa_texstore_z32f_x24s8`` (Mesa 22.3 texstore.c) reads them.
+
+    It steps through the rows of an image with an ``int32_t`` pointer advanced
+    by ``_mesa_image_row_stride(...) / sizeof(int32_t)`` elements: the row
+    stride in bytes rounded *down* to a multiple of 4. Each image starts where
+    ``_mesa_image_address`` puts it (skips and image stride exact). So a
+    GL_DEPTH_COMPONENT upload (GL_STENCIL_INDEX into this format is
+    GL_INVALID_OPERATION; GL_DEPTH_STENCIL rows are 4 or 8 bytes a pixel) with UNSIGNED_BYTE or
+    UNSIGNED_SHORT rows whose stride is not a multiple of 4 (UNPACK_ALIGNMENT 1
+    or 2) reads row ``y`` from ``y * (stride // 4 * 4)`` bytes past the first:
+    width 3, UNSIGNED_BYTE, alignment 1 repeats row 0 on every row; UNSIGNED_SHORT
+    alignment 2 shifts row 1 by one texel. Measured:
+    tests/test_depth_stencil_upload.py. The rounded offsets are never past the
+    exact ones, so the size check already made covers them.
+    """
+    layout = pixelstore._layout(unpack, w, h, d, lay.bytes_per_pixel, dims, type, packing=False)
+    if layout.row_stride % 4 == 0 or h <= 1:
+        return tight
+    layout = dataclasses.replace(layout, row_stride=layout.row_stride // 4 * 4)
+    rows = pixelstore._gather_rows(pixelstore.client_bytes(data, type), layout)
+    if unpack.swap_bytes:
+        rows = pixelstore._swap_elements(rows, lay.element_size)
+    return rows
 
 
 def upload_transfer(ctx, fmt, format, name):
@@ -164,7 +216,12 @@ def _store(dst: np.ndarray, fmt, raw, format, type, ps=None) -> None:
     """Convert raw client values into the stored texels ``dst`` (a view).
 
     Components the upload does not carry keep what ``dst`` held, as Mesa's
-    texstore keeps stencil when only depth is given (``_mesa_texstore_z24_s8``).
+    texstore keeps the stencil of DEPTH32F_STENCIL8 when only depth is given
+    (``_mesa_texstore_z32f_x24s8``) and the depth of DEPTH24_STENCIL8 given
+    GL_STENCIL_INDEX. Given only depth, Mesa 22.3's ``_mesa_texstore_z24_s8`` /
+    ``_s8_z24`` write an uninitialised ``malloc`` buffer as the stencil of every
+    row they store (measured: heap garbage, different from run to run; the GL
+    spec leaves it undefined), which no emulation can match: the old stencil is kept.
     ``ps`` (:func:`upload_transfer`): texstore_rgba's transfer path -- the
     client image converted to RGBA float (``_mesa_format_convert`` without a
     rebase: luminance is (L, L, L, 1), alpha (0, 0, 0, A)), scaled and biased
@@ -278,6 +335,7 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
         raise invalid_value(f"{name}(width, height or depth < 0)")
     _signal(client.check_format_type(format, type))
     if internal.lookup(internalformat) is None:
+        check_not_compressed(internalformat, name)
         raise invalid_value(f"{name}(internalFormat=0x{internalformat:04X})")
     if not internal.formats_agree(internalformat, format):
         raise invalid_operation(f"{name}(incompatible internalFormat = 0x{internalformat:04X}, format = 0x{format:04X})")
@@ -309,7 +367,8 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     if pixels is not None and width * height * depth:
         ps = upload_transfer(ctx, fmt, format, name)
         # Read the client memory first: a short buffer raises before anything changes.
-        raw = _client_values(pixels, format, type, width, height, depth, _transfer_unpack(unpack, ps, fmt), dims, name)
+        raw = _client_values(pixels, format, type, width, height, depth, _transfer_unpack(unpack, ps, fmt), dims, name,
+                             fmt)
     img = new_image(tex, target, level, width, height, depth, internalformat, fmt)
     if raw is not None:
         # No data leaves whatever the storage held (zeros when it is new).
@@ -373,7 +432,8 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
     if width * height * depth == 0 or pixels is None:
         return
     ps = upload_transfer(ctx, img.fmt, format, name)
-    raw = _client_values(pixels, format, type, width, height, depth, _transfer_unpack(ctx.unpack, ps, img.fmt), dims, name)
+    raw = _client_values(pixels, format, type, width, height, depth, _transfer_unpack(ctx.unpack, ps, img.fmt),
+                         dims, name, img.fmt)
     _store(img.data[z:z + depth, y:y + height, x:x + width], img.fmt, raw, format, type, ps)
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
@@ -426,6 +486,8 @@ def _texstorage(ctx, dims, target, levels, internalformat, width, height, depth)
     if target not in T.TEXSTORAGE_TARGETS[dims]:
         raise invalid_enum(f"{name}(illegal target=0x{target:04X})")
     if not _legal_storage_format(internalformat):
+        if internalformat not in _UNSIZED:  # the generic compressed formats are INVALID_ENUM (measured)
+            check_not_compressed(internalformat, name)
         raise invalid_enum(f"{name}(internalformat = 0x{internalformat:04X})")
     tex = target_object(ctx, target)
     proxy = target in T.PROXIES
