@@ -17,7 +17,11 @@ the bitmap cache: batching, overlap, a state change after the last bitmap,
 display lists, lit raster colours), glDrawPixels (formats, float data,
 zooms fractional, negative and huge, the depth test, scale and bias, fog,
 depth and stencil images), glCopyPixels (the blit path and the draw path),
-two-sided stencil.
+two-sided stencil; all three with texturing left enabled (``textured-*``:
+glutBitmapCharacter-style text over a textured scene in MODULATE and
+REPLACE, the bitmap cache, display-listed bitmaps, glDrawPixels, glCopyPixels,
+two units, texgen and a texture matrix, the colour sum, 1D and cube-map
+targets).
 
 Run as a script for the table: ``python -m conformance.scenes_pixels``.
 """
@@ -664,6 +668,303 @@ def _lit_bitmaps(g):
     g.glDisable(E.GL_LIGHTING)
 
 
+# ----------------------------------------------------------------------------------------------
+# bodies: texturing left enabled (pipeline/pixelrect.py: the quad's own coordinates, or the
+# current ones, per unit)
+
+def _texture(g, unit=0, size=16, env=E.GL_MODULATE, min_filter=E.GL_LINEAR, mipmaps=False, seed=0):
+    """A position-dependent RGBA texture on ``unit`` (enabled), with mipmap levels of their own if asked."""
+    g.glActiveTexture(E.GL_TEXTURE0 + unit)
+    name = g.glGenTextures(1)
+    g.glBindTexture(E.GL_TEXTURE_2D, name)
+    j, i = np.mgrid[0:size, 0:size]
+    img = np.zeros((size, size, 4), np.uint8)
+    img[..., 0] = (i * 255) // (size - 1)
+    img[..., 1] = (j * 255) // (size - 1)
+    img[..., 2] = (97 * (i + j) + 40 * seed) % 256
+    img[..., 3] = 128 + ((i * 7 + j * 3) % 128)
+    g.glTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, size, size, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, img)
+    if mipmaps:
+        level, s = 1, size // 2
+        while s >= 1:
+            lv = np.zeros((s, s, 4), np.uint8)
+            jj, ii = np.mgrid[0:s, 0:s]
+            lv[..., 0] = 40 * level
+            lv[..., 1] = (ii * 255) // max(s - 1, 1)
+            lv[..., 2] = (jj * 255) // max(s - 1, 1)
+            lv[..., 3] = 255 - 20 * level
+            g.glTexImage2D(E.GL_TEXTURE_2D, level, E.GL_RGBA8, s, s, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, lv)
+            level, s = level + 1, s // 2
+    g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, min_filter)
+    g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MAG_FILTER, E.GL_LINEAR)
+    g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, env)
+    g.glEnable(E.GL_TEXTURE_2D)
+    g.glActiveTexture(E.GL_TEXTURE0)
+    return name
+
+
+def _textured_quad(g, x0, y0, x1, y1, units=(0,), tc_scale=1.0):
+    """A quad with texture coordinates on ``units`` (the draw leaves them varying: ``_VaryingInputs``)."""
+    g.glBegin(E.GL_QUADS)
+    for vx, vy in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        for u in units:
+            g.glMultiTexCoord2f(E.GL_TEXTURE0 + u, vx * tc_scale, vy * tc_scale)
+        g.glVertex2f(x0 + (x1 - x0) * vx, y0 + (y1 - y0) * vy)
+    g.glEnd()
+
+
+def _plain_quad(g, x0, y0, x1, y1):
+    """A quad without texture coordinates: the fragment program reads the current ones as constants."""
+    g.glBegin(E.GL_QUADS)
+    for vx, vy in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        g.glVertex2f(x0 + (x1 - x0) * vx, y0 + (y1 - y0) * vy)
+    g.glEnd()
+
+
+def _glut_char(g, glyph, advance=9.0):
+    """What glutBitmapCharacter does around its glBitmap (freeglut 3.4.0)."""
+    g.glPushClientAttrib(E.GL_CLIENT_PIXEL_STORE_BIT)
+    g.glPixelStorei(E.GL_UNPACK_SWAP_BYTES, 0)
+    g.glPixelStorei(E.GL_UNPACK_LSB_FIRST, 0)
+    g.glPixelStorei(E.GL_UNPACK_ROW_LENGTH, 0)
+    g.glPixelStorei(E.GL_UNPACK_SKIP_ROWS, 0)
+    g.glPixelStorei(E.GL_UNPACK_SKIP_PIXELS, 0)
+    g.glPixelStorei(E.GL_UNPACK_ALIGNMENT, 1)
+    g.glBitmap(8, 12, 0.0, 2.0, advance, 0.0, glyph)
+    g.glPopClientAttrib()
+
+
+def _textured_text(env, mipmaps):
+    def body(g):
+        _texture(g, env=env, min_filter=E.GL_LINEAR_MIPMAP_LINEAR if mipmaps else E.GL_LINEAR, mipmaps=mipmaps)
+        g.glColor4f(0.9, 0.9, 0.9, 1.0)
+        _textured_quad(g, 2, 20, 38, 38, tc_scale=1.5)
+        # text over the scene, GL_TEXTURE_2D still on: unit 0 samples the bitmap quad's coordinates
+        g.glColor3f(1.0, 0.8, 0.2)
+        g.glRasterPos2f(2.0, 24.0)
+        for glyph in (_GLYPH_F, _GLYPH_A, _GLYPH_F, _GLYPH_A):
+            _glut_char(g, glyph)
+        g.glFlush()
+        # after a draw without texture coordinates: the current one, a constant
+        g.glColor3f(0.2, 0.4, 1.0)
+        _plain_quad(g, 30, 2, 38, 10)
+        g.glTexCoord2f(0.35, 0.8)
+        g.glColor3f(0.3, 1.0, 0.5)
+        g.glRasterPos2f(1.5, 6.0)
+        for glyph in (_GLYPH_A, _GLYPH_A, _GLYPH_F):
+            _glut_char(g, glyph, advance=8.5)
+        g.glFlush()  # the end of a frame (a unit disabled before the batch is drawn: Mesa may crash)
+        g.glDisable(E.GL_TEXTURE_2D)
+    return body
+
+
+def _textured_bitmap_cache(g):
+    # the batch (512 x 32 coordinates) is drawn at the flush, with the constants current then: a
+    # glTexCoord after the last glBitmap is not copied into the context before it (no FLUSH_CURRENT)
+    _texture(g, env=E.GL_REPLACE, min_filter=E.GL_NEAREST)
+    _textured_quad(g, 30, 30, 38, 38)
+    g.glColor4f(1.0, 0.5, 0.25, 0.6)
+    g.glRasterPos2i(3, 3)
+    g.glBitmap(8, 12, 0.0, 0.0, 5.0, 3.0, _GLYPH_A)  # overlapping: the or-ed mask blends once
+    g.glBitmap(8, 12, 0.0, 0.0, 5.0, 0.0, _GLYPH_F)
+    g.glEnable(E.GL_ALPHA_TEST)  # after the last bitmap: the batch does not see it
+    g.glAlphaFunc(E.GL_GREATER, 0.9)
+    g.glTexCoord2f(0.9, 0.1)
+    g.glClear(E.GL_DEPTH_BUFFER_BIT)
+    g.glDisable(E.GL_ALPHA_TEST)
+    _plain_quad(g, 34, 2, 38, 6)
+    g.glTexCoord2f(0.6, 0.3)
+    g.glRasterPos2i(3, 20)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glTexCoord2f(0.1, 0.9)  # not yet in the context when the batch is read back
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_F)
+    g.glTexCoord2f(0.2, 0.2)
+    g.glGetFloatv(E.GL_CURRENT_TEXTURE_COORDS)  # FLUSH_CURRENT: the next bitmap's batch sees it
+    g.glRasterPos2i(24, 20)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glFlush()
+    g.glDisable(E.GL_TEXTURE_2D)
+
+
+def _textured_bitmap_lists(g):
+    # bitmaps in display lists: unpacked at compile time, drawn one by one, textured
+    _texture(g, env=E.GL_MODULATE, min_filter=E.GL_LINEAR_MIPMAP_NEAREST, mipmaps=True)
+    base = g.glGenLists(2)
+    g.glNewList(base, E.GL_COMPILE)
+    g.glBitmap(8, 12, 0.0, 0.0, 9.0, 0.0, _GLYPH_F)
+    g.glEndList()
+    g.glNewList(base + 1, E.GL_COMPILE)
+    g.glBitmap(8, 12, 0.0, 0.0, 9.0, 0.0, _GLYPH_A)
+    g.glEndList()
+    g.glListBase(base)
+    _textured_quad(g, 20, 30, 38, 38)
+    g.glColor3f(1.0, 1.0, 0.5)
+    g.glRasterPos2i(2, 3)
+    g.glCallLists(4, E.GL_UNSIGNED_BYTE, bytes([0, 1, 1, 0]))
+    _plain_quad(g, 2, 34, 6, 38)
+    g.glTexCoord2f(0.7, 0.45)
+    g.glRasterPos2i(2, 17)
+    g.glCallLists(3, E.GL_UNSIGNED_BYTE, bytes([1, 0, 1]))
+    g.glDisable(E.GL_TEXTURE_2D)
+
+
+def _textured_drawpixels(g):
+    # the image's colour through the environment with the current coordinate (not the raster one),
+    # whatever the last draw carried
+    _texture(g, env=E.GL_MODULATE, min_filter=E.GL_LINEAR)
+    img = _image(7, 9, seed=11)
+    _textured_quad(g, 30, 30, 38, 38)
+    g.glTexCoord2f(0.3, 0.6)
+    g.glRasterPos2i(2, 2)
+    g.glTexCoord2f(0.8, 0.2)  # after the raster position: copied at glDrawPixels' flush (FLUSH_STORED set)
+    g.glDrawPixels(7, 9, E.GL_RGBA, E.GL_UNSIGNED_BYTE, img)
+    g.glPixelZoom(1.5, 1.25)
+    g.glRasterPos2f(12.4, 2.6)
+    g.glDrawPixels(7, 9, E.GL_RGBA, E.GL_UNSIGNED_BYTE, img)
+    g.glPixelZoom(1.0, 1.0)
+    _plain_quad(g, 34, 2, 38, 6)
+    g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_DECAL)
+    g.glRasterPos2i(26, 14)
+    g.glClear(E.GL_DEPTH_BUFFER_BIT)
+    g.glTexCoord2f(0.1, 0.1)  # after a flush that left FLUSH_STORED clear: not in the context yet
+    g.glDrawPixels(7, 9, E.GL_RGBA, E.GL_UNSIGNED_BYTE, img)
+    g.glDisable(E.GL_TEXTURE_2D)
+
+
+def _textured_copypixels(g):
+    # the draw path (zoom, blending) with texturing: as glDrawPixels; the blit path ignores it
+    _texture(g, env=E.GL_MODULATE, min_filter=E.GL_LINEAR)
+    _textured_quad(g, 24, 24, 38, 38)
+    g.glTexCoord2f(0.55, 0.25)
+    g.glRasterPos2i(2, 2)
+    g.glCopyPixels(24, 24, 10, 10, E.GL_COLOR)  # blit: not textured
+    g.glPixelZoom(1.5, 1.0)
+    g.glRasterPos2i(14, 2)
+    g.glCopyPixels(24, 24, 8, 8, E.GL_COLOR)
+    g.glPixelZoom(1.0, 1.0)
+    g.glEnable(E.GL_BLEND)
+    g.glBlendFunc(E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA)
+    g.glRasterPos2i(2, 14)
+    g.glCopyPixels(24, 24, 9, 9, E.GL_COLOR)
+    g.glDisable(E.GL_BLEND)
+    g.glDisable(E.GL_TEXTURE_2D)
+
+
+def _textured_multitexture(g):
+    # unit 1: a bitmap's varying coordinate (no output of the pass-through shader) and glDrawPixels'
+    # reads (0, 0, 0, 0): NaN after the projection, GL_LINEAR gives NaN texels; a constant one is current
+    _texture(g, 0, env=E.GL_MODULATE, min_filter=E.GL_LINEAR)
+    _texture(g, 1, env=E.GL_ADD, min_filter=E.GL_NEAREST, seed=3)
+    g.glActiveTexture(E.GL_TEXTURE1)
+    g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MAG_FILTER, E.GL_NEAREST)
+    g.glActiveTexture(E.GL_TEXTURE0)
+    _textured_quad(g, 28, 28, 38, 38, units=(0, 1))
+    g.glMultiTexCoord2f(E.GL_TEXTURE1, 0.2, 0.7)
+    g.glColor3f(0.5, 0.5, 1.0)
+    g.glRasterPos2i(2, 2)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glDrawPixels(7, 9, E.GL_RGBA, E.GL_UNSIGNED_BYTE, _image(7, 9, seed=4))
+    _textured_quad(g, 28, 16, 38, 26, units=(0,))  # unit 1 constant now
+    g.glRasterPos2i(2, 16)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_F)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glFlush()
+    g.glActiveTexture(E.GL_TEXTURE1)
+    g.glDisable(E.GL_TEXTURE_2D)
+    g.glActiveTexture(E.GL_TEXTURE0)
+    g.glDisable(E.GL_TEXTURE_2D)
+
+
+def _textured_texgen_texmat(g):
+    # texgen or a texture matrix on the unit makes its coordinate varying: the bitmap quad's own,
+    # neither generated nor transformed; glDrawPixels reads the current one regardless
+    _texture(g, env=E.GL_MODULATE, min_filter=E.GL_LINEAR_MIPMAP_LINEAR, mipmaps=True)
+    _plain_quad(g, 34, 34, 38, 38)
+    g.glTexCoord2f(0.3, 0.6)
+    g.glTexGeni(E.GL_S, E.GL_TEXTURE_GEN_MODE, E.GL_OBJECT_LINEAR)
+    g.glEnable(E.GL_TEXTURE_GEN_S)
+    g.glRasterPos2i(2, 2)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glDrawPixels(7, 9, E.GL_RGBA, E.GL_UNSIGNED_BYTE, _image(7, 9, seed=5))
+    g.glDisable(E.GL_TEXTURE_GEN_S)
+    g.glMatrixMode(E.GL_TEXTURE)
+    g.glTranslatef(0.25, 0.0, 0.0)
+    g.glMatrixMode(E.GL_MODELVIEW)
+    g.glRasterPos2i(2, 20)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_F)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_F)
+    g.glFlush()
+    g.glMatrixMode(E.GL_TEXTURE)
+    g.glLoadIdentity()
+    g.glMatrixMode(E.GL_MODELVIEW)
+    g.glDisable(E.GL_TEXTURE_2D)
+
+
+def _color_sum(g):
+    # GL_COLOR_SUM: a bitmap adds the current secondary colour (clamped) when the last draw's vertices
+    # carried none, zero when they did; glDrawPixels and glCopyPixels add zero (every input varies)
+    _texture(g, env=E.GL_MODULATE, min_filter=E.GL_LINEAR)
+    g.glEnable(E.GL_COLOR_SUM)
+    g.glSecondaryColor3f(0.3, -0.2, 0.6)
+    g.glColor3f(0.4, 0.9, 0.2)
+    g.glRasterPos2i(2, 2)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glDrawPixels(7, 9, E.GL_RGBA, E.GL_UNSIGNED_BYTE, _image(7, 9, seed=8))
+    g.glBegin(E.GL_QUADS)
+    for vx, vy in ((30, 30), (38, 30), (38, 38), (30, 38)):
+        g.glSecondaryColor3f(0.0, 0.5, 0.0)
+        g.glTexCoord2f(vx / 40.0, vy / 40.0)
+        g.glVertex2f(vx, vy)
+    g.glEnd()
+    g.glRasterPos2i(2, 20)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_F)
+    g.glPixelZoom(1.25, 1.0)
+    g.glCopyPixels(30, 30, 8, 8, E.GL_COLOR)
+    g.glPixelZoom(1.0, 1.0)
+    g.glFlush()
+    g.glDisable(E.GL_COLOR_SUM)
+    g.glDisable(E.GL_TEXTURE_2D)
+
+
+def _textured_targets(g):
+    # a 1D texture on unit 0 (the quad's s / the current s) and a cube map on unit 1 ((0, 0, 0, 0): a NaN
+    # direction for the bitmap and glDrawPixels alike)
+    name = g.glGenTextures(1)
+    g.glBindTexture(E.GL_TEXTURE_1D, name)
+    g.glTexImage1D(E.GL_TEXTURE_1D, 0, E.GL_RGBA8, 16, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, _image(16, 1, seed=9))
+    g.glTexParameteri(E.GL_TEXTURE_1D, E.GL_TEXTURE_MIN_FILTER, E.GL_LINEAR)
+    g.glEnable(E.GL_TEXTURE_1D)
+    g.glActiveTexture(E.GL_TEXTURE1)
+    cube = g.glGenTextures(1)
+    g.glBindTexture(E.GL_TEXTURE_CUBE_MAP, cube)
+    for face in range(6):
+        img = np.full((4, 4, 4), 40 * face, np.uint8)
+        img[..., 3] = 255
+        g.glTexImage2D(E.GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA,
+                       E.GL_UNSIGNED_BYTE, img)
+    g.glTexParameteri(E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST)
+    g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_ADD)
+    g.glEnable(E.GL_TEXTURE_CUBE_MAP)
+    g.glActiveTexture(E.GL_TEXTURE0)
+    _textured_quad(g, 30, 30, 38, 38)
+    g.glMultiTexCoord3f(E.GL_TEXTURE1, 0.2, -0.7, 0.3)
+    g.glColor3f(0.8, 0.6, 0.3)
+    g.glRasterPos2i(3, 4)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_F)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glFlush()
+    _plain_quad(g, 30, 18, 38, 26)
+    g.glTexCoord1f(0.4)
+    g.glRasterPos2i(3, 20)
+    g.glBitmap(8, 12, 0.0, 0.0, 10.0, 0.0, _GLYPH_A)
+    g.glDrawPixels(7, 9, E.GL_RGBA, E.GL_UNSIGNED_BYTE, _image(7, 9, seed=10))
+    g.glFlush()
+    g.glActiveTexture(E.GL_TEXTURE1)
+    g.glDisable(E.GL_TEXTURE_CUBE_MAP)
+    g.glActiveTexture(E.GL_TEXTURE0)
+    g.glDisable(E.GL_TEXTURE_1D)
+
+
 def cases() -> list:
     """Every scene, on a framebuffer object and on a y-inverted window."""
     bodies = [
@@ -702,6 +1003,16 @@ def cases() -> list:
         ("pixelrect-fog", _fog, False),
         ("bitmap-big-uncached", _bitmap_big, False),
         ("bitmap-lit-raster-color", _lit_bitmaps, False),
+        ("textured-bitmap-text-modulate", _textured_text(E.GL_MODULATE, False), False),
+        ("textured-bitmap-text-replace-mipmaps", _textured_text(E.GL_REPLACE, True), False),
+        ("textured-bitmap-cache", _textured_bitmap_cache, False),
+        ("textured-bitmap-display-lists", _textured_bitmap_lists, False),
+        ("textured-drawpixels", _textured_drawpixels, False),
+        ("textured-copypixels", _textured_copypixels, False),
+        ("textured-multitexture", _textured_multitexture, False),
+        ("textured-texgen-texmat", _textured_texgen_texmat, False),
+        ("textured-color-sum", _color_sum, False),
+        ("textured-targets-1d-cube", _textured_targets, False),
     ]
     return [Case(name, body, window=w, depth=d) for w in (False, True) for name, body, d in bodies]
 

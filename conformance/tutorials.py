@@ -53,6 +53,7 @@ PROGRAMS = {
     "lit_textured_cube.py": ((1, 5, 12), None),
     "bitmap_font.py": ((1, 4), None),
     "reshape_window.py": ((2, 4, 5, 9), None),
+    "textured_text.py": ((1, 3, 40), None),
 }
 
 

@@ -351,12 +351,13 @@ def test_not_modelled_raise():
         g.glBindTexture(E.GL_TEXTURE_2D, tex)
         g.glTexImage2D(E.GL_TEXTURE_2D, 0, E.GL_RGBA8, 1, 1, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4))
         g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST)
-        g.glEnable(E.GL_TEXTURE_2D)
-        with pytest.raises(NotImplementedError, match="texturing"):
+        # texturing and colour sum are modelled (tests/test_pixelrect_textured.py); logic ops are not
+        g.glEnable(E.GL_COLOR_LOGIC_OP)
+        with pytest.raises(NotImplementedError, match="GL_COLOR_LOGIC_OP"):
             g.glBitmap(1, 1, 0, 0, 0, 0, bytes([0x80]))
-        with pytest.raises(NotImplementedError, match="texturing"):
+        with pytest.raises(NotImplementedError, match="GL_COLOR_LOGIC_OP"):
             g.glDrawPixels(1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, bytes(4))
-        g.glDisable(E.GL_TEXTURE_2D)
+        g.glDisable(E.GL_COLOR_LOGIC_OP)
         # scale/bias in glReadPixels / glTexImage is modelled now (tests/test_pixel_transfer.py)
         g.glPixelTransferf(E.GL_RED_SCALE, 2.0)
         g.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE)

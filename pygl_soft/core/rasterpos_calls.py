@@ -270,12 +270,21 @@ def _depth_clamp(ctx) -> bool:
     return E.GL_DEPTH_CLAMP in ctx.ff.enables
 
 
+def _track_current(ctx) -> None:
+    """Bring pixelrect's replay of Mesa's vbo flush flags up to this call (it reads the call log, which a
+    display list swaps out while it runs: a raster position outside a list anchors it to the real one)."""
+    from ..pipeline.pixelrect import track_current
+
+    track_current(ctx)
+
+
 def set_raster_pos(ctx, obj) -> None:
     """``_mesa_RasterPos`` for the object position ``obj`` (4 floats)."""
     from ..pipeline.geomstate import user_clip_planes
     from ..pipeline.transform import viewport_xform
 
     rs = raster_state(ctx)
+    _track_current(ctx)
     obj = np.asarray(obj, F32)
     mats = ctx.ff.matrices
     eye = _transform_point(mats.modelview.top.m, obj)
@@ -340,6 +349,7 @@ def set_raster_pos(ctx, obj) -> None:
 def set_window_pos(ctx, x, y, z) -> None:
     """``window_pos3f``."""
     rs = raster_state(ctx)
+    _track_current(ctx)
     n, f = (F32(v) for v in ctx.ff.depth_range)
     x, y, z = F32(x), F32(y), F32(z)
     with np.errstate(all="ignore"):

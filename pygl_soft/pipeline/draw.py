@@ -216,6 +216,11 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
             back = clamp_lit(lit.back)
             back2 = clamp_lit(lit.back_secondary) if lit.back_secondary is not None else None
     const_color, const_units = False, frozenset()
+    # the draw's vertex format is Mesa's VertexProgram._VaryingInputs from now on: glBitmap reads
+    # it for its texture coordinates (pipeline/pixelrect.py)
+    from .pixelrect import note_draw
+
+    note_draw(ctx, varying)
     if varying is not None:
         has_color, has_units = varying
         const_color = not has_color and E.GL_LIGHTING not in ff.enables

@@ -35,10 +35,10 @@ zoomY``. llvmpipe rasterises it with ``bottom_edge_rule`` set (columns ``X0 <=
 256 px < X1``, storage rows ``Y0 < 256 py <= Y1``, :mod:`.raster`) and samples
 the image NEAREST at the interpolated coordinates. Scale and bias
 (glPixelTransfer) run in the shader on the texel: ``fl(fl(c * scale) +
-bias)``. The colour then goes through the texture environments (with the
-raster texture coordinates, constant; measured), the alpha test, depth (the
-raster z), stencil, blending. Fog reads a fog coordinate of 0 (measured:
-GL_LINEAR fog leaves the image unchanged).
+bias)``. The colour then goes through the texture environments (see
+*Texturing*), the alpha test, depth (the raster z), stencil, blending. Fog
+reads a fog coordinate of 0 (measured: GL_LINEAR fog leaves the image
+unchanged).
 
 **glCopyPixels** (``st_CopyPixels``): with zoom 1 and, for GL_COLOR, no
 pixel transfer, blending, alpha test, depth writes or test, fog, stencil
@@ -47,17 +47,64 @@ buffers and the scissor box, ignoring texturing and glColorMask; otherwise
 (or when the source and destination overlap) the source becomes a texture
 drawn as glDrawPixels draws.
 
-Not modelled (NotImplementedError): texturing and colour sum on bitmaps and
-pixel rectangles (Mesa's fragment program reads stale texture-coordinate
-constants there: measured), colour index data, types other than
-GL_UNSIGNED_BYTE and GL_FLOAT, glDrawPixels of GL_DEPTH_STENCIL, depth and
-stencil images under a pixel zoom or depth scale/bias, glCopyPixels of
-GL_DEPTH_STENCIL (and the NV_copy_depth_to_color types), a source rectangle
-outside the read buffer on the draw path (Mesa draws undefined pixels).
+**Texturing** (never the raster texture coordinates): all three run the
+current fixed-function fragment program (``st->fp``) as a variant, behind the
+pass-through vertex shader that writes only position, colour and TEX0 = the
+quad's own (s, t, 0, 1) (``st_make_passthrough_vertex_shader``).
+``filter_fp_input_mask`` (``ff_fragment_shader.cpp``) makes the program read
+unit u's coordinate as a varying when the last draw's vertices carried it
+(``VertexProgram._VaryingInputs``), when texgen or a texture matrix is on
+for it, or GL_POINT_SPRITE is enabled; otherwise as the constant
+``ctx->Current`` coordinate, uploaded when the quad is drawn. Hence, measured
+on float targets with texels holding their coordinates:
+
+* glBitmap (``nir_lower_bitmap``): a varying unit 0 samples the quad's
+  coordinates -- across the bitmap, or across the 512 x 32 cache box for a
+  batch -- with the LOD of their derivatives; a varying unit 1..7 reads
+  (0, 0, 0, 0), the draw module's zeros for an output the shader does not
+  write: NaN once projected; a constant unit the current coordinate.
+* glDrawPixels / glCopyPixels' draw path: ``_mesa_set_vp_override`` makes
+  every input of the program a varying; ``nir_lower_drawpixels`` rewrites
+  the TEX0 reads to ``STATE_CURRENT_ATTRIB``: unit 0 samples the current
+  coordinate, units 1..7 (0, 0, 0, 0), and the colour sum adds zero.
+* GL_COLOR_SUM without lighting on a bitmap adds the current secondary
+  colour, clamped, when the last draw's vertices carried none, else zero
+  (:func:`_secondary_mode`).
+* "Current" is Mesa's ``ctx->Current``, which the vbo module updates lazily
+  (:class:`_VboShadow`, which replays its flush flags over the call log): a
+  glTexCoord right before a glBitmap is often not seen.
+* A batch of bitmaps draws with the program (modes), sampler states and, for
+  glReadPixels / glClear / glFlush / glFinish flushes, textures of the last
+  glBitmap, the textures bound at a draw's flush, and the constants current
+  at the flush (GL_TEXTURE_ENV_COLOR; :func:`_flush_units`).
+
+Not modelled (NotImplementedError): logic ops on bitmaps and pixel
+rectangles; a constant texture coordinate whose value in Mesa's context the
+call log does not tell (set by glArrayElement since the vbo last copied it,
+or changed otherwise than the log shows); a colour-sum secondary colour the
+vbo has not copied yet (Mesa uses an older one); glCopyPixels' draw path from
+float colour buffers other than GL_RGBA32F; a batch of textured bitmaps
+flushed after a texture it samples was disabled (Mesa 22.3 crashes in such
+sequences: measured), rebound (other than by the flushes above) or its image
+changed (Mesa draws the batch before the upload; here it would be drawn with
+the new image); colour index data, types other than GL_UNSIGNED_BYTE and
+GL_FLOAT, glDrawPixels of GL_DEPTH_STENCIL, depth and stencil images under a
+pixel zoom or depth scale/bias, glCopyPixels of GL_DEPTH_STENCIL (and the
+NV_copy_depth_to_color types), a source rectangle outside the read buffer on
+the draw path (Mesa draws undefined pixels).
+
+Approximations: the shadow treats every call other than glGet / glIs /
+glGetError as a FLUSH_VERTICES, a redundant state change too (Mesa returns
+before flushing there); glPopClientAttrib of GL_CLIENT_VERTEX_ARRAY_BIT
+(measured) and glBindVertexArray (from the source) clear the varying inputs
+(``_mesa_set_draw_vao(EmptyVAO)``).
 """
 from __future__ import annotations
 
 import copy
+import re
+import struct
+import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -92,9 +139,16 @@ class _Snapshot:
     stencil: object
     geom: object
     surfaces: object
+    #: the units the validated fragment program samples, where their coordinates come from, and
+    #: what they sampled (:func:`_texture_key`)
+    units: list = field(default_factory=list)
+    modes: dict = field(default_factory=dict)
+    tex_key: tuple = ()
+    texenv: list = field(default_factory=list)
+    sec_mode: str | None = None
 
     @classmethod
-    def take(cls, ctx) -> "_Snapshot":
+    def take(cls, ctx, units=(), modes=None, key=None, sec_mode=None) -> "_Snapshot":
         from .fragstate import fragment_state
         from .geomstate import stored_geom_state
         from .stencil import stencil_state
@@ -102,7 +156,10 @@ class _Snapshot:
         ff = ctx.ff
         return cls(set(ff.enables), copy.deepcopy(ff.texture_enables), ff.depth_func, ff.depth_mask,
                    copy.deepcopy(fragment_state(ctx)), copy.deepcopy(stencil_state(ctx)),
-                   copy.deepcopy(stored_geom_state(ctx)), ctx.draw_surfaces)
+                   copy.deepcopy(stored_geom_state(ctx)), ctx.draw_surfaces,
+                   [(u, (t, tex, copy.copy(st), v)) for u, (t, tex, st, v) in units], dict(modes or {}),
+                   _texture_key(ctx, units) if key is None else key, copy.deepcopy(ff.texenv) if units else [],
+                   sec_mode)
 
     def swap(self, ctx) -> "_Snapshot":
         """Install this state on ``ctx``; returns the state it replaced."""
@@ -140,17 +197,108 @@ def _cache(ctx) -> BitmapCache:
     return c
 
 
+def _texture_key(ctx, units) -> tuple:
+    """What the units sample: binding, sampler state, environment and a checksum of the images."""
+    import zlib
+
+    from .fragstate import fragment_state
+
+    key = []
+    for unit, (target, tex, state, verdict) in units:
+        crc = 0
+        for face in tex.images:
+            for img in face:
+                data = getattr(img, "data", None)
+                if data is not None:
+                    crc = zlib.crc32(np.ascontiguousarray(data).view(np.uint8).reshape(-1), crc)
+        key.append((unit, target, id(tex), repr(state), repr(ctx.ff.texenv[unit]),
+                    repr(fragment_state(ctx).combine[unit]), crc))
+    return tuple(key)
+
+
+#: calls whose bitmap-cache flush samples the textures of the last glBitmap (measured: a rebinding,
+#: a disabled unit after the batch do not show); a draw's flush samples the objects bound then
+_FLUSH_KEEPS_TEXTURES = ("glReadPixels", "glReadnPixels", "glClear", "glFlush", "glFinish")
+_FLUSH_DRAWS = re.compile(r"gl(Begin|End|(Multi)?Draw(Arrays|Elements|RangeElements))")
+
+
+def _flush_units(ctx, state: "_Snapshot") -> list:
+    """The units a cache flush samples: the program, sampler states and modes of the last glBitmap.
+
+    Measured (``setup_render_state``): the fragment program (environment
+    modes) and the sampler states are the validated ones; constants such as
+    GL_TEXTURE_ENV_COLOR are uploaded at the flush (the current ones); the
+    sampler views of a rebound unit are the last glBitmap's when glReadPixels,
+    glClear, glFlush or glFinish flush the batch, the ones bound now when a
+    draw does (after ``_mesa_update_state``). A texture upload flushes the
+    batch first (``st_TexSubImage``), which pygl_soft does not: a changed
+    image raises. Mesa 22.3 crashes (segfault) when a draw, glDrawPixels and
+    in some sequences glReadPixels flush a textured batch after its unit was
+    disabled: that raises too.
+    """
+    if not state.units:
+        return []
+    from .fragment import unit_texture
+    from ..core.completeness import check
+
+    now = [(u, unit_texture(ctx, u)) for u, _ in state.units]
+    same = all(found is not None and found[1] is old[1] for (u, found), (_, old) in zip(now, state.units))
+    caller = ctx.call_log[-1][0] if ctx.call_log else ""
+    crcs = [k[-1] for k in _texture_key(ctx, [(u, f if f is not None and f[1] is o[1] else o)
+                                              for (u, f), (_, o) in zip(now, state.units)])]
+    if crcs != [k[-1] for k in state.tex_key]:
+        raise NotImplementedError("the flush of a batch of textured glBitmap calls: a texture image it samples "
+                                  "changed since (Mesa draws the batch before the upload); not modelled")
+    if same:
+        return state.units
+    if any(found is None for _, found in now):
+        raise NotImplementedError("the flush of a batch of textured glBitmap calls after a unit it samples was "
+                                  "disabled is not modelled (Mesa 22.3 crashes in such sequences: measured)")
+    if caller.startswith(_FLUSH_KEEPS_TEXTURES):
+        return state.units
+    if _FLUSH_DRAWS.match(caller):
+        out = []
+        for (u, (target, tex, _, _)), (_, (_, _, old_state, _)) in zip(now, state.units):
+            verdict = check(tex, old_state) if tex.target is not None and tex.images else None
+            if verdict is None or not verdict.complete:
+                break
+            out.append((u, (target, tex, old_state, verdict)))
+        else:
+            return out
+    raise NotImplementedError(f"the flush of a batch of textured glBitmap calls by {caller or 'a frame end'} "
+                              "after the textures it samples were rebound is not modelled")
+
+
+def _env_at_flush(ctx, state: "_Snapshot"):
+    """The environments a flush runs: the snapshot's modes with the colours current now (uploaded constants)."""
+    envs = copy.deepcopy(state.texenv)
+    for u, env in enumerate(envs):
+        env.color = ctx.ff.texenv[u].color
+    return envs
+
+
 def flush_bitmap_cache(ctx) -> None:
     """``st_flush_bitmap_cache``: draw the batched bitmaps (with the state of the last glBitmap) and empty it."""
     c = getattr(ctx.ff, "bitmap_cache", None)
     if c is None or c.empty:
         return
     mask, state = c.mask, c.state
+    units = _flush_units(ctx, state)
+    envs = _env_at_flush(ctx, state) if units else None
+    consts = _constant_coords(ctx, state.modes, "glBitmap") if units else None  # uploaded now
+    secondary = None
+    if state.sec_mode is not None:
+        secondary = np.zeros(4, F32) if state.sec_mode == "zero" else _current_secondary(ctx)
     c.empty, c.mask, c.state = True, np.zeros_like(c.mask), None
     old = state.swap(ctx)
+    saved_env = ctx.ff.texenv
+    if envs is not None:
+        ctx.ff.texenv = envs
     try:
-        _draw_bitmap(ctx, c.xpos, c.ypos, c.zpos, mask, c.color)
+        _draw_bitmap(ctx, c.xpos, c.ypos, c.zpos, mask, c.color, units, state.modes, consts, state.sec_mode,
+                     secondary)
     finally:
+        ctx.ff.texenv = saved_env
         old.swap(ctx)
 
 
@@ -200,27 +348,528 @@ def _quad_z(z) -> F32:
     return F32(fma_f32(np.array([zc], F32), F32(0.5), F32(0.5))[0])
 
 
-def _check_fragment_support(ctx, what: str, textures: bool) -> list:
+# --------------------------------------------------------------------------
+# the texture coordinates the pixel rectangles' fragment shader reads
+
+class _Unknown:
+    """A value the call log does not tell (a display list or glArrayElement set it)."""
+
+    def __repr__(self):
+        return "unknown"
+
+
+UNKNOWN = _Unknown()
+_DEFAULT_TC = (0.0, 0.0, 0.0, 1.0)
+_TC_CALL = re.compile(r"gl(Multi)?TexCoord([1-4])[sifd](v)?(ARB)?$")
+_ATTR_CALL = re.compile(r"gl(Color[34]|SecondaryColor3|Normal3|FogCoord|Material|EdgeFlag|VertexAttrib|Index"
+                        r"|Vertex[234])")
+_DRAW_CALL = re.compile(r"gl(Multi)?Draw(Arrays|Elements|RangeElements)")
+#: glGet pnames with ``extra_flush_current`` (get_hash_params.py)
+_FLUSH_PNAMES = {E.GL_CURRENT_COLOR, E.GL_CURRENT_INDEX, E.GL_CURRENT_NORMAL, E.GL_CURRENT_TEXTURE_COORDS,
+                 E.GL_EDGE_FLAG, E.GL_CURRENT_SECONDARY_COLOR, E.GL_CURRENT_FOG_COORD}
+_NO_FLUSH = ("glGet", "glIs", "glFlush", "glFinish")
+
+
+@dataclass
+class _VboShadow:
+    """Mesa's vbo exec buffer replayed over the call log: when glTexCoord reaches ``ctx->Current``, and
+    which attributes the last immediate-mode draw carried (``_VaryingInputs``).
+
+    ``vbo_exec_api.c``: an attribute call (glTexCoord, glColor, ... inside
+    glBegin/glEnd or not) writes the exec vertex and sets
+    FLUSH_UPDATE_CURRENT (``upd``); a new attribute joins the vertex format
+    (``fmt``), drawing the vertices held first (``vbo_exec_wrap_upgrade_vertex``);
+    glEnd holds the primitive and sets FLUSH_STORED_VERTICES (``stored``).
+    ``FLUSH_VERTICES`` (state calls, glBitmap, glDrawPixels ...) acts only with
+    FLUSH_STORED_VERTICES set: it draws what is held, copies the exec values
+    into ``ctx->Current`` and resets the format; ``FLUSH_CURRENT`` (glRasterPos
+    after its FLUSH_VERTICES, glCallList, glGet of a current value, glPushAttrib
+    / glPopAttrib of GL_CURRENT_BIT) copies them with FLUSH_UPDATE_CURRENT set
+    and leaves NeedFlush = ~FLUSH_UPDATE_CURRENT, so the next FLUSH_VERTICES
+    copies and resets again; a draw's FLUSH_FOR_DRAW flushes with whichever
+    flags are set; glBegin copies and resets when the format has attributes
+    but no position. Measured (tests/test_pixelrect_textured.py): glRasterPos,
+    glTexCoord(B), glBitmap samples B; glRasterPos, glClear, glTexCoord(B),
+    glBitmap samples the old value; a glColor after a glEnd, then glRasterPos:
+    the next quad's vertices carry neither (its texture coordinate is a
+    constant for the bitmaps after it). glCallList runs the list's commands
+    through the shadow (:meth:`call_lists`); calls compiled with GL_COMPILE
+    are logged but not run.
+    """
+
+    log: list | None = None
+    pos: int = 0
+    stored: bool = False
+    upd: bool = False
+    fmt: set = field(default_factory=set)  # attribute kinds of the exec vertex ("pos", "color", ("tc", u) ...)
+    verts: int = 0  # vertices held (glEnd keeps them until a flush)
+    inside: bool = False
+    exec_tc: dict = field(default_factory=dict)  # unit -> value (or UNKNOWN) in the exec vertex
+    current: dict = field(default_factory=dict)  # unit -> ctx->Current.Attrib[TEXu] (default: (0, 0, 0, 1))
+    stack: list = field(default_factory=list)  # glPushAttrib: saved current (or None)
+    client_stack: list = field(default_factory=list)  # glPushClientAttrib masks
+    #: the last immediate-mode draw (or VAO reset): ((colour, units), log index)
+    last_draw: tuple | None = None
+    compiling: bool = False
+    #: glSecondaryColor: the log index of the last call, of the one in the exec vertex, of the one copied
+    #: into the context (-2: not known)
+    sec_set: int = -1
+    sec_exec: int | None = None
+    sec_copied: int = -1
+    last_entry: object = None  # the log entry it saw last
+    list_base: int = 0  # glListBase
+
+    def clone(self) -> "_VboShadow":
+        return _VboShadow(None, 0, self.stored, self.upd, set(self.fmt), self.verts, self.inside, dict(self.exec_tc),
+                          dict(self.current), list(self.stack), list(self.client_stack), self.last_draw,
+                          self.compiling, self.sec_set, self.sec_exec, self.sec_copied, None, self.list_base)
+
+    def _copy(self):
+        self.current.update(self.exec_tc)
+        if self.sec_exec is not None:
+            self.sec_copied = self.sec_exec
+
+    def _reset(self):
+        self.fmt = set()
+        self.exec_tc = {}
+        self.sec_exec = None
+
+    def _draw(self, index):
+        if self.verts:
+            self.last_draw = (("color" in self.fmt, frozenset(k[1] for k in self.fmt if isinstance(k, tuple))),
+                              index, "Second" in self.fmt)
+            self.verts = 0
+
+    def flush_vertices(self, index):
+        if self.stored:
+            self._draw(index)
+            if self.fmt:
+                self._copy()
+                self._reset()
+            self.stored = self.upd = False
+
+    def flush_current(self):
+        if self.upd:
+            self._copy()
+            self.upd = False
+            self.stored = True
+
+    def call_lists(self, ctx, name, args, index, depth) -> None:
+        """Run the called lists' operations through the shadow (pygl_soft's compiled lists, core/list_calls.py).
+
+        A vertex list (a run of glBegin ... glEnd) draws and copies its last attribute values straight into
+        ``ctx->Current`` (``playback_copy_to_current``); the other commands run as they would outside a list
+        (measured: a glTexCoord alone in a list is not in the context at the next glBitmap, a quad's last one
+        is).
+        """
+        from ..core import list_calls as L
+
+        lists = getattr(ctx, "lists", None)
+        if lists is None or depth >= L.MAX_LIST_NESTING:
+            return
+        try:
+            if name == "glCallList":
+                names = [_int(args[0]) or 0]
+            else:
+                n, type_, data = L._call_lists_args(args)
+                names = L._list_names(n, type_, data, self.list_base) if n > 0 and data is not None else []
+        except (TypeError, ValueError, KeyError):
+            return
+        for list_name in names:
+            dl = lists.table.get(list_name) if list_name else None
+            if dl is None:
+                continue
+            for kind, item in _list_program(dl):
+                if kind == "node":
+                    self._vertex_list(item, index)
+                else:
+                    self._list_op(ctx, item, index, depth)
+
+    def _list_op(self, ctx, op, index, depth) -> None:
+        from ..core import list_calls as L
+
+        if isinstance(op, L._CallList):
+            self.flush_current()
+            self.call_lists(ctx, "glCallList", (op.name,), index, depth + 1)
+        elif isinstance(op, L._CallLists):
+            self.flush_current()
+            self.call_lists(ctx, "glCallLists", (op.n, op.type, op.data), index, depth + 1)
+        elif isinstance(op, L._ArrayElement):
+            self.step(ctx, "glArrayElement", (), index)
+        elif isinstance(op, L._Vertices):
+            self.flush_vertices(index)
+            self.last_draw = ((op.col is not None, frozenset(op.units)), index, "secondary" in op.extras)
+        elif isinstance(op, L._Call):
+            self.step(ctx, L._op_name(op), op.args, index)
+        elif not isinstance(op, L._Error):
+            self.flush_vertices(index)  # glBitmap and the other compiled commands
+
+    def _vertex_list(self, node, index) -> None:
+        """A compiled vertex list (:func:`_list_program`'s summary): FLUSH_FOR_DRAW, its draw, its current
+        values copied to the context."""
+        varying, sec, tcs, sets_sec = node
+        if self.stored:
+            self.flush_vertices(index)
+        elif self.upd:
+            self.flush_current()
+        self.last_draw = (varying, index, sec)
+        self.current.update(tcs)
+        if sets_sec:
+            self.sec_set = self.sec_copied = index
+
+    def _attribute(self, kind, index):
+        if kind not in self.fmt and not self.inside:
+            # vbo_exec_wrap_upgrade_vertex: the held vertices are drawn in the old format; with more
+            # than 8 of them the attributes given outside glBegin/glEnd are isolated (copied, reset)
+            held = self.verts
+            self._draw(index)
+            if held > 8 and self.fmt:
+                self._copy()
+                self._reset()
+        self.fmt.add(kind)
+        self.upd = True
+
+    def step(self, ctx, name: str, args, index: int) -> None:
+        if self.compiling:  # GL_COMPILE: the calls are logged, not executed
+            if name == "glEndList":
+                self.compiling = False
+            return
+        if name == "glNewList":
+            self.compiling = bool(args) and _int(args[-1]) == E.GL_COMPILE
+            return
+        kind = _KINDS.get(name)
+        if kind is None:
+            kind = _KINDS[name] = _kind(name)
+        if kind == "vertex":
+            if self.inside:
+                self.fmt.add("pos")
+                self.verts += 1
+            return
+        if kind == "attr":
+            self._attribute("color" if name.startswith("glColor") else name[2:8], index)
+            if name.startswith("glSecondaryColor"):
+                self.sec_set = self.sec_exec = index
+            return
+        if kind == "tc":
+            m = _TC_CALL.match(name)
+            vals = _flat(args)
+            unit = 0
+            if m.group(1):
+                unit, vals = int(vals[0]) - E.GL_TEXTURE0, vals[1:]
+            n = int(m.group(2))
+            given = [float(x) for x in vals[:n]] + list(_DEFAULT_TC[n:])
+            try:
+                value = struct.unpack("4f", struct.pack("4f", *given))  # rounded to float
+            except OverflowError:  # glTexCoord*d past the float range: +-inf, as the C cast
+                with np.errstate(all="ignore"):
+                    value = tuple(float(x) for x in np.array(given, np.float64).astype(F32))
+            self._attribute(("tc", unit), index)
+            self.exec_tc[unit] = value
+            return
+        if name == "glArrayElement":
+            self.exec_tc = {u: UNKNOWN for u in range(8)}
+            self.sec_set = self.sec_exec = index  # its value: pygl_soft's current one (not checked)
+            self.fmt |= {"pos", "unknown"}
+            self.upd = True
+            if self.inside:
+                self.verts += 1
+            return
+        if name == "glBegin":
+            if self.fmt and "pos" not in self.fmt:
+                self._copy()
+                self._reset()
+                self.stored = self.upd = False
+            self.inside = True
+            return
+        if name == "glEnd":
+            self.inside = False
+            self.stored = True
+            return
+        if name.startswith(("glRasterPos", "glWindowPos")):
+            self.flush_vertices(index)
+            self.flush_current()
+            return
+        if name in ("glCallList", "glCallLists"):
+            self.flush_current()  # _mesa_CallList(s): FLUSH_CURRENT, then the list's commands
+            self.call_lists(ctx, name, args, index, 0)
+            return
+        if name == "glListBase":
+            self.list_base = _int(args[0]) or 0 if args else 0
+            return
+        if _DRAW_CALL.match(name):
+            if self.stored:
+                self.flush_vertices(index)
+            elif self.upd:
+                self.flush_current()
+            return
+        if name == "glPushAttrib":
+            mask = _int(args[0]) if args else 0
+            if mask is None or mask & (E.GL_CURRENT_BIT | 0x40):  # CURRENT or LIGHTING: FLUSH_CURRENT
+                self.flush_current()
+            self.stack.append(dict(self.current) if mask is None or mask & E.GL_CURRENT_BIT else None)
+            return
+        if name == "glPopAttrib":
+            self.flush_vertices(index)
+            saved = self.stack.pop() if self.stack else None
+            if saved is not None:
+                self.flush_current()
+                self.current = saved
+                self.sec_copied = -2
+            return
+        if name == "glPushClientAttrib":
+            self.client_stack.append(_int(args[0]) if args else 0)
+            return
+        if name in ("glPopClientAttrib", "glBindVertexArray"):
+            self.flush_vertices(index)
+            mask = (self.client_stack.pop() if self.client_stack else 0) if name == "glPopClientAttrib" else None
+            if mask is None or mask & E.GL_CLIENT_VERTEX_ARRAY_BIT:
+                # _mesa_set_draw_vao(ctx, ctx->Array._EmptyVAO, 0): no input varies until the next draw
+                self.last_draw = ((False, frozenset()), index, False)
+            return
+        if name.startswith("glGet") and args and _int(args[0]) in _FLUSH_PNAMES:
+            self.flush_current()
+            return
+        if name.startswith(_NO_FLUSH) or name == "glGetError":
+            if name in ("glFlush", "glFinish"):
+                self.flush_vertices(index)
+            return
+        self.flush_vertices(index)
+
+
+_KINDS: dict = {}
+
+
+def _kind(name: str) -> str:
+    """How the shadow treats an entry point: "tc", "vertex", "attr" or "other" (cached per name)."""
+    if _TC_CALL.match(name):
+        return "tc"
+    if _ATTR_CALL.match(name):
+        return "vertex" if name.startswith("glVertex") else "attr"
+    return "other"
+
+
+def _flat(args) -> list:
+    out = []
+    for a in args:
+        if isinstance(a, (list, tuple, np.ndarray)):
+            out.extend(np.asarray(a, dtype=np.float64).ravel().tolist())
+        else:
+            out.append(a)
+    return out
+
+
+def _int(v):
+    try:
+        return int(v)
+    except (TypeError, ValueError):
+        return None
+
+
+_PROGRAMS = weakref.WeakKeyDictionary()
+
+
+def _list_program(dl) -> list:
+    """A display list as the shadow runs it: ("node", summary) per vertex list, ("op", op) for the rest.
+
+    Cached per list (while its operations stay the same): a vertex list's summary is its vertex format
+    ((colour, units), secondary), its last texture coordinates and whether it sets a secondary colour.
+    """
+    from ..core import list_calls as L
+
+    key = (len(dl.ops), id(dl.ops[-1]) if dl.ops else None)
+    hit = _PROGRAMS.get(dl)
+    if hit is not None and hit[0] == key:
+        return hit[1]
+    program = []
+    for run in L._vertex_runs(dl.ops):
+        if any(L._op_name(op) == "glBegin" for op in run):
+            node = _VboShadow()
+            for op in run:
+                node.step(None, L._op_name(op), op.args, 0)
+            units = frozenset(k[1] for k in node.fmt if isinstance(k, tuple))
+            program.append(("node", (("color" in node.fmt, units), "Second" in node.fmt, dict(node.exec_tc),
+                                     node.sec_exec is not None)))
+        else:
+            program.extend(("op", op) for op in run)
+    _PROGRAMS[dl] = (key, program)
+    return program
+
+
+def _in_list(ctx) -> bool:
+    lists = getattr(ctx, "lists", None)
+    return lists is not None and bool(lists.replaying or lists.current is not None)
+
+
+def track_current(ctx) -> None:
+    """Advance the context's :class:`_VboShadow` over the calls logged so far (from glRasterPos / glWindowPos:
+    outside a display list the call log is the context's own, which the shadow keeps hold of)."""
+    if not _in_list(ctx) or getattr(ctx.ff, "vbo_shadow", None) is not None:
+        _shadow(ctx)
+
+
+def _shadow(ctx):
+    """The context's :class:`_VboShadow`, advanced over the calls logged since it last looked (or UNKNOWN)."""
+    m = getattr(ctx.ff, "vbo_shadow", None)
+    in_list = _in_list(ctx)
+    if m is None:
+        if in_list:
+            return UNKNOWN  # the log glCallList swapped out is out of reach
+        m = ctx.ff.vbo_shadow = _VboShadow(log=ctx.call_log)
+    log = ctx.call_log
+    if log is not m.log and not in_list:
+        m.log, m.pos = log, 0  # a new log (the old one was replaced): go on from here
+    main = m.log
+    pos = min(m.pos, len(main))
+    if pos and main[pos - 1] is not m.last_entry:
+        # a call that raised was dropped from the log after the shadow saw it (the entry wrapper pops it):
+        # go on from where it stood, or from the first call after what the shadow saw last
+        back = range(pos - 1, max(pos - 65, -1), -1)
+        found = next((i + 1 for i in back if main[i] is m.last_entry), None)
+        pos = found if found is not None else max(0, min(m.pos - 1, len(main)))
+    for i in range(pos, len(main)):
+        name, args = main[i]
+        m.step(ctx, name, args, i)
+    m.pos = len(main)
+    m.last_entry = main[-1] if main else None
+    if log is main:
+        return m
+    # inside a display list's replay: its calls so far run through the log that glCallList swapped in
+    view = m.clone()
+    for name, args in log:
+        view.step(ctx, name, args, m.pos)
+    return view
+
+
+def note_draw(ctx, varying) -> None:
+    """pipeline/draw.py ``prepare``: a draw with this vertex format (None: every attribute) happens now.
+
+    Immediate-mode draws are the shadow's to time (it supersedes these notes); for array draws the
+    secondary colour array's state is noted with it.
+    """
+    m = _shadow(ctx)
+    arrays = getattr(ctx, "arrays", None)
+    sec = varying is None or bool(arrays is not None and arrays.secondary_color.enabled)
+    ctx.ff.vp_note = (varying, m.pos if m is not UNKNOWN else None, sec)
+
+
+def current_texcoord(ctx, unit: int):
+    """``ctx->Current.Attrib[VERT_ATTRIB_TEX0 + unit]`` as Mesa holds it now, or :data:`UNKNOWN`.
+
+    Cross-checked with pygl_soft's current value: where the shadow's exec value
+    differs from it, something the log does not show set it (UNKNOWN).
+    """
+    m = _shadow(ctx)
+    if m is UNKNOWN:
+        return UNKNOWN
+    latest = np.asarray(ctx.ff.texcoord[unit], F32)
+    ex = m.exec_tc.get(unit)
+    cur = m.current.get(unit, _DEFAULT_TC)
+    same = lambda v: v is not UNKNOWN and np.array_equal(np.asarray(v, F32).view(np.uint32),  # noqa: E731
+                                                          latest.view(np.uint32))
+    if ex is not None:
+        if not same(ex):
+            return UNKNOWN
+    elif not same(cur):
+        return UNKNOWN
+    return cur if cur is UNKNOWN else np.asarray(cur, F32)
+
+
+def _texmat_on(ctx, unit: int) -> bool:
+    """``Texture._TexMatEnabled`` for ``unit``: its texture matrix is not the identity."""
+    from .matrices import DIRTY
+    from .validate import IDENTITY_TYPE
+
+    stack = ctx.ff.matrices.texture_if_any(unit)
+    if stack is None:
+        return False
+    if stack.top.flags & DIRTY:
+        stack.top.analyse()
+    return stack.top.type != IDENTITY_TYPE
+
+
+def _last_draw(ctx):
+    """(varying, secondary): ``VertexProgram._VaryingInputs`` as (colour, units) (None: every input) and
+    whether it holds the secondary colour, from the later of the last immediate-mode draw the shadow saw
+    and the last draw pipeline/draw.py noted (arrays, display lists)."""
+    m = _shadow(ctx)
+    note = getattr(ctx.ff, "vp_note", None)
+    imm = m.last_draw if m is not UNKNOWN else None
+    # a draw noted before the shadow existed (in a display list run first) precedes all it saw
+    if imm is None or (note is not None and (-1 if note[1] is None else note[1]) > imm[1]):
+        return (note[0], note[2]) if note is not None else ((False, frozenset()), False)
+    return imm[0], imm[2]
+
+
+def _vp_inputs(ctx):
+    return _last_draw(ctx)[0]
+
+
+def _secondary_mode(ctx, what: str):
+    """The colour sum a bitmap's fragment program does: None, ``"zero"`` or ``"const"``.
+
+    ``emit_instructions`` adds the secondary colour with GL_COLOR_SUM (or separate specular lighting):
+    a varying one (lighting with separate specular, or a last draw that carried it) is the draw module's
+    zero here, a constant one ``ctx->Current``'s, clamped (``STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED``).
+    glDrawPixels and glCopyPixels set ``_mesa_set_vp_override``: every input varies, it adds zero
+    (measured, with the units 1..7 reading zeros for the same reason).
+    """
+    en = ctx.ff.enables
+    lit = E.GL_LIGHTING in en
+    if E.GL_COLOR_SUM not in en or lit or what != "glBitmap":
+        return None
+    return "zero" if _last_draw(ctx)[1] else "const"
+
+
+def _current_secondary(ctx):
+    """``ctx->Current.Attrib[COLOR1]`` clamped, or raises when the vbo has not copied the last glSecondaryColor."""
+    from .fragstate import fragment_state
+
+    m = _shadow(ctx)
+    if m is UNKNOWN or m.sec_copied != m.sec_set:
+        raise NotImplementedError("glBitmap with GL_COLOR_SUM: the secondary colour in Mesa's context is an "
+                                  "older one (the vbo has not copied the last glSecondaryColor yet); not modelled")
+    sec = np.clip(np.asarray(fragment_state(ctx).secondary, F32), F32(0), F32(1)).astype(F32)
+    if np.isnan(sec).any():
+        raise NotImplementedError("glBitmap with GL_COLOR_SUM and a NaN secondary colour is not modelled")
+    return sec
+
+
+def _varying(ctx, unit: int) -> bool:
+    """``filter_fp_input_mask``: whether the fragment program reads unit's coordinate as a varying.
+
+    It does when the last draw's vertices carried it (:func:`_vp_inputs`;
+    nothing drawn yet: none), with texgen or a texture matrix on the unit, or
+    with GL_POINT_SPRITE on.
+    """
+    from .texgen import texgen_units
+
+    vp = _vp_inputs(ctx)
+    if vp is None or unit in vp[1] or E.GL_POINT_SPRITE in ctx.ff.enables:
+        return True
+    tg = texgen_units(ctx)
+    return (unit < len(tg) and bool(tg[unit].enabled)) or _texmat_on(ctx, unit)
+
+
+def _check_fragment_support(ctx, what: str) -> list:
+    """The units that sample (``(unit, (target, tex, state, verdict))``); raises for what is not modelled."""
     from .fragment import unit_texture
     from .state import MAX_TEXTURE_UNITS
 
     units = [(u, unit_texture(ctx, u)) for u in range(MAX_TEXTURE_UNITS)]
     units = [(u, found) for u, found in units if found is not None]
-    if units and not textures:
-        raise NotImplementedError(f"{what} with texturing enabled is not modelled (Mesa samples neither the "
-                                  "raster texture coordinates nor reliably the current ones: measured)")
-    if E.GL_COLOR_SUM in ctx.ff.enables and E.GL_LIGHTING not in ctx.ff.enables:
-        raise NotImplementedError(f"{what} with GL_COLOR_SUM is not modelled")
     if E.GL_COLOR_LOGIC_OP in ctx.ff.enables:
         raise NotImplementedError(f"{what} with GL_COLOR_LOGIC_OP is not modelled")
     return units
 
 
-def _shade(ctx, px, py, color, zwin, units=(), tcs=None, fog=True, depth=None, face=0) -> None:
+def _shade(ctx, px, py, color, zwin, units=(), tcs=None, fog=True, depth=None, face=0, texels=None,
+           secondary=None) -> None:
     """Run the fragment operations on pixels (px, py) (storage rows) with colours ``color`` (N, 4).
 
     ``zwin``: the quad's window z (a constant) or None; ``depth``: per-fragment window z overriding it
-    (glDrawPixels of depth); ``units``/``tcs``: texture units sampled at the constant coordinates ``tcs``.
+    (glDrawPixels of depth); ``units``/``tcs``: texture units sampled at the constant coordinates
+    ``tcs[unit]`` (s, t, r, q); ``texels``: unit -> (N, 4) texels already sampled per fragment;
+    ``secondary``: the colour sum's constant (4,) secondary colour, or None.
     """
     from .depthstore import depth_values, store
     from .fragment import alpha_passes, apply_units, color_ops, sample_unit
@@ -232,12 +881,14 @@ def _shade(ctx, px, py, color, zwin, units=(), tcs=None, fog=True, depth=None, f
     px, py, color = px[cov], py[cov], np.asarray(color, F32)[cov] if np.ndim(color) == 2 else color
     if depth is not None:
         depth = depth[cov]
+    texels = {u: t[cov] for u, t in (texels or {}).items()}
     n = px.size
     if n == 0:
         return
     color = np.broadcast_to(np.asarray(color, F32), (n, 4))
-    texels = {}
     for unit, (target, tex, state, verdict) in units:
+        if unit in texels:
+            continue
         coords = np.tile(np.asarray(tcs[unit], F32), (8, 1))  # one 4x2 group of quads
         with np.errstate(all="ignore"):
             coords = (coords * (F32(1) / coords[:, 3:4]).astype(F32)).astype(F32)
@@ -246,6 +897,8 @@ def _shade(ctx, px, py, color, zwin, units=(), tcs=None, fog=True, depth=None, f
         texels[unit] = np.broadcast_to(np.asarray(t)[0], (n,) + np.asarray(t).shape[1:])
     out = apply_units(ctx, units, texels, np.ascontiguousarray(color, F32)) if units else np.array(color, F32)
     extras = {}
+    if secondary is not None:
+        extras["secondary"] = np.broadcast_to(np.asarray(secondary, F32), (n, 4))
     if fog and E.GL_FOG in ctx.ff.enables:
         v = np.zeros((n, 4), F32)  # the quad's vertex shader writes no fog coordinate: it reads 0
         v[:, 3] = 1
@@ -264,8 +917,25 @@ def _shade(ctx, px, py, color, zwin, units=(), tcs=None, fog=True, depth=None, f
     ctx.draw_surfaces.written()
 
 
-def _draw_bitmap(ctx, x: int, y: int, z, mask: np.ndarray, color) -> None:
-    """``draw_bitmap_quad``: the set pixels of ``mask`` (rows bottom-up) at GL window (x, y)."""
+def _draw_bitmap(ctx, x: int, y: int, z, mask: np.ndarray, color, units=(), modes=None, consts=None,
+                 sec_mode=None, secondary=None) -> None:
+    """``draw_bitmap_quad``: the set pixels of ``mask`` (rows bottom-up) at GL window (x, y).
+
+    ``units`` / ``modes``: the sampling units and where their coordinates come
+    from (:func:`_texturing`, decided when the state was validated); the
+    constant ones are read now (``setup_render_state`` uploads the constants) unless ``consts`` has them;
+    ``sec_mode`` / ``secondary``: the colour sum (:func:`_secondary_mode`) and its constant, likewise.
+    """
+    if sec_mode is not None and secondary is None:
+        secondary = np.zeros(4, F32) if sec_mode == "zero" else _current_secondary(ctx)
+    # the quad's viewport is inverted only on a Y_0_TOP window; st's bitmap rasterizer state has
+    # front_ccw = 0, so on a framebuffer object the quad is back-facing (measured: the back stencil state)
+    face = 0 if ctx.draw_surfaces.flip_y else 1
+    if units:
+        if consts is None:
+            consts = _constant_coords(ctx, modes, "glBitmap")
+        _draw_bitmap_textured(ctx, int(x), int(y), z, mask, color, units, modes, consts, face, secondary)
+        return
     gy, gx = np.nonzero(mask)
     gx = gx + int(x)
     gy = gy + int(y)
@@ -273,11 +943,144 @@ def _draw_bitmap(ctx, x: int, y: int, z, mask: np.ndarray, color) -> None:
     gx, gy = gx[keep], gy[keep]
     if gx.size == 0:
         return
-    # the quad's viewport is inverted only on a Y_0_TOP window; st's bitmap rasterizer state has
-    # front_ccw = 0, so on a framebuffer object the quad is back-facing (measured: the back stencil state)
-    face = 0 if ctx.draw_surfaces.flip_y else 1
     _shade(ctx, gx.astype(np.int64), _storage_rows(ctx, gy).astype(np.int64), np.asarray(color, F32),
-           _quad_z(z), face=face)
+           _quad_z(z), face=face, secondary=secondary)
+
+
+def _texturing(ctx, what: str):
+    """(units, modes): the sampling units and where each unit's coordinate comes from, decided now.
+
+    glBitmap: a varying unit 0 ``"quad"`` (the quad's TEX0), a varying unit
+    1..7 ``"zero"`` (an output the pass-through shader does not write), a
+    constant one ``"const"`` (``ctx->Current``'s, read when the quad is
+    drawn). glDrawPixels / glCopyPixels: unit 0 ``"const"``, the others
+    ``"zero"`` (``nir_lower_drawpixels``; measured).
+    """
+    units = _check_fragment_support(ctx, what)
+    modes = {}
+    for unit, _ in units:
+        if what == "glBitmap" and _varying(ctx, unit):
+            modes[unit] = "quad" if unit == 0 else "zero"
+        elif what != "glBitmap" and unit != 0:
+            modes[unit] = "zero"
+        else:
+            modes[unit] = "const"
+    return units, modes
+
+
+def _constant_coords(ctx, modes: dict, what: str) -> dict:
+    """unit -> (s, t, r, q) for the units whose coordinate is a constant (``ctx->Current``'s, or zeros)."""
+    out = {}
+    for unit, mode in modes.items():
+        if mode == "zero":
+            out[unit] = np.zeros(4, F32)
+        elif mode == "const":
+            v = current_texcoord(ctx, unit)
+            if v is UNKNOWN:
+                raise NotImplementedError(f"{what} with texturing: the current texture coordinate of unit {unit} "
+                                          "that Mesa's vbo has copied into the context is not known (set by "
+                                          "glArrayElement, or differently from what the call log shows)")
+            out[unit] = np.asarray(v, F32)
+    return out
+
+
+def _quad_window(ctx, x0, y0, x1, y1, invert: bool) -> np.ndarray:
+    """``st_draw_quad``'s four vertices (lower-left, lower-right, upper-right, upper-left) in window space.
+
+    Clip coordinates ``v / fb_size * 2 - 1`` (float), then
+    ``cso_set_viewport_dims``' viewport (scale (W/2, -+H/2), translate (W/2, H/2)).
+    """
+    from ..soft.linearf import fma_f32
+
+    W, H = ctx.width, ctx.height
+
+    def clip(v, size):
+        return F32(F32(F32(F32(v) / F32(size)) * F32(2)) - F32(1))
+
+    cx = np.array([clip(x0, W), clip(x1, W), clip(x1, W), clip(x0, W)], F32)
+    cy = np.array([clip(y1, H), clip(y1, H), clip(y0, H), clip(y0, H)], F32)
+    win = np.zeros((4, 4), F32)
+    win[:, 0] = fma_f32(cx, F32(0.5 * W), F32(0.5 * W))
+    win[:, 1] = fma_f32(cy, F32(-0.5 * H if invert else 0.5 * H), F32(0.5 * H))
+    win[:, 3] = 1
+    return win
+
+
+def _shaded_groups(s):
+    """The 4x2 pixel groups of a triangle's box that hold a covered pixel, stacked as rows of 4 (2x2 quads
+    whole, as llvmpipe shades them): (xs, ys, covered), as pipeline/draw.py's triangles are shaded."""
+    from . import raster
+
+    x0, y0, x1, y1 = s.bbox
+    bx0, by0, bx1, by1 = x0 & ~3, y0 & ~1, x1 | 3, y1 | 1
+    gw, gh = (bx1 - bx0 + 1) // 4, (by1 - by0 + 1) // 2
+    ys, xs = np.mgrid[by0:by1 + 1, bx0:bx1 + 1]
+    cov = raster.coverage(s, xs, ys) & (xs >= x0) & (xs <= x1) & (ys >= y0) & (ys <= y1)
+
+    def groups(a):  # (gh*2, gw*4) -> (gh, gw, 2, 4)
+        return a.reshape(gh, 2, gw, 4).transpose(0, 2, 1, 3)
+
+    keep = groups(cov).any(axis=(2, 3))
+    return tuple(groups(a)[keep].reshape(-1) for a in (xs, ys, cov))
+
+
+def _draw_bitmap_textured(ctx, x, y, z, mask, color, units, modes, consts, face, secondary=None) -> None:
+    """The bitmap quad rasterised (two triangles, the bottom-edge rule) and every unit sampled on its 2x2 quads.
+
+    TEX0 is the quad's (s, t, 0, 1): s = 0 .. 1 from x to x + w, t = 0 at
+    GL row y, 1 at y + h (``draw_bitmap_quad``: sLeft, tBot at the lower
+    vertices of ``st_draw_quad``'s upper clip edge); llvmpipe interpolates it
+    on the triangle's planes, so a varying unit 0 takes its LOD from the
+    quad's own texel size (measured: a 512 x 32 cache batch samples a 64 x 64
+    texture's column 0 and every second row).
+    """
+    from . import interp, raster
+    from .fragment import sample_unit
+
+    h, w = mask.shape
+    win = _quad_window(ctx, x, y, x + w, y + h, ctx.draw_surfaces.flip_y)
+    st = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], F32)
+    flip = ctx.draw_surfaces.flip_y
+    seamless = E.GL_TEXTURE_CUBE_MAP_SEAMLESS in ctx.ff.enables
+    pxs, pys, texs = [], [], {u: [] for u, _ in units}
+    for tri in ((0, 1, 2), (0, 2, 3)):
+        s = raster.setup_triangle(win, tri, ctx.width, ctx.height, bottom_edge=True)
+        if s is None:
+            continue
+        bx0, by0, bx1, by1 = s.bbox
+        if bx1 < bx0 or by1 < by0:
+            continue
+        xs, ys, cov = _shaded_groups(s)
+        gy = (ctx.height - 1 - ys) if flip else ys
+        mx, my = xs - x, gy - y
+        inside = (mx >= 0) & (mx < w) & (my >= 0) & (my < h)
+        keep = cov & inside
+        keep[keep] = mask[my[keep], mx[keep]]
+        if not keep.any():
+            continue
+        order = list(s.order)
+        terms = interp.plane_setup(win[order])
+        quad_st = interp.evaluate(interp.planes(terms, st[order]), xs, ys).astype(F32)
+        n = xs.size
+        for unit, (target, tex, state, verdict) in units:
+            if modes[unit] == "quad":
+                tc = np.zeros((n, 4), F32)
+                tc[:, :2] = quad_st[:, :2]
+                tc[:, 3] = 1
+            else:
+                tc = np.broadcast_to(consts[unit], (n, 4)).astype(F32)
+            with np.errstate(all="ignore"):
+                coords = (tc * (F32(1) / tc[:, 3:4]).astype(F32)).astype(F32)
+            t = sample_unit(target, tex, state, verdict, coords, 4, ctx.ff.unit_lod_bias.get(unit, 0.0),
+                            seamless=seamless)
+            texs[unit].append(np.asarray(t, F32)[keep])
+        pxs.append(xs[keep])
+        pys.append(ys[keep])
+    if not pxs:
+        return
+    texels = {u: np.concatenate(v) for u, v in texs.items()}
+    _shade(ctx, np.concatenate(pxs).astype(np.int64), np.concatenate(pys).astype(np.int64),
+           np.asarray(color, F32), _quad_z(z), units, face=face, texels=texels, secondary=secondary)
 
 
 def _check_drawpix_valid(ctx, what: str) -> None:
@@ -297,10 +1100,6 @@ def _check_read_complete(ctx, what: str) -> None:
 
 # --------------------------------------------------------------------------
 # glBitmap
-
-def _check_bitmap_state(ctx) -> None:
-    _check_fragment_support(ctx, "glBitmap", textures=False)
-
 
 def _accumulate(ctx, x, y, width, height, mask, rs) -> None:
     """``accum_bitmap`` (the caller checked the size fits)."""
@@ -333,24 +1132,33 @@ def bitmap(ctx, width, height, xorig, yorig, xmove, ymove, data=None, mask=None)
     if width > 0 and height > 0:
         if mask is None:
             mask = unpack_bitmap(ctx.unpack, width, height, data)
-        _check_bitmap_state(ctx)
+        units, modes = _texturing(ctx, "glBitmap")
+        sec_mode = _secondary_mode(ctx, "glBitmap")
         eps = F32(0.0001)
         x = int(np.floor(F32(F32(F32(rs.pos[0]) + eps) - F32(xorig))))
         y = int(np.floor(F32(F32(F32(rs.pos[1]) + eps) - F32(yorig))))
         if not _from_list(mask):
             # st_Bitmap validates the state first: a batch flushed from here on draws with it
             c = _cache(ctx)
+            key = _texture_key(ctx, units)
             if not c.empty:
-                c.state = _Snapshot.take(ctx)
+                old = c.state.units
+                same = len(old) == len(units) and all(a[0] == b[0] and a[1][1] is b[1][1] for a, b in zip(old, units))
+                if old and [k[-1] for k in (key if same else _texture_key(ctx, old))] != \
+                        [k[-1] for k in c.state.tex_key]:
+                    # Mesa flushed the batch when the texture image changed (st_TexSubImage)
+                    raise NotImplementedError("glBitmap: a texture image a pending batch of textured bitmaps "
+                                              "samples changed since; not modelled")
+                c.state = _Snapshot.take(ctx, units, modes, key, sec_mode)
             if width <= BITMAP_CACHE_WIDTH and height <= BITMAP_CACHE_HEIGHT:
                 _accumulate(ctx, x, y, width, height, mask, rs)
-                c.state = _Snapshot.take(ctx)
+                c.state = _Snapshot.take(ctx, units, modes, key, sec_mode)
             else:
                 # too big to cache: drawn at once, the batch stays pending (drawn later, over it)
-                _draw_bitmap(ctx, x, y, rs.pos[2], mask, rs.color)
+                _draw_bitmap(ctx, x, y, rs.pos[2], mask, rs.color, units, modes, sec_mode=sec_mode)
         else:
             flush_bitmap_cache(ctx)  # a list's bitmap: the batch first, with the state validated before
-            _draw_bitmap(ctx, x, y, rs.pos[2], np.asarray(mask), rs.color)
+            _draw_bitmap(ctx, x, y, rs.pos[2], np.asarray(mask), rs.color, units, modes, sec_mode=sec_mode)
     rs.pos = rs.pos.copy()
     with np.errstate(all="ignore"):
         rs.pos[0] = F32(rs.pos[0] + F32(xmove))
@@ -562,7 +1370,7 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
         _COLOR_FORMATS.get(format)
     if kind is None:
         raise NotImplementedError(f"glDrawPixels(format=0x{format:04X}) is not modelled")
-    units = _check_fragment_support(ctx, "glDrawPixels", textures=kind in ("DEPTH", "STENCIL"))
+    units, modes = _texturing(ctx, "glDrawPixels")
     vals = _unpack_image(ctx, width, height, _NCOMP[kind], _TYPES[type], pixels, "glDrawPixels")
     flush_bitmap_cache(ctx)
     # lroundf: half away from zero
@@ -582,7 +1390,7 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
     rgba = _to_rgba(kind, texel)
     if ps.color_transfer:  # the shader's scale and bias: MAD, unfused
         rgba = ((rgba * ps.scale).astype(F32) + ps.bias).astype(F32)
-    _draw_image(ctx, x, y, rgba, units, rs.texcoords, zwin)
+    _draw_image(ctx, x, y, rgba, units, _constant_coords(ctx, modes, "glDrawPixels"), zwin)
 
 
 def _draw_depth(ctx, x, y, d: np.ndarray, type, rs, zwin) -> None:
@@ -711,7 +1519,7 @@ def glCopyPixels(ctx, x, y, width, height, type):
     if type == E.GL_DEPTH:
         from .depthstore import depth_kind, sampled_depth
 
-        _check_fragment_support(ctx, "glCopyPixels", textures=True)
+        _check_fragment_support(ctx, "glCopyPixels")
         z = src.gl_rows(src.depth)[rows][:, x:x + width]
         d = sampled_depth(depth_kind(src), z).astype(F32)
         _draw_depth(ctx, dx, dy, d, E.GL_FLOAT, rs, _quad_z(rs.pos[2]))
@@ -720,15 +1528,21 @@ def glCopyPixels(ctx, x, y, width, height, type):
         st = src.gl_rows(src.stencil)[rows][:, x:x + width]
         _draw_stencil(ctx, dx, dy, np.array(st), E.GL_UNSIGNED_BYTE)
         return
-    units = _check_fragment_support(ctx, "glCopyPixels", textures=False)
+    units, modes = _texturing(ctx, "glCopyPixels")
     from ..core.pixeltransfer import pixel_state
 
     img = src.gl_rows(src.color)[rows][:, x:x + width]
-    rgba = (img.astype(F32) * _INV255).astype(F32)
+    if img.dtype == np.uint8:
+        rgba = (img.astype(F32) * _INV255).astype(F32)
+    elif getattr(getattr(src, "color_format", None), "enum", None) == E.GL_RGBA32F:
+        rgba = np.array(img, F32)  # the values as stored (measured: tests/test_pixelrect_textured.py)
+    else:
+        raise NotImplementedError("glCopyPixels' draw path from a float colour buffer other than GL_RGBA32F is "
+                                  "not modelled")
     ps = pixel_state(ctx)
     if ps.color_transfer:
         rgba = ((rgba * ps.scale).astype(F32) + ps.bias).astype(F32)
-    _draw_image(ctx, dx, dy, rgba, units, rs.texcoords, _quad_z(rs.pos[2]))
+    _draw_image(ctx, dx, dy, rgba, units, _constant_coords(ctx, modes, "glCopyPixels"), _quad_z(rs.pos[2]))
 
 
 def _blit(ctx, src, dst, plane, x, y, w, h, dx, dy) -> None:
