@@ -290,7 +290,7 @@ def _stale_list_quad(g):
 @pytest.mark.parametrize("body", [_stale_1, _stale_2, _stale_3, _stale_4, _stale_5, _stale_6, _stale_7, _stale_8,
                                   _stale_list_attribute, _stale_list_quad], ids=lambda f: f.__name__)
 def test_current_coordinate_when_copied(body, mesa):
-    """A constant coordinate is ``ctx->Current``'s, which the vbo updates lazily (pixelrect._VboShadow)."""
+    """A constant coordinate is ``ctx->Current``'s, which the vbo updates lazily (vbo_shadow._VboShadow)."""
     def fn(g):
         _float_target(g)
         _coord_texture(g, 0)

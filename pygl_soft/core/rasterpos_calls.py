@@ -273,7 +273,7 @@ def _depth_clamp(ctx) -> bool:
 def _track_current(ctx) -> None:
     """Bring pixelrect's replay of Mesa's vbo flush flags up to this call (it reads the call log, which a
     display list swaps out while it runs: a raster position outside a list anchors it to the real one)."""
-    from ..pipeline.pixelrect import track_current
+    from ..pipeline.vbo_shadow import track_current
 
     track_current(ctx)
 

@@ -218,7 +218,7 @@ def prepare(ctx, mode: int, positions: np.ndarray, colors: np.ndarray, texcoords
     const_color, const_units = False, frozenset()
     # the draw's vertex format is Mesa's VertexProgram._VaryingInputs from now on: glBitmap reads
     # it for its texture coordinates (pipeline/pixelrect.py)
-    from .pixelrect import note_draw
+    from .vbo_shadow import note_draw
 
     note_draw(ctx, varying)
     if varying is not None:
