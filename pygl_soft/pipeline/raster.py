@@ -17,10 +17,16 @@ For one triangle with float window positions (x, y):
   edges (the shared notes: bit-exact on hundreds of thousands of
   triangles);
 * bounding box ``[min X >> 8, (max X - 1) >> 8]``, the same for Y.
+
+Many triangles at once (:func:`triangle_groups`, pipeline/tribatch.py): the
+covered columns of each pixel row are an interval whose ends are the edges'
+``ceil(R / |256*dcdx|)``, exact in float64 (:func:`_span_params`); a 4x2
+group's coverage comes from its two rows' intervals through byte tables.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -237,18 +243,265 @@ def triangle_groups(s: Setups, box: np.ndarray):
     """The 4x2 groups with coverage of every triangle of ``s``, in triangle order.
 
     ``box`` (T, 4) is the inclusive pixel box each triangle's coverage is
-    limited to (its bounding box, cut by the scissor). Returns ``(tri, gx,
-    gy, cov)``: the triangle (index into ``s``) and group position of each
-    group holding a covered pixel, and its (G, 8) coverage, pixels row by
-    row. The edge test is :func:`coverage`'s, ``e = e0 - sx*dx + sy*dy > 0``
+    limited to (its bounding box, cut by the scissor; never empty). Returns
+    ``(tri, gx, gy, cov)`` (int64, int64, int64, (G, 8) bool): the triangle
+    (index into ``s``) and group position of each group holding a covered
+    pixel, and its coverage, pixels row by row; :func:`coverage`'s pixels,
+    exactly. The groups come triangle by triangle; within a triangle, row
+    by row (``gy`` then ``gx`` ascending), or where the triangles average at
+    least :data:`TILE_FROM` groups of their boxes, tile by tile (tiles of
+    :data:`TILE` x :data:`TILE` groups, aligned, in rows; a tile's groups in
+    rows). pipeline/tribatch.py relies on the triangle order only (measured:
+    every benchmark frame, and the tribatch and quads tests against Mesa,
+    unchanged with each triangle's groups reversed).
+
+    Each pixel row's covered columns are an interval (:func:`_row_spans`,
+    exact); a group's coverage is its two rows' intervals seen through
+    byte tables (:func:`_span_masks`), and a tile whose groups are all
+    inside both rows' intervals is full without a test. Setups outside the
+    domain where that arithmetic is exact (:func:`_span_params`) take the
+    block edge tests of :func:`_groups_by_edges` (the same results).
+    """
+    t = box.shape[0]
+    if t == 0:
+        e = np.zeros(0, np.int64)
+        return e, e.copy(), e.copy(), np.zeros((0, 8), bool)
+    k = _span_params(s, box)
+    if k is None:
+        return _groups_by_edges(s, box)
+    tiled = group_counts(box).mean() >= TILE_FROM
+    rows = _group_rows(k, box, tiled)
+    return _tile_groups(*rows) if tiled else _row_groups(*rows)
+
+
+def _group_rows(k: np.ndarray, box: np.ndarray, tiled: bool):
+    """The group rows of every triangle's box and both their pixel rows' covered columns.
+
+    Returns ``(row_tri, row_gy, spans, gl, gr, off)``: each group row's
+    triangle (int32) and gy (int64), in triangle order, gy ascending (with
+    ``tiled``, whole tile rows: the group rows past the box have no pixel);
+    ``spans`` ``(lo0, hi0, lo1, hi1)`` (int32, plus ``off``): the columns
+    ``lo .. hi`` of rows 0 and 1 that are covered (none where ``lo > hi``);
+    ``gl .. gr`` the groups holding any of them (a row without pixels may
+    add a few candidates whose coverage is 0).
+    """
+    t = box.shape[0]
+    gy0, gy1 = box[:, 1] >> 1, box[:, 3] >> 1
+    if tiled:
+        gy0, gy1 = gy0 & ~(TILE - 1), gy1 | (TILE - 1)
+    nr = gy1 - gy0 + 1
+    ngr = int(nr.sum())
+    row_tri = np.repeat(np.arange(t, dtype=np.int32), nr)
+    first = np.cumsum(nr) - nr
+    row_gy = np.repeat(gy0 - first, nr) + np.arange(ngr)
+    w = int(box[:, 2].max()) + 1
+    spans = _row_spans(k, row_tri, row_gy * 2.0, float(w))
+    # the pixel rows past the box's rows: no pixel (columns w + 1 .. -2)
+    if tiled:
+        py = row_gy * 2
+        for j, (lm, he) in enumerate(spans):
+            out = np.flatnonzero((py + j < np.take(box[:, 1], row_tri)) | (py + j > np.take(box[:, 3], row_tri)))
+            lm[out], he[out] = -w, -1.0
+    else:  # only a box's first row (odd y0) or last row (even y1)
+        odd = first[(box[:, 1] & 1) == 1]
+        spans[0][0][odd], spans[0][1][odd] = -w, -1.0
+        even = (first + nr - 1)[(box[:, 3] & 1) == 0]
+        spans[1][0][even], spans[1][1][even] = -w, -1.0
+    # int32 columns plus `off`, the byte tables' index (a tile's slots reach 12 columns past its last group)
+    off = w + 16
+    (lm0, he0), (lm1, he1) = spans
+    lo0, lo1 = (np.subtract(off + 1, lm, out=lm).astype(np.int32) for lm in (lm0, lm1))
+    hi0, hi1 = (np.add(he, off - 1, out=he).astype(np.int32) for he in (he0, he1))
+    gl = (np.minimum(lo0, lo1) - off) >> 2
+    gr = (np.maximum(hi0, hi1) - off) >> 2
+    return row_tri, row_gy, (lo0, hi0, lo1, hi1), gl, gr, off
+
+
+def _row_groups(row_tri, row_gy, spans, gl, gr, off):
+    """:func:`triangle_groups`' arrays, row by row: each group row's candidates ``gl .. gr``, the empty ones dropped."""
+    cnt = np.maximum(gr - gl + 1, 0)
+    grp = np.repeat(np.arange(row_tri.size, dtype=np.int32), cnt)
+    gx = np.arange(grp.size, dtype=np.int32) - np.repeat((np.cumsum(cnt) - cnt).astype(np.int32) - gl, cnt)
+    cov = _group_cover(_span_masks(off), spans, grp, gx << 2)
+    keep = np.flatnonzero(cov)
+    rk = np.take(grp, keep)
+    return (np.take(row_tri.astype(np.int64), rk), np.take(gx, keep).astype(np.int64), np.take(row_gy, rk),
+            np.take(cov, keep).view(bool).reshape(-1, 8))
+
+
+def _tile_groups(row_tri, row_gy, spans, gl, gr, off):
+    """:func:`triangle_groups`' arrays, tile by tile (the shifts by 2 and 4 are TILE = 4's).
+
+    Per tile row (TILE group rows), the tiles of its candidates' columns;
+    a tile is full where every group of it is inside both its rows' spans
+    (the groups ``(lo + 3) >> 2 .. ((hi + 1) >> 2) - 1`` of each row), and
+    only the others' groups are looked up.
+    """
+    ntr = row_tri.size // TILE
+    q4 = lambda a: a.reshape(ntr, TILE)  # noqa: E731
+    lo0, hi0, lo1, hi1 = spans
+    tl = q4(gl).min(axis=1) >> 2
+    tr = q4(gr).max(axis=1) >> 2
+    fl = (q4(np.maximum(lo0, lo1)).max(axis=1) - off + 3) >> 2
+    fr = ((q4(np.minimum(hi0, hi1)).min(axis=1) - off + 1) >> 2) - 1
+    ftl, ftr = (fl + TILE - 1) >> 2, (fr - TILE + 1) >> 2
+    cnt = np.maximum(tr - tl + 1, 0)
+    tile_tr = np.repeat(np.arange(ntr, dtype=np.int32), cnt)
+    tx = np.arange(tile_tr.size, dtype=np.int32) - np.repeat((np.cumsum(cnt) - cnt).astype(np.int32) - tl, cnt)
+    part = np.flatnonzero((tx < np.take(ftl, tile_tr)) | (tx > np.take(ftr, tile_tr)))
+    slots = np.full((tx.size, TILE * TILE), _ALL, np.uint64)   # each tile's groups, in rows
+    if part.size:
+        grp = (np.take(tile_tr, part) * TILE)[:, None] + _SLOT_ROW
+        g4 = (np.take(tx, part) * (4 * TILE))[:, None] + _SLOT_X4
+        slots[part] = _group_cover(_span_masks(off), spans, grp, g4)
+    keep = np.flatnonzero(slots)
+    gx = np.take(tx.astype(np.int64) * TILE, keep >> 4) + (keep & 3)
+    # the groups of each tile row, and of each triangle, are runs: their gy and tri by runs
+    start = (np.cumsum(cnt) - cnt) * (TILE * TILE)           # each tile row's first slot
+    runs = np.diff(np.searchsorted(keep, start), append=keep.size)
+    gy = np.repeat(row_gy[::TILE], runs) + ((keep >> 2) & 3)
+    tri = _runs_of(row_tri[::TILE], runs)
+    return tri, gx, gy, np.take(slots.reshape(-1), keep).view(bool).reshape(-1, 8)
+
+
+def _runs_of(owner: np.ndarray, runs: np.ndarray) -> np.ndarray:
+    """(int64) ``owner`` (ascending triangle indices from 0, each present) repeated ``runs`` times."""
+    t = int(owner[-1]) + 1
+    per = np.add.reduceat(runs, np.searchsorted(owner, np.arange(t)))
+    return np.repeat(np.arange(t, dtype=np.int64), per)
+
+
+#: the slots of a tile's groups: their group row in the tile, and 4 x their column
+_SLOT_ROW = np.repeat(np.arange(TILE, dtype=np.int32), TILE)
+_SLOT_X4 = np.tile(np.arange(TILE, dtype=np.int32) * 4, TILE)
+
+#: below this bound every value of the span arithmetic is an integer exactly held by a float64
+_EXACT = 2 ** 51
+
+
+def _span_params(s: Setups, box: np.ndarray):
+    """(13, T) float64 per-triangle parameters of :func:`_row_spans`, or None outside its exact domain.
+
+    Pixel (px, py) is inside edge i iff ``sx*px < R`` with ``sx = 256*dcdx``,
+    ``R = c + 256*dcdy*py`` (:func:`coverage`'s test rearranged; integers).
+    With ``a = |sx|``, that is ``px <= ceil(R/a) - 1`` where ``sx > 0`` and
+    ``px >= 1 - ceil(R/a)`` where ``sx < 0``. The edges are taken in roles:
+    P with the greatest ``dcdx`` (> 0), N with the least (< 0): every
+    triangle with a nonzero area has both; X, the third, bounds either side
+    (a horizontal X, ``sx = 0``: ``a = 2^-30``, so that ``ceil(R/a) - 1``
+    is at least 2^30 - 1 where ``R >= 1`` and -1 where ``R <= 0``).
+    Rows: per role ``c``, ``256*dcdy``, ``a``; then X's additions to the
+    upper (0 or inf) and lower (inf or 0) bound, ``x1 + 1``, ``1 - x0``.
+
+    Exactness: ``R`` is computed in float64 from exactly held integers, and
+    is exact while ``|c|``, ``|256*dcdy*py|`` and their sum stay below 2^53;
+    ``ceil(fl(R/a)) == ceil(R/a)`` whenever ``|R| < 2^53``: the rounding
+    error of the quotient is at most ``|R/a| * 2^-53 < 1/a``, below its
+    distance to any integer it is not (a multiple of 1/a). The bounds
+    checked (2^51, and ``256*dcdx*px`` too, so that :func:`coverage`'s
+    int64 sums cannot wrap either) leave a margin.
+    """
+    dcdx, dcdy, c = s.dcdx, s.dcdy, s.c
+    t = c.shape[0]
+    ymax, xmax = int(box[:, 3].max()) + 8, int(box[:, 2].max()) + 4
+    if (int(np.abs(c).max()) >= _EXACT or int(np.abs(dcdy).max()) * 256 * ymax >= _EXACT
+            or int(np.abs(dcdx).max()) * 256 * xmax >= _EXACT):
+        return None
+    d0, d1, d2 = dcdx[:, 0], dcdx[:, 1], dcdx[:, 2]
+    p = np.where(d0 >= d1, np.where(d0 >= d2, 0, 2), np.where(d1 >= d2, 1, 2))
+    n = np.where(d0 < d1, np.where(d0 < d2, 0, 2), np.where(d1 < d2, 1, 2))
+    base = np.arange(0, 3 * t, 3)
+    idx = np.concatenate([base + p, base + n, base + (3 - p - n)])
+    dx = np.take(dcdx, idx)
+    if not ((dx[:t] > 0).all() and (dx[t:2 * t] < 0).all()):
+        return None
+    k = np.empty((13, t), np.float64)
+    k3 = k[:9].reshape(3, 3, t)
+    k3[:, 0] = np.take(c, idx).reshape(3, t)
+    k3[:, 1] = (np.take(dcdy, idx) * 256).reshape(3, t)
+    a = np.abs(dx).astype(np.float64) * 256
+    a[a == 0] = 2.0 ** -30
+    k3[:, 2] = a.reshape(3, t)
+    xneg = dx[2 * t:] < 0
+    k[9] = np.where(xneg, np.inf, 0.0)
+    k[10] = np.where(xneg, 0.0, np.inf)
+    k[11] = box[:, 2] + 1
+    k[12] = 1 - box[:, 0]
+    return k
+
+
+def _row_spans(k: np.ndarray, row_tri: np.ndarray, pyf: np.ndarray, w: float):
+    """[(lm, he), (lm, he)] (float64) of pixel rows ``pyf`` and ``pyf + 1`` of triangles ``row_tri``.
+
+    The row's covered columns are ``1 - lm .. he - 1`` (none where that is
+    empty), within the box; clamped to ``-w <= lm``, ``-1 <= he`` (``w``:
+    past every box's last column) so that they convert to int32.
+    """
+    q = np.take(k, row_tri, axis=1)   # (its rows are then reused in place)
+    tmp = np.empty_like(pyf)
+    for j in range(0, 9, 3):  # ceil(R/a) of both rows, per role: rows j (row 0), j + 1 (row 1)
+        c, sy, a = q[j], q[j + 1], q[j + 2]
+        np.add(c, np.multiply(sy, pyf, out=tmp), out=c)
+        np.add(c, sy, out=sy)
+        for r in (c, sy):
+            np.divide(r, a, out=r)
+            np.ceil(r, out=r)
+    out = []
+    for row in (0, 1):
+        # hi + 1 = min(P's, X's where X bounds from above, x1 + 1); 1 - lo = min(N's, X's where from below, 1 - x0)
+        he, lm, bx = q[row], q[3 + row], q[6 + row]
+        np.minimum(he, np.add(bx, q[9], out=tmp), out=he)
+        np.minimum(he, q[11], out=he)
+        np.maximum(he, -1.0, out=he)
+        np.minimum(lm, np.add(bx, q[10], out=bx), out=lm)
+        np.minimum(lm, q[12], out=lm)
+        np.maximum(lm, -w, out=lm)
+        out.append((lm, he))
+    return out
+
+
+@lru_cache(maxsize=8)
+def _span_masks(off: int):
+    """(lo0, hi0, lo1, hi1) (uint64 tables, index ``u + off``): a group's row 0 (1) pixels at columns >= u (<= u).
+
+    A group's pixels in the row span ``lo .. hi`` are ``lo?[lo - 4*gx + off]
+    & hi?[hi - 4*gx + off]`` (8 coverage bytes as one uint64, as
+    :func:`coverage`'s bools are laid out).
+    """
+    u = np.arange(-off, off + 8)[:, None]
+    z = np.zeros((u.size, 4), bool)
+    ge, le = _DX[:4] >= u, _DX[:4] <= u
+    tables = [np.concatenate(m, axis=1).view(np.uint64)[:, 0].copy() for m in ((ge, z), (le, z), (z, ge), (z, le))]
+    for m in tables:
+        m.flags.writeable = False
+    return tuple(tables)
+
+
+def _group_cover(masks, rows, grp, g4) -> np.ndarray:
+    """(uint64) coverage of the groups at column ``g4 / 4`` of group rows ``grp``.
+
+    ``rows``: :func:`_group_rows`' spans (lo0, hi0, lo1, hi1), int32 plus the tables' offset.
+    """
+    lo0, hi0, lo1, hi1 = rows
+    cov = np.take(masks[0], np.take(lo0, grp) - g4)
+    cov &= np.take(masks[1], np.take(hi0, grp) - g4)
+    c1 = np.take(masks[2], np.take(lo1, grp) - g4)
+    c1 &= np.take(masks[3], np.take(hi1, grp) - g4)
+    cov |= c1
+    return cov
+
+
+def _groups_by_edges(s: Setups, box: np.ndarray):
+    """:func:`triangle_groups` by block edge tests, for setups outside :func:`_span_params`' exact domain.
+
+    The edge test is :func:`coverage`'s, ``e = e0 - sx*dx + sy*dy > 0``
     with ``e0`` the edge at a block's first pixel, written ``e0 > sx*dx -
-    sy*dy``: the same test while nothing wraps, and nothing does, window
-    positions being within the viewport bounds (|X|, |Y| < 2^23 fixed-point:
-    edge values far below 2^63). Blocks are judged from their corners (the
-    edges are linear): large triangles' tiles of :data:`TILE` x :data:`TILE`
-    groups first, then the groups of the tiles an edge crosses, then pixel
-    by pixel the groups an edge crosses; coverage is handled as 8 bytes in
-    one uint64.
+    sy*dy``: the same test while nothing wraps (window positions within the
+    viewport bounds, |X|, |Y| < 2^23 fixed-point: edge values far below
+    2^63). Blocks are judged from their corners (the edges are linear):
+    large triangles' tiles of :data:`TILE` x :data:`TILE` groups first, then
+    the groups of the tiles an edge crosses, then pixel by pixel the groups
+    an edge crosses; coverage is handled as 8 bytes in one uint64.
     """
     known = None
     if group_counts(box).mean() >= TILE_FROM:
