@@ -526,6 +526,169 @@ def _translucent_fog(g):
     _sphere(g)
 
 
+# ----------------------------------------------------------------------------------------------
+# the colour material and the attribute stack: when Mesa's vbo copies the current colour and the
+# material into the context (core/attrib_calls.py, the vbo model)
+
+def _light0_settled(g):
+    """:func:`_light0`, then its materials copied into the context and the vbo reset (a query, glFlush).
+
+    Without it the glMaterial calls stay in Mesa's vbo and the next full flush copies them back over
+    what the colour material wrote (which the scenes below would then not show).
+    """
+    _light0(g)
+    g.glGetMaterialfv(E.GL_FRONT, E.GL_AMBIENT)
+    g.glFlush()
+
+def _cm_mode_change(g):
+    # glColor reaches the material at the next flush, under the glColorMaterial mode of then: the
+    # mode change flushes it into SPECULAR, the diffuse keeps what glEnable copied (the current white)
+    _light0_settled(g)
+    g.glColorMaterial(E.GL_FRONT, E.GL_DIFFUSE)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor4f(0.3, 0.3, 0.7, 0.5)
+    g.glColorMaterial(E.GL_FRONT, E.GL_SPECULAR)
+    g.glDisable(E.GL_COLOR_MATERIAL)
+    g.glColor3f(1.0, 0.0, 0.0)
+    _at(g)
+    _sphere(g)
+
+
+def _cm_enable_copies(g):
+    # glEnable(GL_COLOR_MATERIAL) copies the current colour into the material at once
+    _light0_settled(g)
+    g.glColor3f(0.2, 0.6, 0.3)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glDisable(E.GL_COLOR_MATERIAL)
+    g.glColor3f(1.0, 1.0, 1.0)
+    _at(g)
+    _sphere(g)
+
+
+def _cm_mode_change_enabled(g):
+    # glColorMaterial while enabled: the new components take the current colour at once (and keep it)
+    _light0_settled(g)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor3f(0.9, 0.5, 0.1)
+    g.glColorMaterial(E.GL_FRONT_AND_BACK, E.GL_EMISSION)
+    g.glColor3f(0.1, 0.1, 0.3)
+    _at(g)
+    _sphere(g)
+
+
+def _push_current_lighting_material(g):
+    # glPushAttrib(CURRENT | LIGHTING), glMaterial, glPopAttrib: the pop's FLUSH_CURRENT marks the group and
+    # restores the old material, but the material stays in the vbo and comes back at the next flush
+    _light0_settled(g)
+    g.glPushAttrib(E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT)
+    g.glMaterialfv(E.GL_FRONT_AND_BACK, E.GL_DIFFUSE, (0.2, 0.3, 0.9, 1.0))
+    g.glPopAttrib()
+    _at(g)
+    _sphere(g)
+
+
+def _push_lighting_flushed_color(g):
+    # a glColor inside a lighting push reaches the colour material at glShadeModel's flush; the pop
+    # puts the pushed material back, the colour stays
+    _light0_settled(g)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor3f(0.3, 0.7, 0.4)
+    g.glPushAttrib(E.GL_LIGHTING_BIT)
+    g.glColor3f(0.9, 0.1, 0.1)
+    g.glShadeModel(E.GL_FLAT)
+    g.glPopAttrib()
+    g.glDisable(E.GL_COLOR_MATERIAL)
+    _at(g)
+    _sphere(g)
+
+
+def _push_current_keeps_material(g):
+    # popping GL_CURRENT_BIT restores the colour, not the colour material it reached
+    _light0_settled(g)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor3f(0.3, 0.3, 0.7)
+    g.glGetMaterialfv(E.GL_FRONT, E.GL_DIFFUSE)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glColor3f(0.9, 0.8, 0.1)
+    g.glGetFloatv(E.GL_CURRENT_COLOR)
+    g.glPopAttrib()
+    g.glDisable(E.GL_COLOR_MATERIAL)
+    _at(g)
+    _sphere(g)
+
+
+def _push_enable_color_material(g):
+    # glEnable(GL_COLOR_MATERIAL) inside glPushAttrib(GL_ENABLE_BIT): the pop turns it off, the material
+    # keeps the colour the enable copied
+    _light0_settled(g)
+    g.glColor3f(0.8, 0.7, 0.2)
+    g.glPushAttrib(E.GL_ENABLE_BIT)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glPopAttrib()
+    g.glColor3f(0.0, 0.0, 1.0)
+    _at(g)
+    _sphere(g)
+
+
+def _nested_set_and_back(g):
+    # an outer group marked by a change made and undone after an inner pop: Mesa's flags restore it
+    # (BLEND off again), where comparing values would not
+    g.glBlendFunc(E.GL_ONE, E.GL_ONE)
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glEnable(E.GL_BLEND)
+    g.glPopAttrib()
+    g.glDisable(E.GL_BLEND)
+    g.glEnable(E.GL_BLEND)
+    g.glPopAttrib()
+    _sphere_dir(g)
+    g.glLoadIdentity()
+    g.glTranslatef(0.6, 0.3, -5.0)
+    _sphere(g, 0.8)
+
+
+def _matrix_mode_texture_pop(g):
+    # glMatrixMode(GL_TEXTURE) marks GL_TRANSFORM_BIT even when it is the mode already: the outer pop
+    # puts GL_MODELVIEW back, and the translation below moves the sphere
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glMatrixMode(E.GL_TEXTURE)
+    g.glPopAttrib()
+    g.glMatrixMode(E.GL_TEXTURE)
+    g.glPopAttrib()
+    g.glTranslatef(-0.7, 0.0, 0.0)
+    _sphere_dir(g)
+
+
+def _draw_buffers_pop_other_fbo(g):
+    # glPushAttrib(GL_COLOR_BUFFER_BIT) saves every draw buffer of the bound object; a pop with another
+    # object bound gives that one the saved list (glDrawBuffers): the sphere lands in both attachments
+    def fbo():
+        fb = g.glGenFramebuffers(1)
+        g.glBindFramebuffer(E.GL_FRAMEBUFFER, fb)
+        for i in range(2):
+            rb = g.glGenRenderbuffers(1)
+            g.glBindRenderbuffer(E.GL_RENDERBUFFER, rb)
+            g.glRenderbufferStorage(E.GL_RENDERBUFFER, E.GL_RGBA8, SIZE, SIZE)
+            g.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0 + i, E.GL_RENDERBUFFER, rb)
+        depth = g.glGenRenderbuffers(1)
+        g.glBindRenderbuffer(E.GL_RENDERBUFFER, depth)
+        g.glRenderbufferStorage(E.GL_RENDERBUFFER, E.GL_DEPTH_COMPONENT24, SIZE, SIZE)
+        g.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_DEPTH_ATTACHMENT, E.GL_RENDERBUFFER, depth)
+        return fb
+
+    fbo()
+    g.glDrawBuffers(2, np.array([E.GL_COLOR_ATTACHMENT0 + 1, E.GL_COLOR_ATTACHMENT0], np.uint32))
+    g.glPushAttrib(E.GL_COLOR_BUFFER_BIT)
+    fbo()
+    g.glClearColor(0.1, 0.1, 0.15, 1.0)  # marks the group (glClearColor always does)
+    g.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT)  # the new object's first attachment only
+    g.glPopAttrib()
+    g.glClear(E.GL_DEPTH_BUFFER_BIT)
+    _sphere_dir(g)
+    g.glReadBuffer(E.GL_COLOR_ATTACHMENT0)  # the list's second buffer (restoring the first alone misses it)
+
+
 def cases() -> list:
     """Every named lighting scene."""
     return [Case(*a) if isinstance(a, tuple) else a for a in (
@@ -570,6 +733,18 @@ def cases() -> list:
         ("points-lines-lit-separate-two-sided", lambda g: (
             g.glLightModeli(E.GL_LIGHT_MODEL_COLOR_CONTROL, E.GL_SEPARATE_SPECULAR_COLOR),
             g.glLightModeli(E.GL_LIGHT_MODEL_TWO_SIDE, 1), _lit_points_lines(g))),
+        ("sphere-color-material-mode-change", _cm_mode_change),
+        ("sphere-color-material-enable-copies", _cm_enable_copies),
+        ("sphere-color-material-mode-change-enabled", _cm_mode_change_enabled),
+        ("sphere-push-current-lighting-material", _push_current_lighting_material),
+        ("sphere-push-lighting-flushed-color", _push_lighting_flushed_color),
+        ("sphere-push-current-keeps-material", _push_current_keeps_material),
+        ("sphere-push-enable-color-material", _push_enable_color_material),
+        ("spheres-nested-set-and-back", _nested_set_and_back),
+        ("sphere-matrix-mode-texture-pop", _matrix_mode_texture_pop),
+        ("sphere-draw-buffers-pop-other-fbo", _draw_buffers_pop_other_fbo),
+        Case("sphere-color-material-mode-change-window", _cm_mode_change, flip=True),
+        Case("sphere-push-current-lighting-material-window", _push_current_lighting_material, flip=True),
         Case("sheet-two-sided-window", _flipped, flip=True),
         Case("box-two-sided-inside-window", _open_box, flip=True),
     )]

@@ -479,6 +479,34 @@ def _push_lighting(g):
     _prim(g, E.GL_TRIANGLES, [(0.5, 0.1, 0), (0.95, 0.2, 0), (0.7, 0.95, 0)], None)
 
 
+def _push_nested_set_and_back(g):
+    # after an inner pop, the stipple turned off and on again: both calls mark GL_ENABLE_BIT (Mesa keeps
+    # flags, not values), so the outer pop turns it off
+    g.glPolygonStipple(_random(22))
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glEnable(E.GL_POLYGON_STIPPLE)
+    g.glPopAttrib()
+    g.glDisable(E.GL_POLYGON_STIPPLE)
+    g.glEnable(E.GL_POLYGON_STIPPLE)
+    g.glPopAttrib()
+    _prim(g, E.GL_QUADS, _QUAD)
+
+
+def _push_clear_color_marks(g):
+    # glClearColor marks GL_COLOR_BUFFER_BIT without comparing: the same value set again after an inner
+    # pop still makes the outer pop restore the pushed clear colour
+    _stipple(g, _random(23))
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glClearColor(0.7, 0.2, 0.2, 1.0)
+    g.glPopAttrib()
+    g.glClearColor(0.7, 0.2, 0.2, 1.0)
+    g.glPopAttrib()
+    g.glClear(E.GL_COLOR_BUFFER_BIT)
+    _prim(g, E.GL_QUADS, _QUAD)
+
+
 _BODIES = {
     "tri_random": _tri_random, "quads_checker": _quads_checker, "quad_strip_diagonal": _quad_strip_diagonal,
     "polygon_stripes": _polygon_stripes, "origin_corner": _origin_corner, "viewport_offset": _viewport_offset,
@@ -494,7 +522,8 @@ _DEPTH_BODIES = {"depth": _depth, "offset": _offset, "stencil": _stencil}
 _PUSH_BODIES = {"push_stipple_pattern": _push_stipple_pattern, "push_enable": _push_enable,
                 "push_all_textured": _push_all_textured, "push_nested": _push_nested,
                 "push_client_arrays": _push_client_arrays, "push_current_window": _push_current_window,
-                "push_lighting": _push_lighting}
+                "push_lighting": _push_lighting, "push_nested_set_and_back": _push_nested_set_and_back,
+                "push_clear_color_marks": _push_clear_color_marks}
 
 
 def cases() -> list:
@@ -506,7 +535,7 @@ def cases() -> list:
         out.append(Case(name, body, depth=True))
     # odd sizes: the window height decides the flipped window's pattern rows
     for name in ("tri_random", "origin_corner", "viewport_offset", "cull_back", "textured", "polymode_fill_then_line",
-                 "push_current_window", "stale_after_fbo"):
+                 "push_current_window", "stale_after_fbo", "push_nested_set_and_back"):
         body = {**_BODIES, **_PUSH_BODIES}[name]
         out.append(Case(f"{name}@window", body, window=True))
         out.append(Case(f"{name}@50x38", body, size=(50, 38)))

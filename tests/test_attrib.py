@@ -10,6 +10,7 @@ parameters, the polygon stipple) is compared value for value.
 from __future__ import annotations
 
 import ctypes
+import os
 
 import numpy as np
 import pytest
@@ -501,8 +502,11 @@ def test_material_change_bits_wait_for_a_flush():
         g.glPopAttrib()
         out.append(spec())
         out.append(int(g.glGetIntegerv(E.GL_SHADE_MODEL)))
-        # not modelled (Mesa keeps 0.3 here, pygl_soft restores 0.2): glPushAttrib(CURRENT | LIGHTING),
-        # glMaterial(0.3), glPopAttrib
+        g.glFlush()                        # the vbo reset (NeedFlush 0)
+        g.glPushAttrib(E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT)
+        g.glMaterialfv(E.GL_FRONT, E.GL_SPECULAR, np.array([0.3, 0.3, 0.3, 1.0], np.float32))
+        g.glPopAttrib()                    # restored by the memcpy, copied back by the next flush: 0.3
+        out.append(spec())
         return out
 
     from pygl_soft.reference import fresh_mesa
@@ -513,3 +517,437 @@ def test_material_change_bits_wait_for_a_flush():
     theirs = stream(fresh_mesa(SIZE, SIZE))
     assert ours == theirs
     assert theirs[2][0] == 0.4 and theirs[3][0] == 0.2 and theirs[4][0] == 0.2 and theirs[5][0] == 0.2
+    assert theirs[7][0] == pytest.approx(0.3)
+
+
+# ----------------------------------------------------------------------------------------------
+# Mesa's change flags (PopAttribState) and its vbo's copies of the current values, call by call
+
+def _mat(g, face=E.GL_FRONT, pname=E.GL_DIFFUSE):
+    return [float(x) for x in np.ravel(g.glGetMaterialfv(face, pname))]
+
+
+def _color(g):
+    return [float(x) for x in np.ravel(g.glGetFloatv(E.GL_CURRENT_COLOR))]
+
+
+def _f4(*v):
+    return np.array(v, np.float32)
+
+
+def _both(stream):
+    from pygl_soft.reference import fresh_mesa
+
+    pygl_soft.create_context(SIZE, SIZE)
+    try:
+        ours = stream(GL)
+    finally:
+        pygl_soft.make_current(None)
+    theirs = stream(fresh_mesa(SIZE, SIZE))
+    return ours, theirs
+
+
+def _flags_set_and_back(g):
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glEnable(E.GL_BLEND)
+    g.glPopAttrib()
+    g.glDisable(E.GL_BLEND)   # a change and its undoing both mark GL_ENABLE_BIT
+    g.glEnable(E.GL_BLEND)
+    g.glPopAttrib()
+    return bool(g.glIsEnabled(E.GL_BLEND))
+
+
+def _flags_redundant_enable(g):
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glEnable(E.GL_BLEND)
+    g.glPopAttrib()
+    g.glEnable(E.GL_BLEND)    # already on: _mesa_set_enable returns before marking
+    g.glPopAttrib()
+    return bool(g.glIsEnabled(E.GL_BLEND))
+
+
+def _flags_matrix_mode_texture(g):
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glMatrixMode(E.GL_TEXTURE)
+    g.glPopAttrib()
+    g.glMatrixMode(E.GL_TEXTURE)  # the mode already: GL_TEXTURE is never redundant (matrix.c)
+    g.glPopAttrib()
+    return int(np.ravel(g.glGetIntegerv(E.GL_MATRIX_MODE))[0])
+
+
+def _flags_matrix_mode_redundant(g):
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glMatrixMode(E.GL_PROJECTION)
+    g.glPopAttrib()
+    g.glMatrixMode(E.GL_PROJECTION)  # redundant: no mark
+    g.glPopAttrib()
+    return int(np.ravel(g.glGetIntegerv(E.GL_MATRIX_MODE))[0])
+
+
+def _flags_clear_color_always(g):
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glClearColor(0.5, 0.5, 0.5, 0.5)
+    g.glPopAttrib()
+    g.glClearColor(0.5, 0.5, 0.5, 0.5)  # the same value: glClearColor marks without comparing
+    g.glPopAttrib()
+    return [float(x) for x in g.glGetFloatv(E.GL_COLOR_CLEAR_VALUE)]
+
+
+def _flags_shade_model(g):
+    g.glPushAttrib(E.GL_ALL_ATTRIB_BITS)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glShadeModel(E.GL_FLAT)
+    g.glPopAttrib()
+    g.glShadeModel(E.GL_SMOOTH)
+    g.glShadeModel(E.GL_FLAT)
+    g.glPopAttrib()
+    return int(np.ravel(g.glGetIntegerv(E.GL_SHADE_MODEL))[0])
+
+
+def _vbo_cm_mode_change(g):
+    g.glColorMaterial(E.GL_FRONT, E.GL_DIFFUSE)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor4f(0.3, 0.3, 0.7, 0.5)
+    g.glColorMaterial(E.GL_FRONT, E.GL_SPECULAR)  # its FLUSH_CURRENT copies the colour into SPECULAR only
+    g.glDisable(E.GL_COLOR_MATERIAL)
+    return _mat(g), _mat(g, pname=E.GL_SPECULAR)
+
+
+def _vbo_cm_enable_copies(g):
+    g.glColor4f(0.3, 0.3, 0.7, 0.5)
+    g.glEnable(E.GL_COLOR_MATERIAL)   # _mesa_update_color_material at once
+    g.glDisable(E.GL_COLOR_MATERIAL)
+    return _mat(g), _mat(g, pname=E.GL_AMBIENT)
+
+
+def _vbo_cm_pending_material_wins(g):
+    g.glMaterialfv(E.GL_FRONT, E.GL_AMBIENT, _f4(0.1, 0.2, 0.3, 1.0))
+    g.glColor4f(0.9, 0.8, 0.7, 1.0)
+    g.glEnable(E.GL_COLOR_MATERIAL)   # copies the colour over the material ...
+    g.glDisable(E.GL_COLOR_MATERIAL)  # ... whose glMaterial, still in the vbo, this flush copies back
+    return _mat(g, pname=E.GL_AMBIENT), _mat(g)
+
+
+def _vbo_cm_tracked_material_is_nothing(g):
+    g.glBegin(E.GL_POINTS)
+    g.glColor4f(0.75, 0.625, 0.25, 1.0)
+    g.glVertex2f(0.1, 0.2)
+    g.glEnd()
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glMaterialfv(E.GL_BACK, E.GL_DIFFUSE, _f4(0, 0.25, 0.875, 0))  # tracked: no vbo attribute at all
+    g.glColorMaterial(E.GL_FRONT, E.GL_SPECULAR)
+    g.glColor4f(1.0, 0.625, 0.875, 0.75)
+    g.glColorMaterial(E.GL_FRONT, E.GL_EMISSION)
+    return [_mat(g, pname=p) for p in (E.GL_AMBIENT, E.GL_SPECULAR, E.GL_EMISSION)]
+
+
+def _vbo_push_current_lighting_material(g):
+    g.glPushAttrib(E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT)
+    g.glMaterialfv(E.GL_FRONT, E.GL_SPECULAR, _f4(0.3, 0.3, 0.3, 1.0))
+    g.glPopAttrib()  # restores the material, which the vbo still holds and copies back
+    return _mat(g, pname=E.GL_SPECULAR)
+
+
+def _vbo_push_lighting_flushed_by_setter(g):
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor4f(0.3, 0.3, 0.7, 0.5)
+    g.glPushAttrib(E.GL_LIGHTING_BIT)
+    g.glColor4f(0.9, 0.1, 0.1, 1.0)
+    g.glShadeModel(E.GL_FLAT)  # FLUSH_VERTICES copies the colour (into the material) and marks the group
+    g.glPopAttrib()
+    return _mat(g), _color(g)
+
+
+def _vbo_pop_current_keeps_material(g):
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor4f(0.3, 0.3, 0.7, 0.5)
+    _mat(g)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glColor4f(0.9, 0.1, 0.1, 1.0)
+    _color(g)
+    g.glPopAttrib()  # the colour comes back, the material it reached stays
+    return _mat(g), _color(g)
+
+
+def _vbo_push_enable_color_material(g):
+    g.glColor4f(0.3, 0.3, 0.7, 0.5)
+    g.glPushAttrib(E.GL_ENABLE_BIT)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glPopAttrib()
+    return _mat(g), bool(g.glIsEnabled(E.GL_COLOR_MATERIAL))
+
+
+def _vbo_pop_color_buffer_flushes(g):
+    # on the framebuffer-object window every pop of a marked GL_COLOR_BUFFER_BIT calls glDrawBuffer, whose
+    # FLUSH_VERTICES resets the vbo before GL_CURRENT_BIT's memcpy: the restored colour stays
+    g.glPushAttrib(E.GL_CURRENT_BIT | E.GL_COLOR_BUFFER_BIT)
+    g.glColor4f(0.375, 0.875, 0.0, 0.375)
+    g.glClearColor(0.5, 0.5, 0.5, 0.5)
+    g.glPopAttrib()
+    _mat(g)
+    return _color(g)
+
+
+def _vbo_pop_current_pending_wins(g):
+    g.glPushAttrib(E.GL_CURRENT_BIT | E.GL_ENABLE_BIT)
+    g.glColor4f(0.375, 0.875, 0.0, 0.375)
+    g.glEnable(E.GL_BLEND)
+    g.glPopAttrib()  # the pop's FLUSH_CURRENT leaves the colour in the vbo: the next flush copies it back
+    _mat(g)
+    return _color(g)
+
+
+def _vbo_pop_lighting_no_setter(g):
+    g.glColorMaterial(E.GL_FRONT, E.GL_AMBIENT)
+    g.glPushAttrib(E.GL_ENABLE_BIT | E.GL_LIGHTING_BIT)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glGetMaterialfv(E.GL_FRONT, E.GL_AMBIENT)
+    g.glMaterialfv(E.GL_FRONT, E.GL_DIFFUSE, _f4(0.5, 0.5, 0.5, 0.125))
+    g.glPopAttrib()  # no flushing setter in the lighting pop: the vbo's diffuse wins over the memcpy
+    return _mat(g)
+
+
+def _vbo_material_in_begin_end_with_cm(g):
+    g.glColorMaterial(E.GL_FRONT, E.GL_DIFFUSE)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glBegin(E.GL_TRIANGLES)
+    g.glMaterialfv(E.GL_FRONT, E.GL_DIFFUSE, _f4(0.0, 1.0, 0.0, 1.0))   # tracked: nothing
+    g.glMaterialfv(E.GL_FRONT, E.GL_SPECULAR, _f4(0.5, 0.25, 0.125, 1.0))  # per vertex, then the context's
+    g.glColor4f(0.2, 0.4, 0.6, 0.8)
+    for v in ((0, 0), (1, 0), (0, 1)):
+        g.glVertex2f(*v)
+    g.glEnd()
+    inside = [_mat(g), _mat(g, pname=E.GL_SPECULAR)]
+    g.glDisable(E.GL_COLOR_MATERIAL)
+    return inside, _mat(g)
+
+
+def _vbo_get_after_pop_answers_context(g):
+    g.glMaterialfv(E.GL_FRONT, E.GL_AMBIENT, _f4(0.4, 0.4, 0.4, 1.0))
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glEnable(E.GL_COLOR_MATERIAL)
+    g.glColor4f(0.75, 0.5, 0.25, 0.75)
+    g.glPopAttrib()  # FLUSH_CURRENT (marks), memcpy: the vbo keeps the colour, NeedFlush lacks UPDATE now
+    return _color(g), _mat(g, pname=E.GL_AMBIENT), _color(g)  # the restored colour, then the copied-back one
+
+
+def _vbo_new_fbo_validation_flushes(g):
+    _fbo(g, 2)  # a new object: Mesa tests its completeness (FLUSH_VERTICES) at the next state validation
+    g.glMaterialf(E.GL_FRONT, E.GL_SHININESS, 8.0)
+    g.glRasterPos2f(0, 0)  # FLUSH_CURRENT, then the completeness test's full flush
+    g.glMaterialfv(E.GL_FRONT_AND_BACK, E.GL_AMBIENT, _f4(1.0, 0.625, 0.625, 0.875))
+    g.glEnable(E.GL_COLOR_MATERIAL)  # current-only flush: the ambient stays in the vbo, copied back below
+    return _mat(g, pname=E.GL_AMBIENT)
+
+
+_A0 = E.GL_COLOR_ATTACHMENT0
+
+
+def _fbo(g, n=3):
+    fb = g.glGenFramebuffers(1)
+    g.glBindFramebuffer(E.GL_FRAMEBUFFER, fb)
+    for i in range(n):
+        rb = g.glGenRenderbuffers(1)
+        g.glBindRenderbuffer(E.GL_RENDERBUFFER, rb)
+        g.glRenderbufferStorage(E.GL_RENDERBUFFER, E.GL_RGBA8, 8, 8)
+        g.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, _A0 + i, E.GL_RENDERBUFFER, rb)
+    return fb
+
+
+def _draw_buffers(g):
+    return [int(np.ravel(g.glGetIntegerv(E.GL_DRAW_BUFFER0 + i))[0]) for i in range(4)] + [int(g.glGetError())]
+
+
+def _db_all_restored(g):
+    _fbo(g)
+    g.glDrawBuffers(3, np.array([_A0, _A0 + 1, _A0 + 2], np.uint32))
+    g.glPushAttrib(E.GL_COLOR_BUFFER_BIT)
+    g.glDrawBuffer(_A0 + 1)
+    inside = _draw_buffers(g)
+    g.glPopAttrib()
+    return inside, _draw_buffers(g)
+
+
+def _db_other_fbo(g):
+    first = _fbo(g)
+    g.glDrawBuffers(2, np.array([_A0 + 1, _A0], np.uint32))
+    g.glPushAttrib(E.GL_COLOR_BUFFER_BIT)
+    _fbo(g)
+    g.glClearColor(0.1, 0.2, 0.3, 0.4)  # marks the group: the pop gives the second object the list
+    g.glPopAttrib()
+    second = _draw_buffers(g)
+    g.glBindFramebuffer(E.GL_FRAMEBUFFER, first)
+    return second, _draw_buffers(g)
+
+
+def _db_other_fbo_unmarked(g):
+    _fbo(g)
+    g.glDrawBuffers(2, np.array([_A0 + 1, _A0], np.uint32))
+    g.glPushAttrib(E.GL_COLOR_BUFFER_BIT)
+    _fbo(g)  # glBindFramebuffer marks no group
+    g.glPopAttrib()
+    return _draw_buffers(g)
+
+
+def _db_window_to_fbo(g):
+    g.glPushAttrib(E.GL_COLOR_BUFFER_BIT)
+    _fbo(g)
+    g.glDrawBuffer(_A0 + 2)
+    g.glPopAttrib()  # the window's buffer is COLOR_ATTACHMENT0 of Mesa's stand-in object
+    return _draw_buffers(g)
+
+
+def _db_fewer_attachments(g):
+    _fbo(g, 1)
+    g.glDrawBuffers(3, np.array([_A0, _A0 + 1, _A0 + 2], np.uint32))
+    g.glPushAttrib(E.GL_COLOR_BUFFER_BIT)
+    g.glDrawBuffer(_A0)
+    g.glPopAttrib()
+    return _draw_buffers(g)
+
+
+CORNERS = {f.__name__[1:]: f for f in (
+    _flags_set_and_back, _flags_redundant_enable, _flags_matrix_mode_texture, _flags_matrix_mode_redundant,
+    _flags_clear_color_always, _flags_shade_model, _vbo_cm_mode_change, _vbo_cm_enable_copies,
+    _vbo_cm_pending_material_wins, _vbo_cm_tracked_material_is_nothing, _vbo_push_current_lighting_material,
+    _vbo_push_lighting_flushed_by_setter, _vbo_pop_current_keeps_material, _vbo_push_enable_color_material,
+    _vbo_pop_color_buffer_flushes, _vbo_pop_current_pending_wins, _vbo_pop_lighting_no_setter,
+    _vbo_material_in_begin_end_with_cm, _vbo_get_after_pop_answers_context, _vbo_new_fbo_validation_flushes,
+    _db_all_restored, _db_other_fbo, _db_other_fbo_unmarked, _db_window_to_fbo, _db_fewer_attachments)}
+
+
+@pytest.mark.parametrize("name", sorted(CORNERS))
+def test_change_flags_and_vbo_corners(mesa, name):
+    """Each corner where comparing values, or copying the vbo at once, would part from Mesa."""
+    ours, theirs = _both(CORNERS[name])
+    assert ours == theirs
+
+
+def test_corner_values_are_mesas(mesa):
+    """The measured values themselves (so that a change on both sides shows)."""
+    assert _both(_flags_set_and_back)[1] is False
+    assert _both(_flags_matrix_mode_texture)[1] == E.GL_MODELVIEW
+    assert _both(_flags_clear_color_always)[1] == [0.0, 0.0, 0.0, 0.0]
+    diffuse, specular = _both(_vbo_cm_mode_change)[1]
+    assert diffuse == [1.0, 1.0, 1.0, 1.0] and specular == pytest.approx([0.3, 0.3, 0.7, 0.5])
+    assert _both(_vbo_cm_enable_copies)[1][1] == pytest.approx([0.3, 0.3, 0.7, 0.5])
+    assert _both(_vbo_cm_pending_material_wins)[1][0] == pytest.approx([0.1, 0.2, 0.3, 1.0])
+    assert _both(_vbo_push_current_lighting_material)[1] == pytest.approx([0.3, 0.3, 0.3, 1.0])
+    assert _both(_vbo_pop_color_buffer_flushes)[1] == [1.0, 1.0, 1.0, 1.0]
+    assert _both(_vbo_pop_current_pending_wins)[1] == [0.375, 0.875, 0.0, 0.375]
+    assert _both(_vbo_get_after_pop_answers_context)[1][0] == [1.0, 1.0, 1.0, 1.0]
+    assert _both(_vbo_new_fbo_validation_flushes)[1] == [1.0, 0.625, 0.625, 0.875]
+    assert _both(_db_all_restored)[1][1] == [_A0, _A0 + 1, _A0 + 2, 0, 0]
+    assert _both(_db_other_fbo)[1] == ([_A0 + 1, _A0, 0, 0, 0], [_A0 + 1, _A0, 0, 0, 0])
+
+
+# -- a fixed-seed random sweep of push / state change / pop sequences over the groups touched here ----------
+
+_FACES = (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK)
+_PNAMES = (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION, E.GL_AMBIENT_AND_DIFFUSE)
+_MASKS = (E.GL_CURRENT_BIT, E.GL_LIGHTING_BIT, E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT, E.GL_ENABLE_BIT,
+          E.GL_ALL_ATTRIB_BITS, E.GL_COLOR_BUFFER_BIT, E.GL_TRANSFORM_BIT, E.GL_ENABLE_BIT | E.GL_LIGHTING_BIT)
+_OPS = ("color", "color", "material", "material", "shininess", "colormat", "cm", "cm", "cap", "getmat", "getcolor",
+        "push", "push", "pop", "pop", "shade", "point", "normal", "mode", "clear", "rastpos", "drawbuf", "bindfb",
+        "blendfunc", "texcoord")
+
+
+def _sweep_ops(seed: int, n: int) -> list:
+    rng = np.random.default_rng(seed)
+    return [(_OPS[rng.integers(len(_OPS))], int(rng.integers(1 << 30)),
+             tuple(float(np.float32(x)) for x in rng.integers(0, 9, 4) / 8)) for _ in range(n)]
+
+
+def _sweep_run(g, ops) -> list:
+    out = []
+    depth = 0
+    fbs = [_fbo(g), _fbo(g, 2)]
+    for op, r, vals in ops:
+        if op == "color":
+            g.glColor4f(*vals)
+        elif op == "material":
+            g.glMaterialfv(_FACES[r % 3], _PNAMES[r // 3 % 5], np.array(vals, np.float32))
+        elif op == "shininess":
+            g.glMaterialf(_FACES[r % 3], E.GL_SHININESS, float(r % 100))
+        elif op == "colormat":
+            g.glColorMaterial(_FACES[r % 3], _PNAMES[r // 3 % 5])
+        elif op == "cm":
+            (g.glEnable if r % 2 else g.glDisable)(E.GL_COLOR_MATERIAL)
+        elif op == "cap":
+            (g.glEnable if r % 2 else g.glDisable)((E.GL_LIGHTING, E.GL_BLEND, E.GL_LIGHT1, E.GL_CULL_FACE)[r // 2 % 4])
+        elif op == "getmat":
+            out.append(_mat(g, _FACES[r % 2], _PNAMES[r // 2 % 4]))
+        elif op == "getcolor":
+            out.append(_color(g))
+        elif op == "push" and depth < 10:
+            g.glPushAttrib(_MASKS[r % len(_MASKS)])
+            depth += 1
+        elif op == "pop" and depth:
+            g.glPopAttrib()
+            depth -= 1
+        elif op == "shade":
+            g.glShadeModel((E.GL_FLAT, E.GL_SMOOTH)[r % 2])
+        elif op == "point":
+            g.glBegin(E.GL_POINTS)
+            if r % 3 == 0:
+                g.glColor4f(*vals)
+            if r % 5 == 0:
+                g.glMaterialfv(E.GL_FRONT, E.GL_DIFFUSE, np.array(vals[::-1], np.float32))
+            g.glVertex2f(0.1, 0.2)
+            g.glEnd()
+        elif op == "normal":
+            g.glNormal3f(*vals[:3])
+        elif op == "mode":
+            g.glMatrixMode((E.GL_MODELVIEW, E.GL_PROJECTION, E.GL_TEXTURE)[r % 3])
+        elif op == "clear":
+            g.glClearColor(*vals)
+        elif op == "rastpos":
+            g.glRasterPos2f(0.0, 0.0)
+        elif op == "drawbuf":
+            if r % 3 == 0:
+                g.glDrawBuffers(2, np.array([_A0 + r // 3 % 2, _A0 + 2 - r // 3 % 2], np.uint32))
+            else:
+                g.glDrawBuffer(_A0 + r % 3)
+        elif op == "bindfb":
+            g.glBindFramebuffer(E.GL_FRAMEBUFFER, fbs[r % 2])
+        elif op == "blendfunc":
+            g.glBlendFunc(E.GL_SRC_ALPHA, (E.GL_ONE, E.GL_ZERO)[r % 2])
+        elif op == "texcoord":
+            g.glTexCoord2f(*vals[:2])
+    while depth:
+        g.glPopAttrib()
+        depth -= 1
+    final = {}
+    for face in (E.GL_FRONT, E.GL_BACK):
+        for pn in (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION, E.GL_SHININESS):
+            final[f"material 0x{face:X} 0x{pn:X}"] = _mat(g, face, pn)
+    for pn in (E.GL_CURRENT_COLOR, E.GL_CURRENT_NORMAL, E.GL_COLOR_CLEAR_VALUE, E.GL_CURRENT_TEXTURE_COORDS):
+        final[f"get 0x{pn:X}"] = [float(x) for x in np.ravel(g.glGetFloatv(pn))]
+    for pn in (E.GL_COLOR_MATERIAL_FACE, E.GL_COLOR_MATERIAL_PARAMETER, E.GL_SHADE_MODEL, E.GL_MATRIX_MODE,
+               E.GL_BLEND_DST_RGB, E.GL_DRAW_BUFFER0, E.GL_DRAW_BUFFER1, E.GL_FRAMEBUFFER_BINDING):
+        final[f"get 0x{pn:X}"] = int(np.ravel(g.glGetIntegerv(pn))[0])
+    for cap in (E.GL_COLOR_MATERIAL, E.GL_LIGHTING, E.GL_BLEND, E.GL_LIGHT1, E.GL_CULL_FACE):
+        final[f"enabled 0x{cap:X}"] = bool(g.glIsEnabled(cap))
+    final["error"] = int(g.glGetError())
+    return out + [final]
+
+
+_SWEEP_SEEDS = range(1000, 1400) if os.environ.get("PYGL_LONG") == "1" else range(60)
+_SWEEP_LEN = 50 if os.environ.get("PYGL_LONG") == "1" else 30
+
+
+def test_push_state_pop_random_sweep(mesa):
+    """Random sequences of glColor, glMaterial, glColorMaterial, enables, queries, pushes and pops, draws,
+    draw buffers: every intermediate query and the final state equal Mesa's (60 sequences; PYGL_LONG=1: 400)."""
+    bad = []
+    for seed in _SWEEP_SEEDS:
+        ops = _sweep_ops(seed, _SWEEP_LEN)
+        ours, theirs = _both(lambda g: _sweep_run(g, ops))
+        if ours != theirs:
+            bad.append(seed)
+    assert not bad, f"sequences that differ (seeds): {bad}"

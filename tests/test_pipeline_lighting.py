@@ -461,6 +461,7 @@ def test_rastpos_lighting_matches_mesa(mesa, name, mv):
                 g.glColor4fv(c)
                 g.glNormal3fv(nn)
             gl.glRasterPos3fv(v)
+            P.glRasterPos3fv(v)  # its flush copies the colour into the colour material (as Mesa's does)
             theirs = np.asarray(gl.glGetFloatv(gl.GL_CURRENT_RASTER_COLOR), F32)
             theirs2 = np.zeros(4, F32)
             gl.glGetFloatv(gl.GL_CURRENT_RASTER_SECONDARY_COLOR, theirs2)
@@ -469,3 +470,126 @@ def test_rastpos_lighting_matches_mesa(mesa, name, mv):
             assert _same(ours, theirs).all() and _same(ours2, theirs2).all()
     finally:
         pygl_soft.make_current(None)
+
+
+# ----------------------------------------------------------------------------------------------
+# GL_COLOR_MATERIAL and the attribute stack: the material Mesa's vbo leaves (core/attrib_calls.py's vbo
+# model), seen through the lit colours of a draw with GL_COLOR_MATERIAL off
+
+def _settled(g):
+    """:func:`_light0` plus a diffuse, copied into the context and the vbo reset (a query, glFlush)."""
+    _light0(g)
+    g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_DIFFUSE, [0.8, 0.3, 0.25, 1.0])
+    g.glGetMaterialfv(g.GL_FRONT, g.GL_AMBIENT)
+    g.glFlush()
+
+
+def _cm_mode_change(g):
+    _settled(g)
+    g.glColorMaterial(g.GL_FRONT, g.GL_DIFFUSE)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    g.glColor4f(0.3, 0.3, 0.7, 0.5)
+    g.glColorMaterial(g.GL_FRONT, g.GL_SPECULAR)  # the colour reaches SPECULAR, not DIFFUSE
+    g.glDisable(g.GL_COLOR_MATERIAL)
+
+
+def _cm_enable_copies(g):
+    _settled(g)
+    g.glColor4f(0.2, 0.6, 0.3, 1.0)
+    g.glEnable(g.GL_COLOR_MATERIAL)  # copies the colour at once
+    g.glDisable(g.GL_COLOR_MATERIAL)
+
+
+def _cm_pending_material_wins(g):
+    _light0(g)
+    g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_AMBIENT, [0.1, 0.5, 0.2, 1.0])
+    g.glColor4f(0.9, 0.8, 0.7, 1.0)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    g.glDisable(g.GL_COLOR_MATERIAL)  # the glMaterial still in the vbo is copied back over the colour
+
+
+def _cm_mode_change_enabled(g):
+    _settled(g)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    g.glColor4f(0.9, 0.5, 0.1, 1.0)
+    g.glColorMaterial(g.GL_FRONT_AND_BACK, g.GL_EMISSION)  # EMISSION takes the colour now
+    g.glColor4f(0.1, 0.1, 0.3, 1.0)
+    g.glDisable(g.GL_COLOR_MATERIAL)  # and this one, at the disable's flush
+
+
+def _cm_material_tracked_ignored(g):
+    _settled(g)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_DIFFUSE, [0.0, 1.0, 0.0, 1.0])  # tracked: a no-op
+    g.glColor4f(0.4, 0.4, 0.9, 1.0)
+    g.glDisable(g.GL_COLOR_MATERIAL)
+
+
+def _push_current_lighting_material(g):
+    _settled(g)
+    g.glPushAttrib(g.GL_CURRENT_BIT | g.GL_LIGHTING_BIT)
+    g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_DIFFUSE, [0.2, 0.3, 0.9, 1.0])
+    g.glPopAttrib()  # the material stays (the vbo copies it back over the restored one)
+
+
+def _pop_lighting_with_color_material(g):
+    _settled(g)
+    g.glColorMaterial(g.GL_FRONT, g.GL_SPECULAR)
+    g.glPushAttrib(g.GL_LIGHTING_BIT)
+    g.glColorMaterial(g.GL_FRONT_AND_BACK, g.GL_DIFFUSE)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    g.glColor4f(0.9, 0.9, 0.1, 1.0)
+    g.glShadeModel(g.GL_FLAT)
+    g.glPopAttrib()  # mode, enable and material back
+
+
+def _pop_enable_with_color_material(g):
+    _settled(g)
+    g.glColor4f(0.8, 0.2, 0.6, 1.0)
+    g.glPushAttrib(g.GL_ENABLE_BIT)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    g.glPopAttrib()  # off again; the material keeps the colour
+
+
+CM_CORNERS = {"mode-change": _cm_mode_change, "enable-copies": _cm_enable_copies,
+              "pending-material-wins": _cm_pending_material_wins, "mode-change-enabled": _cm_mode_change_enabled,
+              "material-tracked-ignored": _cm_material_tracked_ignored,
+              "push-current-lighting-material": _push_current_lighting_material,
+              "pop-lighting-with-color-material": _pop_lighting_with_color_material,
+              "pop-enable-with-color-material": _pop_enable_with_color_material}
+
+
+@pytest.mark.parametrize("name", sorted(CM_CORNERS))
+def test_color_material_corners_lit_bit_exact(mesa, name):
+    """The lit colours after each corner equal Mesa's, bit for bit (the draw's own glBegin flushes first)."""
+    corner = CM_CORNERS[name]
+
+    def setup(g):
+        corner(g)
+        if g is P:  # Mesa's glBegin in _probe flushes the vbo: the same flush on pygl_soft's side
+            P.glBegin(P.GL_POINTS)
+            P.glEnd()
+
+    nrm, col, z = _inputs(64, seed=11)
+    out, lit = _probe(setup, nrm, col, z)
+    assert _same(out, lit.front).all(), np.flatnonzero(~_same(out, lit.front).all(1))[:8]
+
+
+def test_color_material_queries_match_mesa(mesa):
+    """glGetMaterialfv of every component after each corner equals Mesa's."""
+    pn = (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION, E.GL_SHININESS)
+
+    def query(g):
+        return [[float(x) for x in np.ravel(g.glGetMaterialfv(face, p))] for face in (E.GL_FRONT, E.GL_BACK)
+                for p in pn]
+
+    for name, corner in CM_CORNERS.items():
+        pygl_soft.create_context(8, 8)
+        try:
+            corner(P)
+            ours = query(P)
+        finally:
+            pygl_soft.make_current(None)
+        gl = fresh_mesa(8, 8)
+        corner(gl)
+        assert ours == query(gl), name

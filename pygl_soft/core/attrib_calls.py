@@ -18,10 +18,18 @@ As Mesa 22.3's ``src/mesa/main/attrib.c`` (facts measured on llvmpipe):
   back, so a change inside an inner push/pop pair whose mask does not hold
   the group is forgotten by the outer pop: glPushAttrib(ALL),
   glPushAttrib(CURRENT), glEnable(BLEND), glPopAttrib x2 leaves BLEND
-  enabled (measured). Here a group counts as changed when its saved values
-  differ from those at the last push or pop (:func:`_dirty`), plus the bits
-  a pop restores; a value changed and changed back between two such points
-  is the one case this misses.
+  enabled (measured). Here ``PopAttribState`` is kept as Mesa keeps it,
+  from the calls made (:func:`_changed`): the setters followed call by call
+  (:class:`_Vbo`: glEnable / glDisable outside the texture units,
+  glMatrixMode, glShadeModel, glColorMaterial, glBlendFunc, the texture and
+  framebuffer bindings) mark their groups on every real change, so a value
+  set and set back still marks it and a redundant call does not; the clear
+  values, raster positions, glBitmap, glDrawBuffer(s), glReadBuffer and
+  glMatrixMode(GL_TEXTURE) mark without comparing (clear.c, depth.c,
+  stencil.c, rastpos.c, drawpix.c, buffers.c, matrix.c); the vbo's copies
+  mark CURRENT / LIGHTING; any other state counts as changed when its value
+  differs from the last push or pop (:func:`_dirty`; glBindFramebuffer marks
+  nothing, so the draw and read buffers only count through their setters).
 * What each group restores is the pop code's list, not the push's
   memcpy: GL_ENABLE_BIT does not restore GL_LIGHTi (only GL_LIGHTING_BIT
   does), no group restores GL_COLOR_SUM, GL_TEXTURE_CUBE_MAP_SEAMLESS or
@@ -40,20 +48,23 @@ As Mesa 22.3's ``src/mesa/main/attrib.c`` (facts measured on llvmpipe):
   not in any group.
 * Vertex attributes (the current colour, normal, texture coordinates,
   secondary colour, fog coordinate) and the material are the vbo module's:
-  glColor / glMaterial write its buffer, and the context's copy (what a
-  pop restores, and what marks the group changed) is updated at the next
-  ``FLUSH_CURRENT`` (a draw, glBegin, glRasterPos, glGetMaterial, glGet of
-  a current value ...; glPushAttrib with CURRENT or LIGHTING, glPopAttrib
-  with CURRENT). Measured: glPushAttrib(LIGHTING), glMaterial, glPopAttrib
-  keeps the new material (the group was not marked); with a glGetMaterial
-  or a draw before the pop, the old one comes back. Here these fields are
-  "deferred": the calls logged since the last push or pop tell which were
-  flushed (:func:`_scan`). Not modelled: the vbo's flush flags themselves
-  (``vbo_exec_FlushVertices_internal`` leaves FLUSH_STORED_VERTICES set
-  after a current-only flush, so whether a later glMaterial survives a pop
-  depends on the calls before it; measured both ways) and
-  glPushAttrib(CURRENT | LIGHTING), glMaterial, glPopAttrib (Mesa keeps the
-  new material, pygl_soft restores it).
+  glColor / glMaterial write its buffer, and the context's copy (what a push
+  saves and a pop restores, what marks the group changed, where
+  GL_COLOR_MATERIAL takes its colour from) is updated when the vbo is
+  flushed. :class:`_Vbo` replays Mesa's ``NeedFlush`` flags over the calls
+  (``FLUSH_CURRENT`` copies and keeps the attributes, ``FLUSH_VERTICES``
+  copies and resets them, after a current-only flush any state change does),
+  so that e.g. glPushAttrib(CURRENT | LIGHTING), glMaterial, glPopAttrib
+  keeps the new material (the pop's FLUSH_CURRENT marks the group, the
+  memcpy restores the old one, the next flush copies the new one back), and
+  glPushAttrib(LIGHTING), glMaterial, glPopAttrib keeps it too (nothing
+  marked the group); the pop's own setters flush in Mesa's order
+  (:func:`_pop_setter_flushes`: on the framebuffer-object window a marked
+  GL_COLOR_BUFFER_BIT always calls glDrawBuffer, whose flush resets the vbo
+  before GL_CURRENT_BIT's memcpy).
+* GL_COLOR_BUFFER_BIT saves all eight draw buffers of the bound draw
+  framebuffer and restores them with glDrawBuffers (glDrawBuffer for one) on
+  the framebuffer bound at the pop (:func:`_draw_buffer_set`).
 
 * glPolygonStipple unpacks a 32x32 GL_BITMAP image with the unpack state
   (LSB_FIRST, ROW_LENGTH, SKIP_PIXELS / ROWS, ALIGNMENT), glGetPolygonStipple
@@ -135,9 +146,9 @@ def register_field(bit: int, name: str, save: Callable, restore: Callable | None
     deferred : bool
         A vertex attribute the vbo module keeps in its own buffer (the
         current colour, normal, ..., the material): a change marks the group
-        only at the next ``FLUSH_CURRENT`` (:data:`_FLUSH_PREFIXES`), and one
-        made after a flush that followed the push wins over the value a pop
-        restores (the next flush copies it back; measured with glMaterial).
+        only when the vbo copies it into the context (:class:`_Vbo`), and one
+        still in the vbo at a pop wins over the value the pop restores (the
+        next flush copies it back; measured with glMaterial and glColor).
     """
     table = (_CLIENT_GROUPS if client else _GROUPS)[bit]
     table[:] = [f for f in table if f.name != name]
@@ -146,6 +157,8 @@ def register_field(bit: int, name: str, save: Callable, restore: Callable | None
         _DEFERRED.add((bit, name))
     else:
         _DEFERRED.discard((bit, name))
+    _FIELDS_CACHE.clear()
+    _DEFAULTS.clear()
 
 
 _MISSING = object()
@@ -213,43 +226,52 @@ def _snapshot(ctx, groups: dict, bits) -> dict:
     return {(bit, f.name): f.save(ctx) for bit in bits for f in groups[bit]}
 
 
+#: fields whose value follows the framebuffer bound (glBindFramebuffer marks no group): only their setters
+#: mark the group (glDrawBuffer(s), glReadBuffer: always, buffers.c)
+_CALL_MARKED = {(E.GL_COLOR_BUFFER_BIT, "draw buffer"), (E.GL_PIXEL_MODE_BIT, "read buffer")}
+
+
 def _dirty(ctx, ref: dict, now: dict, deferred: bool = False) -> int:
     """The group bits whose (deferred or other) values differ between two snapshots."""
     mask = 0
     for key, value in now.items():
         bit = key[0]
-        if mask & bit or (key in _DEFERRED) != deferred:
+        if mask & bit or (key in _DEFERRED) != deferred or key in _CALL_MARKED:
             continue
         if not _same(value, ref.get(key, _MISSING)):
             mask |= bit
     return mask
 
 
-#: the calls that set each kind of deferred field (name patterns), and the fields (key prefixes) of the kind
-_DEFERRED_SETTERS = ((re.compile(r"glColor[34]"), "color"), (re.compile(r"gl(Multi)?TexCoord[1-4]"), "texcoord"),
-                     (re.compile(r"glNormal3"), "normal"), (re.compile(r"glSecondaryColor3"), "secondary color"),
-                     (re.compile(r"glFogCoord[fd]"), "fog coord"), (re.compile(r"glMaterial[fi]"), "material"),
-                     (re.compile(r"glArrayElement$"), ""))
+# ----------------------------------------------------------------------------------------------
+# Mesa's vbo: the current values and the material as the context holds them (``ctx->Current``,
+# ``ctx->Light.Material``), and when they are copied from the vbo's own buffer
 
-#: calls that run ``FLUSH_CURRENT`` (the vbo copies its attributes, materials included, to the
-#: context): draws, glBegin, list calls, raster positions, glBitmap / glDrawPixels / glCopyPixels,
-#: glGetMaterial, glEnable(GL_COLOR_MATERIAL), glGetVertexAttrib (``varray.c``); glColorMaterial only while
-#: GL_COLOR_MATERIAL is on (not modelled here)
-_FLUSH_PREFIXES = ("glBegin", "glDraw", "glMultiDraw", "glCallList", "glRasterPos", "glWindowPos", "glBitmap",
-                   "glCopyPixels", "glGetMaterial", "glGetVertexAttrib", "glNewList")
-#: glGet pnames with ``extra_flush_current`` (get_hash_params.py)
+#: ``ctx->Driver.NeedFlush`` bits (dd.h)
+FLUSH_STORED_VERTICES, FLUSH_UPDATE_CURRENT = 0x1, 0x2
+
+#: calls that set a deferred field and are not hooked (glColor*, glMaterial*, glTexCoord*, glMultiTexCoord*,
+#: glNormal3* call :func:`vbo_attr`: their values at each copy are exact; these ones' are the latest),
+#: with the keys' names they set (a function of the arguments)
+_ATTR_CALLS = ((re.compile(r"glSecondaryColor3"), lambda args: ("secondary color",)),
+               (re.compile(r"glFogCoord[fd]"), lambda args: ("fog coord",)),
+               (re.compile(r"glArrayElement$"), lambda args: None))  # None: any current value
+_HOOKED = re.compile(r"gl(Color[34]|Material[fi]|TexCoord[1-4]|MultiTexCoord[1-4]|Normal3)")
+_VERTEX = re.compile(r"gl(Vertex[234]|EvalCoord|EvalPoint)")
+#: glGet pnames with ``extra_flush_current`` (get_hash_params.py): FLUSH_CURRENT
 _FLUSH_PNAMES = {E.GL_CURRENT_COLOR, E.GL_CURRENT_NORMAL, E.GL_CURRENT_TEXTURE_COORDS, E.GL_CURRENT_INDEX,
                  E.GL_EDGE_FLAG, E.GL_CURRENT_SECONDARY_COLOR, E.GL_CURRENT_FOG_COORD}
+#: calls that change nothing and flush nothing (queries, name generation)
+_INERT = re.compile(r"gl(Get|Is|Gen[A-Z]|CreateShader|EdgeFlag|Index[a-z]|PushClientAttrib|PopClientAttrib"
+                    r"|ClientActiveTexture|(Enable|Disable)ClientState|\w+Pointer$|InterleavedArrays)")
+#: calls that FLUSH_VERTICES then FLUSH_CURRENT: raster positions (rastpos.c), glBitmap, glDrawPixels,
+#: glCopyPixels (drawpix.c), glGetMaterial (light.c)
+_FV_FC = ("glRasterPos", "glWindowPos", "glBitmap", "glDrawPixels", "glCopyPixels", "glGetMaterial")
 
 
-def _is_flush(name: str, args) -> bool:
-    if name.startswith(_FLUSH_PREFIXES):
-        return True
-    if name in ("glEnable", "glDisable"):
-        return bool(args) and _as_int(args[0]) == E.GL_COLOR_MATERIAL
-    if name.startswith("glGet") and name.endswith("v") and name[5:-1] in ("Float", "Integer", "Double", "Boolean"):
-        return bool(args) and _as_int(args[0]) in _FLUSH_PNAMES
-    return False
+def _dup(value):
+    """A deep copy (the "absent" marker stays itself)."""
+    return value if value is _MISSING else copy.deepcopy(value)
 
 
 def _as_int(v) -> int | None:
@@ -259,60 +281,543 @@ def _as_int(v) -> int | None:
         return None
 
 
-def _kind(name: str):
-    for pattern, kind in _DEFERRED_SETTERS:
-        if pattern.match(name):
-            return kind
+_FIELDS_CACHE: dict = {}
+
+
+def _deferred_fields() -> dict:
+    """``{key: Field}`` of the deferred fields (cached; :func:`register_field` clears it)."""
+    if not _FIELDS_CACHE:
+        _FIELDS_CACHE.update({(bit, f.name): f for bit in (E.GL_CURRENT_BIT, E.GL_LIGHTING_BIT)
+                              for f in _GROUPS[bit] if (bit, f.name) in _DEFERRED})
+    return _FIELDS_CACHE
+
+
+_DEFAULTS: dict = {}
+
+
+def _default_current() -> dict:
+    """The deferred fields' values in a new context (what ``ctx->Current`` starts with)."""
+    if "values" not in _DEFAULTS:
+        from .context import Context
+
+        fresh = Context(1, 1)
+        _DEFAULTS["values"] = {k: f.save(fresh) for k, f in _deferred_fields().items()}
+    return {k: _dup(v) for k, v in _DEFAULTS["values"].items()}
+
+
+class _Vbo:
+    """The vbo exec module's flush state and the context's copy of the current values.
+
+    pygl_soft keeps each current value where glColor, glNormal, glMaterial...
+    put it (``V``, what a draw uses: every draw flushes first). Mesa's vbo
+    keeps them in its buffer and copies them into ``ctx->Current`` /
+    ``ctx->Light.Material`` (``C``, :attr:`cref`) in ``vbo_exec_copy_to_current``
+    when flushed (vbo_exec_api.c):
+
+    * an attribute call makes the attribute active and sets
+      FLUSH_UPDATE_CURRENT in ``NeedFlush``;
+    * ``FLUSH_CURRENT`` (a glGet of a current value, glGetMaterial, a push of
+      CURRENT or LIGHTING, a pop of CURRENT, glEnable(COLOR_MATERIAL), a
+      glColorMaterial while it is on) copies when UPDATE is set, leaves the
+      attributes active and ``NeedFlush = ~FLUSH_UPDATE_CURRENT``;
+    * ``FLUSH_VERTICES`` (every state call that changes something, glPopAttrib
+      first of all, glGetMaterial, raster positions) copies and resets the
+      active attributes when STORED is set (after a current-only flush, after
+      glEnd), ``NeedFlush = 0``;
+    * a draw flushes with ``NeedFlush`` (llvmpipe does not draw out of
+      order); glBegin first copies and resets when attributes but not the
+      position are active.
+
+    A copy marks GL_CURRENT_BIT (GL_LIGHTING_BIT for a material) in
+    ``PopAttribState`` for each value that differs from ``C``, and when the
+    colour changed with GL_COLOR_MATERIAL on it runs
+    ``_mesa_update_color_material``: the tracked material components take
+    ``C``'s colour (marking nothing). glEnable(GL_COLOR_MATERIAL) runs it at
+    once; so does glColorMaterial while enabled (with the new components).
+
+    The calls are read from the call log as they come (:func:`_advance`);
+    glColor and glMaterial call :func:`vbo_attr` themselves. Not modelled:
+    which state calls are redundant (Mesa returns before FLUSH_VERTICES for
+    those; here every state call but a query flushes), and the attributes a
+    display list sets (copied after glCallList, the list's calls unseen).
+    """
+
+    def __init__(self, ctx):
+        from .light_calls import light_state
+
+        self.need = 0
+        self.active: set = set()
+        self.pos_active = False
+        #: the vbo's own values of the active material rows (the context's copy is the material array)
+        self.vals: dict = {}
+        self.cref = _default_current()
+        lst = light_state(ctx)
+        # the state seen by the calls read so far (a new context's until the log's first call)
+        self.cm_on = False
+        self.cm_mask, self.cm_face, self.cm_mode = 0xF, E.GL_FRONT_AND_BACK, E.GL_AMBIENT_AND_DIFFUSE
+        #: the context's call log (glCallList and compile-and-execute swap in a temporary one while they
+        #: run: its calls are not read) and the position read up to
+        self.log, self.log_pos = _main_log(ctx), 0
+        #: the values of the capabilities, glMatrixMode and glShadeModel the calls read so far leave (a new
+        #: context's until the log's first call): their setters' redundancy filter
+        self.sim = _default_sim()
+        if self.log is not None and not self.log:  # no call logged yet: start from the context as it is
+            self.cm_on = E.GL_COLOR_MATERIAL in ctx.ff.enables
+            self.cm_mask, self.cm_face, self.cm_mode = lst.cm_bitmask, lst.cm_face, lst.cm_mode
+            self.sim = _live_sim(ctx)
+            self.sim.update({"fbs seen": {0, self.sim["draw fb"], self.sim["read fb"]}, "fbs stale": set()})
+        #: PopAttribState bits the copies and the followed setters set since the last push or pop
+        self.marks = 0
+
+
+def _sim_caps() -> dict:
+    """``{cap: group bits}`` of the capabilities followed call by call (not the per-unit texture ones)."""
+    if "caps" not in _DEFAULTS:
+        caps = {}
+        for bit in GROUP_BITS:
+            for f in _GROUPS[bit]:
+                if f.name.startswith("enable 0x"):
+                    cap = int(f.name[9:], 16)
+                    caps[cap] = caps.get(cap, 0) | bit
+        caps.pop(E.GL_COLOR_MATERIAL, None)  # followed by cm_on
+        _DEFAULTS["caps"] = caps
+    return _DEFAULTS["caps"]
+
+
+def _default_sim() -> dict:
+    from .state_calls import DEFAULT_ON
+
+    sim = {cap: cap in DEFAULT_ON for cap in _sim_caps()}
+    sim.update({"matrix mode": E.GL_MODELVIEW, "shade model": E.GL_SMOOTH, "draw fb": 0, "read fb": 0,
+                "unit": 0, "textures": {}, "fbs seen": {0}, "fbs stale": set(),
+                "blend func": (E.GL_ONE, E.GL_ZERO, E.GL_ONE, E.GL_ZERO)})
+    return sim
+
+
+def _live_sim(ctx) -> dict:
+    from .fbo_objects import fbo_state
+
+    fs = fbo_state(ctx)
+    sim = {cap: _cap_get(ctx, cap) for cap in _sim_caps()}
+    sim.update({"matrix mode": ctx.ff.matrices.mode, "shade model": ctx.ff.shade_model,
+                "draw fb": fs.draw.name if fs.draw is not None else 0,
+                "read fb": fs.read.name if fs.read is not None else 0, "unit": ctx.active_unit,
+                "textures": {(u, t): tex.name for u, unit in enumerate(ctx.units) for t, tex in unit.bound.items()},
+                "blend func": tuple(int(getattr(_blend(ctx), a)) for a in ("src_rgb", "dst_rgb", "src_a", "dst_a"))})
+    return sim
+
+
+def _fb_events(v: "_Vbo", name: str, args) -> None:
+    """Framebuffer objects whose completeness Mesa will test again (a new object, changed attachments).
+
+    ``_mesa_test_framebuffer_completeness`` starts with FLUSH_VERTICES; it runs from
+    ``_mesa_update_state`` at the next validation (:data:`_VALIDATES`) while the bound object's status is
+    stale (measured: glRasterPos right after a new object's set-up flushes the vbo fully).
+    """
+    sim = v.sim
+    if name in ("glBindFramebuffer", "glBindFramebufferEXT") and len(args) == 2:
+        fb = _as_int(args[1])
+        if fb is not None and fb not in sim["fbs seen"]:
+            sim["fbs seen"].add(fb)
+            sim["fbs stale"].add(fb)
+    elif name.startswith(("glFramebufferTexture", "glFramebufferRenderbuffer")) and args:
+        target = _as_int(args[0])
+        for key, targets in (("draw fb", (E.GL_FRAMEBUFFER, E.GL_DRAW_FRAMEBUFFER)),
+                             ("read fb", (E.GL_READ_FRAMEBUFFER,))):
+            if target in targets and sim[key]:
+                sim["fbs stale"].add(sim[key])
+    elif name.startswith("glRenderbufferStorage"):
+        sim["fbs stale"] |= sim["fbs seen"] - {0}
+
+
+#: calls that run ``_mesa_update_state`` (where a stale framebuffer object is tested): draws, glBegin,
+#: glRasterPos, glClear, the pixel rectangles, glReadPixels, glCopyTex*, glCheckFramebufferStatus
+_VALIDATES = ("glBegin", "glDraw", "glMultiDraw", "glRasterPos", "glClear", "glBitmap", "glCopyPixels",
+              "glReadPixels", "glCopyTex", "glCheckFramebufferStatus", "glBlitFramebuffer")
+
+
+def _validate(ctx, v: "_Vbo", name: str) -> None:
+    if not name.startswith(_VALIDATES) or name.startswith(("glClearColor", "glClearDepth", "glClearStencil",
+                                                           "glClearIndex", "glClearAccum", "glDrawBuffer")):
+        return
+    stale = v.sim["fbs stale"]
+    if v.sim["draw fb"] in stale or v.sim["read fb"] in stale:
+        _flush_vertices(ctx, v)
+        stale.discard(v.sim["draw fb"])
+        stale.discard(v.sim["read fb"])
+
+
+def _redundant_binding(v: "_Vbo", name: str, args) -> bool | None:
+    """Whether a binding call binds what is bound, or glBlendFunc sets what is set (no FLUSH_VERTICES then:
+    fbobject.c, texobj.c, texstate.c, blend.c); a real change of a texture binding or the blend function marks
+    its group.
+
+    None: not a call followed here.
+    """
+    sim = v.sim
+    if name in ("glBindFramebuffer", "glBindFramebufferEXT") and len(args) == 2:
+        target, fb = _as_int(args[0]), _as_int(args[1])
+        keys = {E.GL_FRAMEBUFFER: ("draw fb", "read fb"), E.GL_DRAW_FRAMEBUFFER: ("draw fb",),
+                E.GL_READ_FRAMEBUFFER: ("read fb",)}.get(target)
+        if keys is None or fb is None:
+            return False
+        same = all(sim[k] == fb for k in keys)
+        sim.update({k: fb for k in keys})
+        return same
+    if name in ("glActiveTexture", "glActiveTextureARB") and args:
+        unit = (_as_int(args[0]) or 0) - E.GL_TEXTURE0
+        same = unit == sim["unit"]
+        if 0 <= unit < 32:
+            sim["unit"] = unit
+        if not same:
+            v.marks |= E.GL_TEXTURE_BIT
+        return same
+    if name in ("glBlendFunc", "glBlendFuncSeparate") and len(args) in (2, 4):
+        funcs = tuple(_as_int(a) for a in (args * 2 if len(args) == 2 else args))
+        same = funcs == sim["blend func"]  # blend.c skip_blend_state_update (an invalid call changes nothing)
+        if None not in funcs:
+            sim["blend func"] = funcs
+        if not same:
+            v.marks |= E.GL_COLOR_BUFFER_BIT
+        return same
+    if name in ("glBindTexture", "glBindTextureEXT") and len(args) == 2:
+        key = (sim["unit"], _as_int(args[0]))
+        tex = _as_int(args[1])
+        same = sim["textures"].get(key, 0) == tex
+        sim["textures"][key] = tex
+        if not same:
+            v.marks |= E.GL_TEXTURE_BIT
+        return same
     return None
 
 
-def _of_kinds(kinds: set) -> set:
-    """The deferred field keys of the given kinds ("" is every kind)."""
-    if "" in kinds:
-        return set(_DEFERRED)
-    return {k for k in _DEFERRED if any(k[1].startswith(kind) for kind in kinds)}
+def _vbo(ctx) -> _Vbo:
+    st = _stacks(ctx)
+    if st.vbo is None:
+        _wrap_current_queries()  # (the modules registering them are imported by now)
+        st.vbo = _Vbo(ctx)
+    return st.vbo
 
 
-def _scan(ctx, st, now: dict) -> tuple:
-    """Walk the calls since the last push or pop: the deferred fields flushed and those still pending.
-
-    Returns ``(flushed bits, pending keys)``; updates ``st.cref`` for the flushed fields. A field
-    set before the log's last ``FLUSH_CURRENT`` was copied (its group marked) there; one set after
-    it is still in the vbo's buffer.
-    """
-    log = ctx.call_log
-    # a push or pop run from a display list saw the list's own (temporary) log: look at nothing then
-    start = st.log_pos if st.log_id == id(log) and st.log_pos <= len(log) else len(log)
-    before, after = set(), set()
-    seen_flush = False
-    for name, args in log[start:]:
-        if _is_flush(name, args):
-            before |= after
-            after = set()
-            seen_flush = True
+def _copy(ctx, v: _Vbo, keys) -> None:
+    """``vbo_exec_copy_to_current`` of ``keys``: mark what changed, update the colour material."""
+    fields = _deferred_fields()
+    color_changed = False
+    for key in list(keys):
+        f = fields.get(key)
+        if f is None:
             continue
-        kind = _kind(name)
-        if kind is not None:
-            after.add(kind)
-    # measured: a glMaterial after a flush that followed the push survives the pop (the next flush
-    # copies it over the restored value); right after the push's own flush it does not
-    later = _of_kinds(after) if seen_flush else set()
-    bits = 0
-    for key in _of_kinds(before):
-        if not _same(now[key], st.cref.get(key, _MISSING)):
-            bits |= key[0]
-            if key not in later:  # else its value at the flush is not known: it stays pending
-                st.cref[key] = now[key]
-    st.pending |= {k for k in later if not _same(now[k], st.cref.get(k, _MISSING))}
-    return bits, st.pending
+        now = v.vals[key] if key in v.vals else f.save(ctx)
+        if not _same(now, v.cref.get(key, _MISSING)):
+            v.cref[key] = _dup(now)
+            v.marks |= key[0]
+            color_changed |= key == (E.GL_CURRENT_BIT, "color")
+            if key in v.vals:
+                f.restore(ctx, _dup(now))
+    if color_changed and v.cm_on:
+        _update_color_material(ctx, v)
 
 
-def _flush_current(st, now: dict) -> int:
-    """FLUSH_CURRENT: every pending deferred field is copied; the bits of those that changed."""
-    bits = _dirty(None, st.cref, now, deferred=True)
-    st.cref = dict(now)
-    st.pending = set()
-    return bits
+def _update_color_material(ctx, v: _Vbo) -> None:
+    """``_mesa_update_color_material``: the tracked components of ``C``'s material take ``C``'s colour."""
+    from .light_calls import light_state
+
+    mat = light_state(ctx).material
+    color = np.asarray(v.cref[(E.GL_CURRENT_BIT, "color")], np.float32)
+    for i in range(8):
+        if v.cm_mask >> i & 1:
+            v.cref[(E.GL_LIGHTING_BIT, f"material {i}")] = color.copy()
+            # (a glMaterial of that row still in the vbo comes back at the next full flush: measured)
+            mat[i] = color
+
+
+def _flush_current(ctx, v: _Vbo) -> None:
+    """``FLUSH_CURRENT``."""
+    if v.need & FLUSH_UPDATE_CURRENT:
+        _copy(ctx, v, v.active)
+        v.need = ~FLUSH_UPDATE_CURRENT & 0xFFFFFFFF
+
+
+def _flush_vertices(ctx, v: _Vbo) -> None:
+    """``FLUSH_VERTICES``: a full flush when FLUSH_STORED_VERTICES is set."""
+    if v.need & FLUSH_STORED_VERTICES:
+        _full_flush(ctx, v)
+
+
+def _full_flush(ctx, v: _Vbo) -> None:
+    _copy(ctx, v, v.active)
+    v.active = set()
+    v.vals = {}
+    v.pos_active = False
+    v.need = 0
+
+
+def _set_active(v: _Vbo, keys) -> None:
+    if keys:  # a glMaterial of tracked components only stores nothing (no MAT_ATTR): nothing to flush
+        v.active |= set(keys)
+        v.need |= FLUSH_UPDATE_CURRENT
+
+
+_QUIET: dict = {}
+
+
+def _quiet(name: str) -> int:
+    """1: a hooked attribute call, 2: a vertex, 0: another call (cached per name: the common calls are quick)."""
+    kind = _QUIET.get(name)
+    if kind is None:
+        kind = _QUIET[name] = 1 if _HOOKED.match(name) else 2 if _VERTEX.match(name) else 0
+    return kind
+
+
+def _event(ctx, v: _Vbo, name: str, args) -> None:
+    """What call ``name(*args)`` did to the vbo's state (read from the call log)."""
+    quiet = _quiet(name)
+    if quiet:
+        if quiet == 2:
+            v.pos_active = True
+        return
+    if name == "glBegin":
+        _validate(ctx, v, name)  # vbo_exec_Begin: _mesa_update_state before the attribute flush
+    _event_core(ctx, v, name, args)
+    if name != "glBegin":
+        _validate(ctx, v, name)
+    _fb_events(v, name, args)
+
+
+def _event_core(ctx, v: _Vbo, name: str, args) -> None:
+    if _HOOKED.match(name) or name in ("glPushAttrib", "glPopAttrib", "glGetError"):
+        return
+    if _VERTEX.match(name):
+        v.pos_active = True
+        return
+    for pattern, keys in _ATTR_CALLS:
+        if pattern.match(name):
+            names = keys(args)
+            if names is None:
+                _set_active(v, [k for k in _deferred_fields() if k[0] == E.GL_CURRENT_BIT])
+                v.pos_active = True
+            else:
+                _set_active(v, [(E.GL_CURRENT_BIT, n) for n in names])
+            return
+    if name == "glBegin":
+        if v.active and not v.pos_active:  # vbo_exec_Begin: attributes outside begin/end isolated
+            _full_flush(ctx, v)
+        return
+    if name == "glEnd":
+        v.need |= FLUSH_STORED_VERTICES
+        return
+    if name.startswith(("glDraw", "glMultiDraw")) and not name.startswith(("glDrawBuffer", "glDrawPixels")):
+        if v.need & FLUSH_STORED_VERTICES:  # FLUSH_FOR_DRAW: vbo_exec_FlushVertices(ctx, NeedFlush)
+            _full_flush(ctx, v)
+        elif v.need & FLUSH_UPDATE_CURRENT:
+            _flush_current(ctx, v)
+        return
+    if name.startswith(_FV_FC):
+        if name.startswith(("glRasterPos", "glWindowPos", "glBitmap")):
+            v.marks |= E.GL_CURRENT_BIT  # the raster position is set (moved) without comparing
+        _flush_vertices(ctx, v)
+        _flush_current(ctx, v)
+        return
+    if name in ("glEnable", "glDisable") and args and _as_int(args[0]) == E.GL_COLOR_MATERIAL:
+        on = name == "glEnable"
+        if v.cm_on != on:  # enable.c: FLUSH_VERTICES, FLUSH_CURRENT, then _mesa_update_color_material
+            _flush_vertices(ctx, v)
+            v.marks |= E.GL_LIGHTING_BIT | E.GL_ENABLE_BIT
+            _flush_current(ctx, v)
+            v.cm_on = on
+            if on:
+                _update_color_material(ctx, v)
+        return
+    if name in ("glEnable", "glDisable") and args:
+        cap = _as_int(args[0])
+        bits = _sim_caps().get(cap)
+        if bits is not None:
+            on = name == "glEnable"
+            if v.sim.get(cap) != on:  # _mesa_set_enable returns for a capability already so
+                _flush_vertices(ctx, v)
+                v.marks |= bits | E.GL_ENABLE_BIT
+                v.sim[cap] = on
+            return
+    if name == "glMatrixMode":
+        mode = _as_int(args[0]) if args else None
+        if mode in _MATRIX_MODES and (mode != v.sim["matrix mode"] or mode == E.GL_TEXTURE):
+            v.marks |= E.GL_TRANSFORM_BIT  # matrix.c: no FLUSH_VERTICES, the bit set directly
+            v.sim["matrix mode"] = mode
+        return
+    if name == "glShadeModel":
+        mode = _as_int(args[0]) if args else None
+        if mode in (E.GL_FLAT, E.GL_SMOOTH) and mode != v.sim["shade model"]:
+            _flush_vertices(ctx, v)
+            v.marks |= E.GL_LIGHTING_BIT
+            v.sim["shade model"] = mode
+        return
+    bit = _ALWAYS_MARK.get(name)
+    if bit is not None:
+        v.marks |= bit
+        return  # the clear values: set without FLUSH_VERTICES (clear.c, depth.c, stencil.c)
+    if name in ("glDrawBuffer", "glDrawBuffers"):
+        v.marks |= E.GL_COLOR_BUFFER_BIT  # FLUSH_VERTICES(ctx, 0, GL_COLOR_BUFFER_BIT) before any check
+    elif name == "glReadBuffer":
+        v.marks |= E.GL_PIXEL_MODE_BIT
+    if name == "glColorMaterial":
+        from .light_calls import _bitmask
+
+        try:
+            bits = _bitmask(int(args[0]), int(args[1]), 0xFF)
+        except (GLErrorSignal, TypeError, ValueError, IndexError):
+            return
+        if (bits, int(args[0]), int(args[1])) == (v.cm_mask, v.cm_face, v.cm_mode):
+            return
+        _flush_vertices(ctx, v)
+        v.marks |= E.GL_LIGHTING_BIT
+        v.cm_mask, v.cm_face, v.cm_mode = bits, int(args[0]), int(args[1])
+        if v.cm_on:
+            _flush_current(ctx, v)
+            _update_color_material(ctx, v)
+        return
+    if name.startswith("glGet") and name.endswith("v") and name[5:-1] in ("Float", "Integer", "Double",
+                                                                          "Boolean"):
+        if args and _as_int(args[0]) in _FLUSH_PNAMES:
+            _flush_current(ctx, v)
+        return
+    if name.startswith("glCallList"):
+        # the list's calls are not logged: flush, then copy what they left (vbo_save_draw.c)
+        _flush_vertices(ctx, v)
+        _copy(ctx, v, _deferred_fields())
+        return
+    if _INERT.match(name):
+        return
+    if _redundant_binding(v, name, args):
+        return
+    _flush_vertices(ctx, v)  # any other state call (redundancy not modelled)
+
+
+def _advance(ctx, v: _Vbo, skip_last: bool = False) -> None:
+    """Read the calls logged since the last look (all but the call running now with ``skip_last``)."""
+    log = ctx.call_log
+    if v.log is None:  # created while a display list ran: the context's log is the next one outside
+        v.log = _main_log(ctx)
+    if log is not v.log:
+        return  # a display list runs (its calls are not in the context's log)
+    end = len(log) - (1 if skip_last else 0)
+    for i in range(v.log_pos, max(end, v.log_pos)):
+        name, args = log[i]
+        _event(ctx, v, name, args)
+    v.log_pos = max(v.log_pos, end)
+
+
+def _main_log(ctx):
+    """The context's call log, or None while a display list runs (glCallList and compile-and-execute
+    swap in a temporary one, core/list_calls.py)."""
+    lists = getattr(ctx, "lists", None)
+    if lists is not None and (lists.replaying or lists.current is not None):
+        return None
+    return ctx.call_log
+
+
+def _consumed_last(ctx, v: _Vbo) -> None:
+    if ctx.call_log is v.log:
+        v.log_pos = max(v.log_pos, len(ctx.call_log))
+
+
+def vbo_attr(ctx, keys, rows=None) -> None:
+    """glColor / glMaterial hook, before the value is stored: the calls before are read, then ``keys`` are active.
+
+    ``keys``: ``"color"`` or MAT_ATTRIB row numbers (ints); ``rows``: for the
+    material, ``{row: (4,) values}`` (the vbo's values; pygl_soft's material
+    array holds the context's copy once a flush has run).
+    """
+    st = getattr(ctx, "attrib", None)
+    v = st.vbo if st is not None and st.vbo is not None else _vbo(ctx)
+    log = ctx.call_log
+    if log is v.log and v.log_pos >= len(log) - 1:
+        v.log_pos = len(log)  # nothing logged in between (the common case: only this call)
+    else:
+        _advance(ctx, v, skip_last=True)
+        _consumed_last(ctx, v)
+    if keys:
+        v.active.update(_attr_key(k) for k in keys)
+        v.need |= FLUSH_UPDATE_CURRENT
+    for row, value in (rows or {}).items():
+        v.vals[_attr_key(row)] = np.array(value, np.float32)
+
+
+_ATTR_KEYS: dict = {}
+
+
+def _attr_key(k):
+    key = _ATTR_KEYS.get(k)
+    if key is None:
+        key = _ATTR_KEYS[k] = ((E.GL_CURRENT_BIT, k) if isinstance(k, str)
+                               else (E.GL_LIGHTING_BIT, f"material {int(k)}"))
+    return key
+
+
+def _current_keys(ctx, pname: int) -> tuple:
+    if pname == E.GL_CURRENT_TEXTURE_COORDS:
+        return ((E.GL_CURRENT_BIT, f"texcoord {ctx.active_unit & 7}"),)
+    name = {E.GL_CURRENT_COLOR: "color", E.GL_CURRENT_NORMAL: "normal",
+            E.GL_CURRENT_SECONDARY_COLOR: "secondary color", E.GL_CURRENT_FOG_COORD: "fog coord"}.get(pname)
+    return ((E.GL_CURRENT_BIT, name),) if name else ()
+
+
+def _context_copy_getter(pname: int, getter):
+    """glGet of a current value answers ``ctx->Current`` after its FLUSH_CURRENT (get.c ``extra_flush_current``).
+
+    pygl_soft keeps the vbo's value where it draws from; the two differ after a pop restored the context's
+    copy while the vbo still holds a newer value that no flush has copied back yet (the next one will).
+    """
+    def answer(ctx):
+        v = _vbo(ctx)
+        _advance(ctx, v)
+        fields = _deferred_fields()
+        swapped = []
+        for key in _current_keys(ctx, pname):
+            f = fields.get(key)
+            if f is None or key not in v.active or key not in v.cref:
+                continue
+            live = f.save(ctx)
+            if not _same(live, v.cref[key]):
+                swapped.append((f, live))
+                f.restore(ctx, _dup(v.cref[key]))
+        try:
+            return getter(ctx)
+        finally:
+            for f, live in swapped:
+                f.restore(ctx, live)
+
+    answer.context_copy = True
+    return answer
+
+
+def _wrap_current_queries() -> None:
+    from . import queries
+
+    for pname in (E.GL_CURRENT_COLOR, E.GL_CURRENT_NORMAL, E.GL_CURRENT_TEXTURE_COORDS,
+                  E.GL_CURRENT_SECONDARY_COLOR, E.GL_CURRENT_FOG_COORD):
+        getter = queries._GETTERS.get(pname)
+        if getter is not None and not getattr(getter, "context_copy", False):
+            queries._GETTERS[pname] = _context_copy_getter(pname, getter)
+
+
+def vbo_sync(ctx) -> None:
+    """Bring the context's copy of the current values (and the colour material) up to the calls made so far.
+
+    Called where pygl_soft reads the material: at a draw's lighting, a raster
+    position, glGetMaterial (their own log entries flush as Mesa's do).
+    """
+    _advance(ctx, _vbo(ctx))
+
+
+# ----------------------------------------------------------------------------------------------
+# Mesa's PopAttribState: the groups changed since the last push or pop
+
+#: calls that set their group's bit without comparing (clear.c, depth.c, stencil.c, rastpos.c, drawpix.c
+#: glBitmap; matrix.c glMatrixMode(GL_TEXTURE) is never redundant)
+_ALWAYS_MARK = {"glClearColor": E.GL_COLOR_BUFFER_BIT, "glClearIndex": E.GL_COLOR_BUFFER_BIT,
+                "glClearDepth": E.GL_DEPTH_BUFFER_BIT, "glClearDepthf": E.GL_DEPTH_BUFFER_BIT,
+                "glClearStencil": E.GL_STENCIL_BUFFER_BIT}
+_MATRIX_MODES = (E.GL_MODELVIEW, E.GL_PROJECTION, E.GL_TEXTURE, E.GL_COLOR)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -338,15 +843,29 @@ class _AttribState:
     def __init__(self):
         self.server: list = []
         self.client: list = []
-        #: Mesa's ``PopAttribState`` bits kept by pops, and the values changes are detected against
+        #: Mesa's ``PopAttribState`` bits found so far, and the values changes are detected against
         self.flags = 0
         self.ref: dict | None = None
-        #: the deferred fields' values at the last FLUSH_CURRENT, and the call-log position last looked at
-        self.cref: dict | None = None
-        self.log_pos = 0
-        self.log_id = None
-        #: deferred fields set after the last FLUSH_CURRENT (still in the vbo's buffer)
-        self.pending: set = set()
+        #: the vbo model (:class:`_Vbo`)
+        self.vbo = None
+
+
+def _changed(ctx, st, now: dict) -> int:
+    """PopAttribState now: the bits kept, the value changes, the log's marks, the vbo's copies."""
+    v = st.vbo
+    bits = st.flags | v.marks
+    if st.ref is not None:
+        bits |= _dirty(ctx, st.ref, now)
+    return bits
+
+
+def _mark_point(ctx, st) -> None:
+    st.ref = _snapshot(ctx, _GROUPS, GROUP_BITS)
+    st.vbo.marks = 0
+    keep = {k: st.vbo.sim[k] for k in ("fbs seen", "fbs stale")}
+    st.vbo.sim = _live_sim(ctx)  # a pop may have changed them
+    st.vbo.sim.update(keep)
+    st.vbo.cm_on = E.GL_COLOR_MATERIAL in ctx.ff.enables
 
 
 @entry()
@@ -356,59 +875,113 @@ def glPushAttrib(ctx, mask):
     st = _stacks(ctx)
     if len(st.server) >= MAX_ATTRIB_STACK_DEPTH:
         raise GLErrorSignal(E.GL_STACK_OVERFLOW, "glPushAttrib")
+    v = _vbo(ctx)
+    _advance(ctx, v, skip_last=True)
     now = _snapshot(ctx, _GROUPS, GROUP_BITS)
-    old = 0
-    if st.cref is None:
-        st.cref = dict(now)
-    flushed, _ = _scan(ctx, st, now)
-    st.flags |= flushed
-    if st.server and st.ref is not None:
-        old = st.flags | _dirty(ctx, st.ref, now)
+    old = _changed(ctx, st, now) if st.server else 0  # OldPopAttribStateMask (before the flushes below)
     if mask & (E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT):
-        _flush_current(st, now)  # attrib.c FLUSH_CURRENT (its bits are dropped with the rest below)
-    saved = {k: v for k, v in now.items() if k[0] & mask}
+        _flush_current(ctx, v)  # attrib.c FLUSH_CURRENT (its bits are dropped with the rest below)
+    _consumed_last(ctx, v)
+    # the context's copy of the vbo's values is what Mesa's push memcpys
+    saved = {k: (_dup(v.cref[k]) if k in _DEFERRED and k in v.cref else val)
+             for k, val in now.items() if k[0] & mask}
     st.server.append(_Node(mask, saved, old))
-    st.flags, st.ref = 0, now
-    st.log_pos, st.log_id = len(ctx.call_log), id(ctx.call_log)
+    st.flags = 0
+    _mark_point(ctx, st)
 
 
 @entry()
 def glPopAttrib(ctx):
     """Restore the groups of the last push that changed since (GL_STACK_UNDERFLOW on an empty stack)."""
     st = _stacks(ctx)
+    v = _vbo(ctx)
+    _advance(ctx, v, skip_last=True)
+    _flush_vertices(ctx, v)  # attrib.c: FLUSH_VERTICES(ctx, 0, 0) first, even on an empty stack
+    _consumed_last(ctx, v)
     if not st.server:
         raise GLErrorSignal(E.GL_STACK_UNDERFLOW, "glPopAttrib")
     node = st.server.pop()
-    now = _snapshot(ctx, _GROUPS, GROUP_BITS)
-    changed = st.flags
-    if st.ref is not None:
-        changed |= _dirty(ctx, st.ref, now)
-    if st.cref is None:
-        st.cref = dict(now)
-    flushed, _ = _scan(ctx, st, now)
-    changed |= flushed
     if node.mask & E.GL_CURRENT_BIT:  # attrib.c: FLUSH_CURRENT before the change bits are read
-        changed |= _flush_current(st, now)
-    pending = set(st.pending)
-    mask = node.mask & changed
+        _flush_current(ctx, v)
+    now = _snapshot(ctx, _GROUPS, GROUP_BITS)
+    mask = node.mask & _changed(ctx, st, now)
     for bit in GROUP_BITS:
         if not mask & bit:
             continue
-        for f in _GROUPS[bit]:
+        for f in _pop_order(bit):
             key = (bit, f.name)
-            if key in pending:
-                continue  # still in the vbo's buffer: the next flush copies it over the restored value
-            if f.restore is not None and key in node.saved:
-                try:
-                    f.restore(ctx, node.saved[key])
-                except GLErrorSignal as signal:  # e.g. a pushed draw buffer illegal now (attrib.c)
-                    ctx.record_error(signal.code, f"glPopAttrib: {signal.message}")
+            if f.restore is None or key not in node.saved:
+                continue
+            if key in _DEFERRED:
+                v.cref[key] = _dup(node.saved[key])  # the context's copy takes the pushed value
+                if key in v.active and key not in v.vals:
+                    # the vbo's value stays where pygl_soft draws from (the current colour, normal...):
+                    # its next copy puts it back over the restored one (glGet answers the copy)
+                    continue
+            else:
+                _pop_setter_flushes(ctx, v, key, f, node.saved)
+            try:
+                f.restore(ctx, node.saved[key])
+            except GLErrorSignal as signal:  # e.g. a pushed draw buffer illegal now (attrib.c)
+                ctx.record_error(signal.code, f"glPopAttrib: {signal.message}")
     st.flags = node.old_flags
-    st.ref = _snapshot(ctx, _GROUPS, GROUP_BITS)
-    for k in st.cref:  # what the pop wrote is the context's value now (a pending one stays pending)
-        if k not in pending and k in st.ref:
-            st.cref[k] = st.ref[k]
-    st.log_pos, st.log_id = len(ctx.call_log), id(ctx.call_log)
+    _mark_point(ctx, st)
+
+
+_CM_KEY = f"enable 0x{E.GL_COLOR_MATERIAL:04X}"
+#: fields the pop copies with memcpy (no setter, no FLUSH_VERTICES): the lights and light model, ctx->Pixel,
+#: the list base, the raster position (ctx->Current), the stipple pattern
+_MEMCPY_FIELDS = {"light state", "pixel state", "base", "raster position", "pattern"}
+#: fields whose setters do not flush (matrix.c glMatrixMode; clear.c, depth.c, stencil.c the clear values)
+_NO_FLUSH_SETTERS = {(E.GL_TRANSFORM_BIT, "matrix mode"), (E.GL_COLOR_BUFFER_BIT, "clear color"),
+                     (E.GL_DEPTH_BUFFER_BIT, "clear"), (E.GL_STENCIL_BUFFER_BIT, "clear")}
+
+
+def _pop_order(bit: int) -> list:
+    """The group's fields in the order the pop restores them (attrib.c).
+
+    The lighting group sets glColorMaterial's face and mode (part of "light state") before
+    GL_COLOR_MATERIAL, and copies the material last.
+    """
+    fields = list(_GROUPS[bit])
+    if bit == E.GL_LIGHTING_BIT:
+        cm = [f for f in fields if f.name == _CM_KEY]
+        fields = [f for f in fields if f.name != _CM_KEY]
+        at = next((i + 1 for i, f in enumerate(fields) if f.name == "light state"), len(fields))
+        fields[at:at] = cm
+    return fields
+
+
+def _pop_setter_flushes(ctx, v: _Vbo, key, f, saved: dict) -> None:
+    """The vbo side of the setter the pop calls for field ``key`` (before it is restored).
+
+    A setter that changes something runs FLUSH_VERTICES; glReadBuffer and glDrawBuffer(s) (when
+    :func:`_draw_buffer_set` calls them) always do (buffers.c); memcpy'd state runs none.
+    glColorMaterial's mode and GL_COLOR_MATERIAL go through ``_mesa_ColorMaterial`` /
+    ``_mesa_set_enable``: their flushes and the colour material they update (overwritten by the
+    material a lighting pop copies back afterwards; kept by an enable-group pop).
+    """
+    bit, name = key
+    if name == "light state":
+        light = saved[key]
+        _event(ctx, v, "glColorMaterial", (light["cm_face"], light["cm_mode"]))
+        return
+    if name == _CM_KEY:
+        _event(ctx, v, "glEnable" if saved[key] else "glDisable", (E.GL_COLOR_MATERIAL,))
+        return
+    if name in _MEMCPY_FIELDS or key in _NO_FLUSH_SETTERS:
+        return
+    if name == "read buffer":
+        _flush_vertices(ctx, v)
+    elif name == "draw buffer":
+        if not getattr(ctx.window, "flip_y", False) or _padded(saved[key]) != _window_draw_buffers(ctx):
+            _flush_vertices(ctx, v)
+    elif not _same(saved[key], f.save(ctx)):  # the value now (an earlier restore may have set it)
+        _flush_vertices(ctx, v)
+
+
+def _padded(bufs) -> tuple:
+    return tuple(bufs) if isinstance(bufs, tuple) else (int(bufs),) + (E.GL_NONE,) * (_MAX_DRAW_BUFFERS - 1)
 
 
 @entry()
@@ -609,18 +1182,66 @@ def _hint_set(ctx, target, mode):
         _fog(ctx).hint = mode
 
 
+#: MAX_DRAW_BUFFERS (GL_MAX_DRAW_BUFFERS on llvmpipe)
+_MAX_DRAW_BUFFERS = 8
+
+
 def _draw_buffer_get(ctx):
-    from .fbo_calls import _draw_buffer
+    """The bound draw framebuffer's ``ColorDrawBuffer[0..7]`` (what glPushAttrib saves, attrib.c)."""
+    from .fbo_calls import _draw_buffer, _draw_buffer_i
+    from .fbo_objects import fbo_state
 
-    return _draw_buffer(ctx)
+    if fbo_state(ctx).draw is None:
+        return (int(_draw_buffer(ctx)),) + (E.GL_NONE,) * (_MAX_DRAW_BUFFERS - 1)
+    return tuple(int(_draw_buffer_i(ctx, i)) for i in range(_MAX_DRAW_BUFFERS))
 
 
-def _draw_buffer_set(ctx, buf):
-    # attrib.c: glDrawBuffer through the API (errors checked against the framebuffer bound now)
-    from .fbo_calls import glDrawBuffer
+def _draw_buffer_set(ctx, saved):
+    """attrib.c's pop of the draw buffers: glDrawBuffers / glDrawBuffer when they differ from ``ctx->Color.DrawBuffer``.
 
-    if _draw_buffer_get(ctx) != buf:
-        glDrawBuffer.__wrapped__(ctx, buf)
+    Mesa compares the pushed buffers with the context's copy, which follows
+    only a window-system framebuffer's (buffers.c ``_mesa_drawbuffers``).
+    The unflipped window is a framebuffer object on Mesa, so there they never
+    match and every pop of a marked group calls the API again, on the
+    framebuffer bound now, with its errors (measured: pushed on one object,
+    popped with another bound, the second takes the first's buffers). On a
+    y-inverted (window-system) window the copy is the window's buffers. More
+    than one non-NONE buffer: glDrawBuffers(8, saved), else glDrawBuffer(saved[0]).
+    """
+    from .fbo_calls import glDrawBuffer, glDrawBuffers
+    from .fbo_objects import fbo_state
+
+    saved = tuple(saved) if isinstance(saved, tuple) else (int(saved),) + (E.GL_NONE,) * 7
+    on_window = fbo_state(ctx).draw is None
+    flip = bool(getattr(ctx.window, "flip_y", False))
+    if flip:
+        ctx_copy = _window_draw_buffers(ctx)
+    else:
+        ctx_copy = None  # the stand-in window's buffers never reach ctx->Color.DrawBuffer
+        if on_window:
+            # buffers pushed on an object, popped onto the window (Mesa's stand-in object): its
+            # COLOR_ATTACHMENT0 is the window's buffer
+            if any(b not in (E.GL_NONE, E.GL_COLOR_ATTACHMENT0) and b not in _WINDOW_NAMES for b in saved):
+                raise NotImplementedError("glPopAttrib: a framebuffer object's draw buffers other than "
+                                          "GL_COLOR_ATTACHMENT0 restored onto the window are not modelled")
+            saved = tuple(E.GL_BACK if b == E.GL_COLOR_ATTACHMENT0 else b for b in saved)
+        else:
+            saved = tuple(E.GL_COLOR_ATTACHMENT0 if b in _WINDOW_NAMES else b for b in saved)
+    if saved == ctx_copy:
+        return
+    if any(b != E.GL_NONE for b in saved[1:]):
+        glDrawBuffers.__wrapped__(ctx, _MAX_DRAW_BUFFERS, list(saved))
+    else:
+        glDrawBuffer.__wrapped__(ctx, saved[0])
+
+
+_WINDOW_NAMES = (E.GL_FRONT, E.GL_BACK, E.GL_LEFT, E.GL_FRONT_LEFT, E.GL_BACK_LEFT, E.GL_FRONT_AND_BACK)
+
+
+def _window_draw_buffers(ctx) -> tuple:
+    from .fbo_objects import fbo_state
+
+    return (int(fbo_state(ctx).window_draw_buffer),) + (E.GL_NONE,) * (_MAX_DRAW_BUFFERS - 1)
 
 
 def _read_buffer_get(ctx):

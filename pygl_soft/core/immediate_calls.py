@@ -200,7 +200,10 @@ def _pad(values, defaults):
 
 
 def _set_texcoord(ctx, unit, values):
+    from .attrib_calls import vbo_attr
+
     _upgrade(ctx, ("tc", unit), len(values))
+    vbo_attr(ctx, (f"texcoord {int(unit) & 7}",))  # the vbo's value (copied into the context at a flush)
     ctx.ff.texcoord[unit] = _pad(values, (0, 0, 0, 1))
 
 
@@ -280,18 +283,21 @@ def _multi_texcoord(ctx, target, values):
 def _set_color(ctx, values, t):
     vals = [_color_float(v, t) for v in values]
     _upgrade(ctx, "color", len(vals))
-    ctx.ff.color = _pad(vals, (0, 0, 0, 1))
-    if E.GL_COLOR_MATERIAL in ctx.ff.enables:
-        # _mesa_update_color_material at the flush: the tracked material takes the current colour
-        from .light_calls import sync_color_material
+    # the vbo's colour: with GL_COLOR_MATERIAL on, the material takes it when the vbo copies it into the
+    # context (core/attrib_calls.py vbo_attr: at the next flush, with the glColorMaterial mode of then)
+    from .attrib_calls import vbo_attr
 
-        sync_color_material(ctx)
+    vbo_attr(ctx, ("color",))
+    ctx.ff.color = _pad(vals, (0, 0, 0, 1))
 
 
 def _set_normal(ctx, values, t):
     # vbo_attrib_tmp.h: glNormal3b/s/i use the signed normalised conversions of the colours
     # (BYTE_TO_FLOAT etc.; measured bit for bit: 5 -> 11/255, 32767 -> 1, -2147483648 -> -1)
     _upgrade(ctx, "normal", 3)
+    from .attrib_calls import vbo_attr
+
+    vbo_attr(ctx, ("normal",))
     with np.errstate(all="ignore"):  # glNormal3d: a double past the float range becomes +-Inf
         ctx.ff.normal = np.array([_color_float(v, t) for v in values], F32)
 

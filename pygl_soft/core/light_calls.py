@@ -20,8 +20,14 @@ by :func:`light_state`), stored as Mesa stores it:
   FRONT_AND_BACK), then the pname; glColorMaterial's mode may not be
   SHININESS or COLOR_INDEXES.
 * With GL_COLOR_MATERIAL enabled, glMaterial leaves the tracked components
-  alone and the current colour is copied into them (``_mesa_update_color_material``):
-  here when the lighting is computed or the material queried (:func:`sync_color_material`).
+  alone (no vbo attribute at all) and the current colour is copied into them
+  (``_mesa_update_color_material``) when Mesa's vbo copies the colour into the
+  context, with the glColorMaterial mode of that moment, at
+  glEnable(GL_COLOR_MATERIAL) and at a glColorMaterial while enabled: the vbo
+  model of :mod:`pygl_soft.core.attrib_calls` follows the calls, and
+  :func:`sync_color_material` brings it up to date where the material is read
+  (a draw's lighting, a raster position, glGetMaterial). A glMaterial still
+  in the vbo is copied back over the colour at the next full flush (measured).
 
 The material is ``Attrib[12][4]`` in Mesa's order (:data:`MAT_ATTRIB`):
 front/back ambient, diffuse, specular, emission, shininess, colour indexes.
@@ -98,15 +104,17 @@ def light_state(ctx) -> LightState:
     return st
 
 
-def sync_color_material(ctx, color=None) -> None:
-    """``_mesa_update_color_material``: with GL_COLOR_MATERIAL on, the tracked components take the current colour."""
-    if E.GL_COLOR_MATERIAL not in ctx.ff.enables:
-        return
-    st = light_state(ctx)
-    c = np.asarray(ctx.ff.color if color is None else color, F32)
-    for i in range(12):
-        if st.cm_bitmask >> i & 1:
-            st.material[i] = c
+def sync_color_material(ctx) -> None:
+    """Bring the material up to the calls made so far (Mesa's vbo copies and ``_mesa_update_color_material``).
+
+    With GL_COLOR_MATERIAL on, the tracked components take the current colour
+    when Mesa's vbo copies it into the context (a flush), with the
+    glColorMaterial mode of that moment, and at glEnable(GL_COLOR_MATERIAL)
+    itself: :func:`pygl_soft.core.attrib_calls.vbo_sync` follows the calls.
+    """
+    from .attrib_calls import vbo_sync
+
+    vbo_sync(ctx)
 
 
 def _bitmask(face: int, pname: int, legal: int) -> int:
@@ -371,13 +379,22 @@ def _materialfv(ctx, face, pname, p: np.ndarray):
         raise invalid_value("glMaterial(invalid shininess)")
     attribs = [2 * prop + s for prop in _PROPERTY[pname] for s in _FACES[face] if update >> (2 * prop + s) & 1]
     note_material(ctx, attribs)  # the vbo treats materials as vertex attributes
+    rows = {}
     for a in attribs:
+        row = st.material[a].copy()
         if a in (FRONT_SHININESS, BACK_SHININESS):
-            st.material[a] = (p[0], 0, 0, 1)
+            row[:] = (p[0], 0, 0, 1)
         elif a in (FRONT_INDEXES, BACK_INDEXES):
-            st.material[a, :3] = p[:3]
+            row[:3] = p[:3]
         else:
-            st.material[a] = p
+            row[:] = p
+        rows[a] = row
+    from .attrib_calls import vbo_attr
+
+    # the vbo's values: copied into the context (marking GL_LIGHTING_BIT) at the next flush
+    vbo_attr(ctx, attribs, rows)
+    for a, row in rows.items():
+        st.material[a] = row
 
 
 @entry()
@@ -466,7 +483,7 @@ def glColorMaterial(ctx, face, mode):
     bits = _bitmask(int(face), int(mode), legal)
     st = light_state(ctx)
     st.cm_bitmask, st.cm_face, st.cm_mode = bits, int(face), int(mode)
-    sync_color_material(ctx)
+    sync_color_material(ctx)  # while enabled: FLUSH_CURRENT and _mesa_update_color_material (light.c)
 
 
 # ----------------------------------------------------------------------------------------------

@@ -205,9 +205,10 @@ def light_vertices(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.n
         ``front`` (N, 4); ``back`` with GL_LIGHT_MODEL_TWO_SIDE; ``*_secondary`` with
         GL_SEPARATE_SPECULAR_COLOR (their alpha is 1). Not clamped (GL_CLAMP_VERTEX_COLOR is the caller's).
     """
-    from ..core.light_calls import light_state
+    from ..core.light_calls import light_state, sync_color_material
     from .normals import eye_normals
 
+    sync_color_material(ctx)  # the material as Mesa's vbo left it at the draw's flush
     st = light_state(ctx)
     en = ctx.ff.enables
     n = positions.shape[0]
