@@ -511,3 +511,176 @@ def test_textured_scenes_listed():
             "textured-bitmap-display-lists", "textured-drawpixels", "textured-copypixels",
             "textured-multitexture", "textured-texgen-texmat"} <= names
     assert {c.window for c in S.cases() if c.name.startswith("textured-")} == {False, True}
+
+
+# --- which state calls flush (vbo_shadow._RULES) -----------------------------------------------------------------
+# After glRasterPos's FLUSH_CURRENT, NeedFlush keeps FLUSH_STORED_VERTICES: glTexCoord(B); X; glTexCoord(C);
+# glBitmap samples B when X flushed (the copy of B, then C only marked FLUSH_UPDATE_CURRENT), C when it did not.
+
+def _tex1d_deleted(g):
+    t = g.glGenTextures(1)
+    g.glBindTexture(E.GL_TEXTURE_1D, t)
+    g.glDeleteTextures([t])  # unbinds it: the 1D binding is 0 again
+
+
+def _bound_1d(g):
+    g.glBindTexture(E.GL_TEXTURE_1D, g.glGenTextures(1))
+    g.glTexParameteri(E.GL_TEXTURE_1D, E.GL_TEXTURE_WRAP_S, E.GL_CLAMP_TO_EDGE)
+
+
+def _pushed(mask, *calls):
+    def setup(g):
+        g.glPushAttrib(mask)
+        for c in calls:
+            c(g)
+        g.glPopAttrib()
+    return setup
+
+
+def _nothing(g):
+    return None
+
+
+_BLEND_ON = lambda g: g.glEnable(E.GL_BLEND)  # noqa: E731
+_FLUSH_CASES = [  # (id, setup, X, Mesa flushes)
+    ("enable-redundant", _nothing, lambda g: g.glEnable(E.GL_TEXTURE_2D), False),
+    ("disable-redundant", _nothing, lambda g: g.glDisable(E.GL_BLEND), False),
+    ("enable-dither-default-on", _nothing, lambda g: g.glEnable(E.GL_DITHER), False),
+    ("enable-change", _nothing, _BLEND_ON, True),
+    ("enable-again", _BLEND_ON, _BLEND_ON, False),
+    ("disable-texture-unit1-redundant", lambda g: g.glActiveTexture(E.GL_TEXTURE1),
+     lambda g: g.glDisable(E.GL_TEXTURE_2D), False),
+    ("enable-color-material", _nothing, lambda g: g.glEnable(E.GL_COLOR_MATERIAL), True),
+    ("enable-invalid", _nothing, lambda g: g.glEnable(0x1234), False),
+    ("popattrib-enable-restores", _pushed(E.GL_ENABLE_BIT, _BLEND_ON), lambda g: g.glDisable(E.GL_BLEND), False),
+    ("popattrib-colorbuffer-restores-blend", _pushed(E.GL_COLOR_BUFFER_BIT, _BLEND_ON),
+     lambda g: g.glDisable(E.GL_BLEND), False),
+    ("popattrib-line-keeps-blend", _pushed(E.GL_LINE_BIT, _BLEND_ON), lambda g: g.glEnable(E.GL_BLEND), False),
+    ("bindtexture-same", _nothing, lambda g: g.glBindTexture(E.GL_TEXTURE_2D, 1), False),
+    ("bindtexture-other", _nothing, lambda g: g.glBindTexture(E.GL_TEXTURE_3D, g.glGenTextures(1)), True),
+    ("bindtexture-after-delete", _tex1d_deleted, lambda g: g.glBindTexture(E.GL_TEXTURE_1D, 0), False),
+    ("texenv-same", _nothing, lambda g: g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_REPLACE), False),
+    ("texenv-unit1-default", lambda g: g.glActiveTexture(E.GL_TEXTURE1),
+     lambda g: g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_TEXTURE_ENV_MODE, E.GL_MODULATE), False),
+    ("texenv-source-default", _nothing, lambda g: g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_SRC0_RGB, E.GL_TEXTURE), True),
+    ("texenv-combine-default", _nothing,
+     lambda g: g.glTexEnvi(E.GL_TEXTURE_ENV, E.GL_COMBINE_RGB, E.GL_MODULATE), False),
+    ("texenv-scale-default", _nothing, lambda g: g.glTexEnvf(E.GL_TEXTURE_ENV, E.GL_RGB_SCALE, 1.0), False),
+    ("texenv-color-change", _nothing, lambda g: g.glTexEnvfv(E.GL_TEXTURE_ENV, 0x2201, (0.5, 0, 0, 0)), True),
+    ("texparameter-same", _nothing,
+     lambda g: g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_MIN_FILTER, E.GL_NEAREST), False),
+    ("texparameter-default", _nothing,
+     lambda g: g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_WRAP_S, E.GL_REPEAT), False),
+    ("texparameter-change", _nothing,
+     lambda g: g.glTexParameteri(E.GL_TEXTURE_2D, E.GL_TEXTURE_WRAP_S, E.GL_MIRRORED_REPEAT), True),
+    ("texparameter-other-object", _bound_1d,
+     lambda g: g.glTexParameteri(E.GL_TEXTURE_1D, E.GL_TEXTURE_WRAP_S, E.GL_CLAMP_TO_EDGE), False),
+    ("color-outside-begin", _nothing, lambda g: g.glColor4f(1, 0, 1, 1), False),
+    ("material-outside-begin", _nothing, lambda g: g.glMaterialfv(E.GL_FRONT, E.GL_DIFFUSE, (0.5, 0.8, 0.8, 1)),
+     False),
+    ("matrixmode-same", _nothing, lambda g: g.glMatrixMode(E.GL_MODELVIEW), False),
+    ("matrixmode-change", _nothing, lambda g: g.glMatrixMode(E.GL_PROJECTION), False),
+    ("matrixmode-texture", _nothing, lambda g: g.glMatrixMode(E.GL_TEXTURE), False),
+    ("loadidentity", _nothing, lambda g: g.glLoadIdentity(), True),
+    ("translate-zero", _nothing, lambda g: g.glTranslatef(0, 0, 0), True),
+    ("rotate-zero", _nothing, lambda g: g.glRotatef(0, 0, 0, 1), True),
+    ("multmatrix-identity", _nothing, lambda g: g.glMultMatrixf(np.eye(4, dtype=np.float32)), False),
+    ("multmatrix-other", _nothing, lambda g: g.glMultMatrixf(np.eye(4, dtype=np.float32) * 2), True),
+    ("pushmatrix", _nothing, lambda g: g.glPushMatrix(), False),
+    ("push-popmatrix", _nothing, lambda g: (g.glPushMatrix(), g.glPopMatrix()), False),
+    ("popmatrix-after-change", lambda g: (g.glPushMatrix(), g.glTranslatef(0, 0, 0.25)),
+     lambda g: g.glPopMatrix(), True),
+    ("popmatrix-unchanged", lambda g: (g.glPushMatrix(), g.glPushMatrix(), g.glPopMatrix()),
+     lambda g: g.glPopMatrix(), False),
+    ("pixelstore-change", _nothing, lambda g: g.glPixelStorei(E.GL_PACK_ALIGNMENT, 8), False),
+    ("clearcolor-change", _nothing, lambda g: g.glClearColor(0.5, 0, 0, 0), False),
+    ("cleardepth-change", _nothing, lambda g: g.glClearDepth(0.5), False),
+    ("viewport-same", _nothing, lambda g: g.glViewport(0, 0, _W, _W), False),
+    ("viewport-change", _nothing, lambda g: g.glViewport(0, 0, _W - 1, _W), True),
+    ("blendfunc-same", _nothing, lambda g: g.glBlendFunc(E.GL_ONE, E.GL_ZERO), False),
+    ("blendfunc-change", _nothing, lambda g: g.glBlendFunc(E.GL_ONE, E.GL_ONE), True),
+    ("alphafunc-same", _nothing, lambda g: g.glAlphaFunc(E.GL_ALWAYS, 0), False),
+    ("alphafunc-change", _nothing, lambda g: g.glAlphaFunc(E.GL_ALWAYS, 0.5), True),
+    ("depthfunc-same", _nothing, lambda g: g.glDepthFunc(E.GL_LESS), False),
+    ("depthfunc-change", _nothing, lambda g: g.glDepthFunc(E.GL_LEQUAL), True),
+    ("depthfunc-invalid", _nothing, lambda g: g.glDepthFunc(0x1234), False),
+    ("activetexture-same", _nothing, lambda g: g.glActiveTexture(E.GL_TEXTURE0), False),
+    ("activetexture-change", _nothing, lambda g: g.glActiveTexture(E.GL_TEXTURE1), True),
+    ("clientactivetexture-change", _nothing, lambda g: g.glClientActiveTexture(E.GL_TEXTURE1), False),
+    ("linewidth-same", _nothing, lambda g: g.glLineWidth(1), False),
+    ("linewidth-change", _nothing, lambda g: g.glLineWidth(2), True),
+    ("pointsize-same", _nothing, lambda g: g.glPointSize(1), False),
+    ("pointsize-change", _nothing, lambda g: g.glPointSize(3), True),
+    ("shademodel-same", _nothing, lambda g: g.glShadeModel(E.GL_SMOOTH), False),
+    ("shademodel-change", _nothing, lambda g: g.glShadeModel(E.GL_FLAT), True),
+    ("hint-same", _nothing, lambda g: g.glHint(E.GL_FOG_HINT, E.GL_DONT_CARE), False),
+    ("hint-change", _nothing, lambda g: g.glHint(E.GL_FOG_HINT, E.GL_NICEST), True),
+    ("fog-same", _nothing, lambda g: g.glFogf(E.GL_FOG_DENSITY, 1.0), False),
+    ("fog-change", _nothing, lambda g: g.glFogf(E.GL_FOG_DENSITY, 0.5), True),
+    ("light-same", _nothing, lambda g: g.glLightfv(E.GL_LIGHT1, E.GL_DIFFUSE, (0, 0, 0, 1)), False),
+    ("light0-diffuse-same", _nothing, lambda g: g.glLightfv(E.GL_LIGHT0, E.GL_DIFFUSE, (1, 1, 1, 1)), False),
+    ("light-change", _nothing, lambda g: g.glLightfv(E.GL_LIGHT1, E.GL_DIFFUSE, (0.5, 0, 0, 1)), True),
+    ("lightmodel-same", _nothing, lambda g: g.glLightModelfv(E.GL_LIGHT_MODEL_AMBIENT, (0.2, 0.2, 0.2, 1)), False),
+    ("cullface-same", _nothing, lambda g: g.glCullFace(E.GL_BACK), False),
+    ("polygonmode-same", _nothing, lambda g: g.glPolygonMode(E.GL_FRONT_AND_BACK, E.GL_FILL), False),
+    ("colormask-same", _nothing, lambda g: g.glColorMask(1, 1, 1, 1), False),
+    ("depthmask-same", _nothing, lambda g: g.glDepthMask(1), False),
+    ("pixelzoom-same", _nothing, lambda g: g.glPixelZoom(1, 1), False),
+    ("texgen-mode-same", _nothing, lambda g: g.glTexGeni(E.GL_S, E.GL_TEXTURE_GEN_MODE, E.GL_EYE_LINEAR), False),
+    ("enableclientstate", _nothing, lambda g: g.glEnableClientState(E.GL_VERTEX_ARRAY), False),
+    ("gentextures", _nothing, lambda g: g.glGenTextures(1), False),
+    ("genlists", _nothing, lambda g: g.glGenLists(1), True),
+    ("getinteger", _nothing, lambda g: g.glGetIntegerv(E.GL_DEPTH_FUNC), False),
+    ("isenabled", _nothing, lambda g: g.glIsEnabled(E.GL_BLEND), False),
+    ("getmaterial", _nothing, lambda g: g.glGetMaterialfv(E.GL_FRONT, E.GL_DIFFUSE), True),
+]
+
+
+@pytest.mark.parametrize("setup, call, flushes", [c[1:] for c in _FLUSH_CASES], ids=[c[0] for c in _FLUSH_CASES])
+def test_state_call_flush(setup, call, flushes, mesa):
+    """Mesa flushes the vbo at a state call only when it changes the state (and is valid), or not at all."""
+    def fn(g):
+        _float_target(g)
+        _coord_texture(g, 0)
+        setup(g)
+        g.glTexCoord2f(0.1, 0.1)
+        g.glRasterPos2i(4, 4)
+        g.glTexCoord2f(0.3, 0.6)
+        call(g)
+        g.glTexCoord2f(0.7, 0.2)
+        g.glBitmap(8, 8, 0, 0, 0, 0, _FULL)
+        while g.glGetError():
+            pass
+        return _read(g)
+
+    ours, theirs = _both(fn)
+    assert tuple(theirs[4, 4, :2]) == ((19.0, 38.0) if flushes else (44.0, 12.0))
+    _same(ours, theirs)
+
+
+_AFTER_QUAD = ["enable-redundant", "enable-change", "clearcolor-change", "matrixmode-change", "bindtexture-same",
+               "texparameter-same", "texparameter-change", "pixelstore-change", "push-popmatrix", "getmaterial"]
+
+
+@pytest.mark.parametrize("case", [c for c in _FLUSH_CASES if c[0] in _AFTER_QUAD], ids=lambda c: c[0])
+def test_state_call_flush_after_a_quad(case, mesa):
+    """The same with glEnd's FLUSH_STORED_VERTICES (a held quad without coordinates): X draws it, or the bitmap."""
+    _, setup, call, flushes = case
+
+    def fn(g):
+        _float_target(g)
+        _coord_texture(g, 0)
+        setup(g)
+        g.glRasterPos2i(4, 4)
+        _quad(g, units=())
+        g.glTexCoord2f(0.3, 0.6)  # a new attribute: the held quad is drawn, FLUSH_STORED_VERTICES stays
+        call(g)
+        g.glTexCoord2f(0.7, 0.2)
+        g.glBitmap(8, 8, 0, 0, 0, 0, _FULL)
+        while g.glGetError():
+            pass
+        return _read(g)
+
+    ours, theirs = _both(fn)
+    assert tuple(theirs[4, 4, :2]) == ((19.0, 38.0) if flushes else (44.0, 12.0))
+    _same(ours, theirs)
