@@ -29,6 +29,8 @@ F32 = np.float32
 _SEPARABLE = {E.GL_REPLACE, E.GL_MODULATE, E.GL_ADD, E.GL_BLEND, E.GL_DECAL}
 #: lane c of a packed texel (16-bit lanes) indexes table row c * 256 + code
 _LANE_OFFSETS = np.uint64(0x0300_0200_0100_0000)
+#: texels per block of :meth:`TexelTable.stored`
+_BLOCK = 4096
 
 
 class TexelTable:
@@ -50,8 +52,18 @@ class TexelTable:
 
     def stored(self, packed: np.ndarray) -> np.ndarray:
         """(N, 4) uint8 bytes to store for (N,) packed texels (uint64, 16-bit lanes of codes 0..255)."""
-        idx = (packed + _LANE_OFFSETS).view(np.uint16)    # no carry: every lane stays below 1024
-        return self.colors.take(idx).reshape(-1, 4)
+        n = packed.shape[0]
+        out = np.empty(4 * n, np.uint8)
+        lanes = np.empty(min(n, _BLOCK), np.uint64)
+        idx = np.empty(4 * lanes.size, np.intp)
+        # block by block: the index scratch stays in cache
+        for i in range(0, n, _BLOCK):
+            j = min(i + _BLOCK, n)
+            t, ix = lanes[:j - i], idx[:4 * (j - i)]
+            np.add(packed[i:j], _LANE_OFFSETS, out=t)     # no carry: every lane stays below 1024
+            np.copyto(ix, t.view(np.uint16))
+            self.colors.take(ix, out=out[4 * i:4 * j], mode="wrap")  # (in range: "wrap" skips the check)
+        return out.reshape(-1, 4)
 
     def passes(self, packed: np.ndarray):
         """(N,) bool alpha-test verdicts of packed texels, or None with the test off."""
