@@ -21,6 +21,7 @@ from pygl_soft.core import enums as E
 from pygl_soft.core import queries
 from pygl_soft.core.state_calls import DEFAULT_ON, OTHER_CAPS, TEXTURE_TARGET_CAPS
 from pygl_soft.pipeline.texgen import GEN_CAPS
+from pygl_soft.reference import on_both
 
 SIZE = 16
 
@@ -536,15 +537,8 @@ def _f4(*v):
 
 
 def _both(stream):
-    from pygl_soft.reference import fresh_mesa
-
-    pygl_soft.create_context(SIZE, SIZE)
-    try:
-        ours = stream(GL)
-    finally:
-        pygl_soft.make_current(None)
-    theirs = stream(fresh_mesa(SIZE, SIZE))
-    return ours, theirs
+    """``stream(g)`` on pygl_soft and on a fresh Mesa context; returns (ours, theirs)."""
+    return on_both(stream, SIZE)
 
 
 def _flags_set_and_back(g):

@@ -15,6 +15,7 @@ import pytest
 import pygl_soft
 from pygl_soft.core import enums as E
 from conformance import scenes_pixels as S
+from pygl_soft.reference import on_both
 
 _W = 32
 _TS = 64
@@ -23,16 +24,7 @@ _FULL = bytes([0xFF] * 8)
 
 def _both(fn):
     """``fn(g)`` on pygl_soft and on a fresh Mesa context; returns (ours, theirs)."""
-    from pygl_soft import GL
-    from pygl_soft.reference import fresh_mesa
-
-    pygl_soft.create_context(_W, _W)
-    try:
-        ours = fn(GL)
-    finally:
-        pygl_soft.make_current(None)
-    theirs = fn(fresh_mesa(_W, _W))
-    return ours, theirs
+    return on_both(fn, _W)
 
 
 def _coord_texture(g, unit=0, tag=0.0, filt=E.GL_NEAREST, env=E.GL_REPLACE):

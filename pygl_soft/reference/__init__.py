@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from .egl import EGLContext, MesaUnavailable
 
-__all__ = ["open_mesa", "fresh_mesa", "replace_context", "clear_window", "replay", "MesaUnavailable", "WINDOW_FBO",
-           "WINDOW_RENDERBUFFERS"]
+__all__ = ["open_mesa", "fresh_mesa", "replace_context", "clear_window", "replay", "on_both", "MesaUnavailable",
+           "WINDOW_FBO", "WINDOW_RENDERBUFFERS"]
 
 _state = {}
 
@@ -137,3 +137,22 @@ def replay(ctx, width=None, height=None, results=None):
     from .replay import replay as _replay
 
     return _replay(ctx, width, height, results)
+
+
+def on_both(fn, width: int, height: int | None = None) -> tuple:
+    """``fn(gl)`` on a new pygl_soft context, then on a fresh Mesa context of the same size: (ours, theirs).
+
+    ``fn`` issues its calls through the ``gl`` module it is given
+    (``pygl_soft.GL``, then PyOpenGL's on Mesa) and returns what it read
+    back; the pygl_soft context is released afterwards.
+    """
+    import pygl_soft
+    from pygl_soft import GL
+
+    height = width if height is None else height
+    pygl_soft.create_context(width, height)
+    try:
+        ours = fn(GL)
+    finally:
+        pygl_soft.make_current(None)
+    return ours, fn(fresh_mesa(width, height))
