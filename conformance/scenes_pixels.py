@@ -518,6 +518,116 @@ def _drawpixels_stencil_image(g):
     g.glDisable(E.GL_STENCIL_TEST)
 
 
+def _typed(w, h, comps, dtype, seed=0):
+    """Random client values of ``dtype`` (every bit pattern for the integer types; floats in [-0.2, 1.2])."""
+    rng = np.random.default_rng(seed)
+    if dtype == np.float32:
+        return rng.uniform(-0.2, 1.2, (h, w, comps)).astype(np.float32)
+    info = np.iinfo(dtype)
+    return rng.integers(info.min, info.max, (h, w, comps), dtype=dtype, endpoint=True)
+
+
+def _halfs(w, h, comps, seed=0):
+    """Half floats in [-0.5, 2] (a float16 array: PyOpenGL converts other dtypes to GL_HALF_FLOAT by value)."""
+    return np.random.default_rng(seed).uniform(-0.5, 2.0, (h, w, comps)).astype(np.float16)
+
+
+def _drawpixels_array_types(g):
+    """Every array type (Mesa's temporary texture: RGBA16, RGBA16_SNORM, RGBA8_SNORM, RGBA16F, RGBA32F...)."""
+    g.glEnable(E.GL_BLEND)
+    g.glBlendFunc(E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA)
+    draws = [(E.GL_RGBA, E.GL_UNSIGNED_SHORT, _typed(7, 5, 4, np.uint16)),
+             (E.GL_RGB, E.GL_SHORT, _typed(7, 5, 3, np.int16, 1)),
+             (E.GL_LUMINANCE_ALPHA, E.GL_UNSIGNED_INT, _typed(7, 5, 2, np.uint32, 2)),
+             (E.GL_BGRA, E.GL_INT, _typed(7, 5, 4, np.int32, 3)),
+             (E.GL_RG, E.GL_HALF_FLOAT, _halfs(7, 5, 2, 4)),
+             (E.GL_ALPHA, E.GL_BYTE, _typed(7, 5, 1, np.int8, 5)),
+             (E.GL_GREEN, E.GL_UNSIGNED_SHORT, _typed(7, 5, 1, np.uint16, 6)),
+             (E.GL_BGR, E.GL_INT, _typed(7, 5, 3, np.int32, 7)),
+             (E.GL_LUMINANCE, E.GL_SHORT, _typed(7, 5, 1, np.int16, 8)),
+             (E.GL_RGBA, E.GL_HALF_FLOAT, _halfs(7, 5, 4, 9)),
+             (E.GL_BLUE, E.GL_UNSIGNED_INT, _typed(7, 5, 1, np.uint32, 10)),
+             (E.GL_RGB, E.GL_BYTE, _typed(7, 5, 3, np.int8, 11))]
+    for i, (fmt, typ, data) in enumerate(draws):
+        g.glRasterPos2i(1 + 9 * (i % 4), 1 + 9 * (i // 4))
+        g.glDrawPixels(7, 5, fmt, typ, data)
+    g.glDisable(E.GL_BLEND)
+
+
+def _drawpixels_packed_types(g):
+    """The packed types (8-bit-fitting textures sampled with their bits replicated to 8)."""
+    u8, u16, u32 = np.uint8, np.uint16, np.uint32
+    draws = [(E.GL_RGB, E.GL_UNSIGNED_BYTE_3_3_2, u8), (E.GL_RGB, E.GL_UNSIGNED_BYTE_2_3_3_REV, u8),
+             (E.GL_RGB, E.GL_UNSIGNED_SHORT_5_6_5, u16), (E.GL_RGB, E.GL_UNSIGNED_SHORT_5_6_5_REV, u16),
+             (E.GL_RGBA, E.GL_UNSIGNED_SHORT_4_4_4_4, u16), (E.GL_BGRA, E.GL_UNSIGNED_SHORT_4_4_4_4_REV, u16),
+             (E.GL_RGBA, E.GL_UNSIGNED_SHORT_5_5_5_1, u16), (E.GL_BGRA, E.GL_UNSIGNED_SHORT_1_5_5_5_REV, u16),
+             (E.GL_RGBA, E.GL_UNSIGNED_INT_8_8_8_8, u32), (E.GL_BGRA, E.GL_UNSIGNED_INT_8_8_8_8_REV, u32),
+             (E.GL_BGRA, E.GL_UNSIGNED_INT_10_10_10_2, u32), (E.GL_RGBA, E.GL_UNSIGNED_INT_2_10_10_10_REV, u32)]
+    for i, (fmt, typ, dtype) in enumerate(draws):
+        g.glRasterPos2i(1 + 9 * (i % 4), 1 + 9 * (i // 4))
+        g.glDrawPixels(7, 5, fmt, typ, _typed(7, 5, 1, dtype, seed=20 + i))
+
+
+def _drawpixels_types_transfer(g):
+    """Swapped bytes, a row length, a pixel zoom and a scale / bias over 16-bit, 32-bit and packed types."""
+    g.glPixelStorei(E.GL_UNPACK_SWAP_BYTES, 1)
+    g.glPixelStorei(E.GL_UNPACK_ALIGNMENT, 8)
+    g.glPixelStorei(E.GL_UNPACK_ROW_LENGTH, 9)
+    g.glPixelTransferf(E.GL_RED_SCALE, 1.5)
+    g.glPixelTransferf(E.GL_GREEN_BIAS, -0.25)
+    g.glPixelTransferf(E.GL_ALPHA_SCALE, 0.5)
+    g.glPixelZoom(1.5, -1.25)
+    g.glRasterPos2i(2, 18)
+    g.glDrawPixels(8, 12, E.GL_RGBA, E.GL_UNSIGNED_SHORT, _typed(16, 12, 4, np.uint16, 30))
+    g.glPixelZoom(2.0, 1.0)
+    g.glRasterPos2i(18, 2)
+    g.glDrawPixels(8, 12, E.GL_RGB, E.GL_UNSIGNED_SHORT_5_6_5, _typed(16, 12, 1, np.uint16, 31))
+    g.glPixelZoom(1.0, 1.0)
+    g.glRasterPos2i(4, 24)
+    g.glDrawPixels(8, 12, E.GL_LUMINANCE_ALPHA, E.GL_INT, _typed(16, 12, 2, np.int32, 32))
+    g.glRasterPos2i(20, 24)
+    g.glDrawPixels(8, 12, E.GL_BGRA, E.GL_UNSIGNED_INT_8_8_8_8, _typed(16, 12, 1, np.uint32, 33))
+    for p, v in ((E.GL_RED_SCALE, 1.0), (E.GL_GREEN_BIAS, 0.0), (E.GL_ALPHA_SCALE, 1.0)):
+        g.glPixelTransferf(p, v)
+    g.glPixelStorei(E.GL_UNPACK_SWAP_BYTES, 0)
+    g.glPixelStorei(E.GL_UNPACK_ROW_LENGTH, 0)
+    g.glPixelStorei(E.GL_UNPACK_ALIGNMENT, 1)
+
+
+def _drawpixels_depth_stencil_types(g):
+    """DEPTH_COMPONENT of 16-bit, 32-bit and half types (depth scale / bias too), STENCIL_INDEX of SHORT and
+    FLOAT; quads through the depth and stencil tests show what was stored."""
+    g.glColor3f(0.9, 0.3, 0.2)
+    g.glRasterPos3f(2, 2, 0.0)
+    g.glDrawPixels(17, 17, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_SHORT, _typed(17, 17, 1, np.uint16, 40))
+    g.glRasterPos3f(21, 2, 0.0)
+    g.glDrawPixels(17, 17, E.GL_DEPTH_COMPONENT, E.GL_INT, _typed(17, 17, 1, np.int32, 41))
+    g.glPixelTransferf(E.GL_DEPTH_SCALE, 0.5)
+    g.glPixelTransferf(E.GL_DEPTH_BIAS, 0.3)
+    g.glRasterPos3f(2, 21, 0.0)
+    g.glDrawPixels(17, 17, E.GL_DEPTH_COMPONENT, E.GL_HALF_FLOAT, _halfs(17, 17, 1, 42))
+    g.glPixelTransferf(E.GL_DEPTH_SCALE, 1.0)
+    g.glPixelTransferf(E.GL_DEPTH_BIAS, 0.0)
+    g.glWindowPos2i(21, 21)
+    g.glDrawPixels(17, 17, E.GL_STENCIL_INDEX, E.GL_SHORT, _typed(17, 17, 1, np.int16, 43))
+    g.glWindowPos2i(0, 36)
+    g.glDrawPixels(40, 4, E.GL_STENCIL_INDEX, E.GL_FLOAT, np.linspace(-3, 300, 160, dtype=np.float32))
+    g.glColor3f(0.2, 0.9, 0.2)
+    g.glBegin(E.GL_QUADS)
+    for x, y in ((0, 0), (SIZE, 0), (SIZE, 20), (0, 20)):
+        g.glVertex3f(x, y, 0.0)  # z 0.5: covers where the depth images are farther
+    g.glEnd()
+    g.glDisable(E.GL_DEPTH_TEST)
+    g.glEnable(E.GL_STENCIL_TEST)
+    g.glStencilFunc(E.GL_LESS, 100, 0xFF)  # passes where the stencil images stored more than 100
+    g.glColor3f(0.2, 0.3, 0.9)
+    g.glBegin(E.GL_QUADS)
+    for x, y in ((0, 20), (SIZE, 20), (SIZE, SIZE), (0, SIZE)):
+        g.glVertex2f(x, y)
+    g.glEnd()
+    g.glDisable(E.GL_STENCIL_TEST)
+
+
 # ----------------------------------------------------------------------------------------------
 # bodies: glCopyPixels
 
@@ -996,6 +1106,10 @@ def cases() -> list:
         ("drawpixels-fog-alpha-mask", _drawpixels_fog_alpha, False),
         ("drawpixels-depth-component", _drawpixels_depth_image, True),
         ("drawpixels-stencil-index", _drawpixels_stencil_image, False),
+        ("drawpixels-array-types", _drawpixels_array_types, False),
+        ("drawpixels-packed-types", _drawpixels_packed_types, False),
+        ("drawpixels-types-swap-zoom-transfer", _drawpixels_types_transfer, False),
+        ("drawpixels-depth-stencil-types", _drawpixels_depth_stencil_types, True),
         ("copypixels-blit", _copypixels_blit, False),
         ("copypixels-draw-path", _copypixels_draw_path, False),
         ("copypixels-depth-stencil", _copypixels_depth_stencil, True),

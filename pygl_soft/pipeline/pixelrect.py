@@ -26,8 +26,21 @@ compile time (``save_Bitmap``) and drawn one by one, uncached (after a
 flush).
 
 **glDrawPixels** (``st_cb_drawpixels.c``): at ``lroundf(RasterPos)``; the
-image is a texture (exact formats: texels are ``v * fl(1/255)`` for bytes,
-floats as given), drawn as a textured quad through an always-inverted
+image is a texture (``make_texture``, :func:`drawpix_format`): the Mesa
+format matching (format, type) when llvmpipe samples it
+(``st_choose_matching_format``: RGBA / UNSIGNED_SHORT is RGBA16, SHORT
+RGBA16_SNORM, HALF_FLOAT RGBA16F, FLOAT RGBA32F, luminance L16 ..., the
+packed types their own layouts), else ``internal_format()``'s (RGB16 is not
+sampled: RGBA16; UNSIGNED_INT RGBA16, INT RGBA16_SNORM; depth Z16 / Z32 /
+Z32F / Z24, stencil S8, DEPTH_STENCIL Z24S8 / Z32F_S8); the client data is
+stored into it as glTexImage2D stores (``_mesa_texstore`` with the unpack
+state, no transfer ops: :func:`drawpix_texture`) and sampled NEAREST --
+formats that fit 8-bit unorm through llvmpipe's 8-bit path (bits
+replicated, then ``c * fl(1/255)``), the others through the float path
+(unorm ``c * fl(1/(2^b-1))``, snorm, halves and floats as stored, NaN, Inf
+and denormals kept) (measured bit for bit on an RGBA32F target, every
+format and type: tests/test_pixelrect.py ``test_drawpixels_*_types``). The
+image is drawn as a textured quad through an always-inverted
 viewport: on a framebuffer object (Y_0_BOTTOM) the quad's top is
 ``(int)(y + h * zoomY)`` (C truncation: with a fractional zoom the quad
 shifts down, measured), on a window (Y_0_TOP) the quad spans ``y .. y + h *
@@ -35,10 +48,20 @@ zoomY``. llvmpipe rasterises it with ``bottom_edge_rule`` set (columns ``X0 <=
 256 px < X1``, storage rows ``Y0 < 256 py <= Y1``, :mod:`.raster`) and samples
 the image NEAREST at the interpolated coordinates. Scale and bias
 (glPixelTransfer) run in the shader on the texel: ``fl(fl(c * scale) +
-bias)``. The colour then goes through the texture environments (see
+bias)`` on all four channels, denormals flushed before and after the
+multiply and after the add. The colour then goes through the texture environments (see
 *Texturing*), the alpha test, depth (the raster z), stencil, blending. Fog
 reads a fog coordinate of 0 (measured: GL_LINEAR fog leaves the image
-unchanged).
+unchanged). A depth image takes the depth scale / bias in texstore
+(``_mesa_unpack_depth_span`` reads it from the context) and writes the
+sampled depth, denormals flushed, with the raster colour; GL_DEPTH_STENCIL
+writes depth (depth func ALWAYS, under the depth mask, with or without
+GL_DEPTH_TEST) and stencil (REPLACE under the write mask) and no colour.
+Swapped bytes: a swapped depth upload is never a memcpy (Z16 from
+UNSIGNED_SHORT takes the float path), and UNSIGNED_INT_24_8's depth ignores
+the swap (``_mesa_unpack_depth_span``'s special case); colour data with
+UNPACK_SWAP_BYTES on 2- / 4-byte elements and a skip or a short row length
+is read from undefined memory by Mesa (not modelled, below).
 
 **glCopyPixels** (``st_CopyPixels``): with zoom 1 and, for GL_COLOR, no
 pixel transfer, blending, alpha test, depth writes or test, fog, stencil
@@ -87,9 +110,15 @@ float colour buffers other than GL_RGBA32F; a batch of textured bitmaps
 flushed after a texture it samples was disabled (Mesa 22.3 crashes in such
 sequences: measured), rebound (other than by the flushes above) or its image
 changed (Mesa draws the batch before the upload; here it would be drawn with
-the new image); colour index data, types other than GL_UNSIGNED_BYTE and
-GL_FLOAT, glDrawPixels of GL_DEPTH_STENCIL, depth and stencil images under a
-pixel zoom or depth scale/bias, glCopyPixels of GL_DEPTH_STENCIL (and the
+the new image); colour index data (GL_COLOR_INDEX, pixel maps, index
+shift / offset); glDrawPixels of GL_STENCIL_INDEX / GL_BITMAP (Mesa 22.3
+accepts it and then fails in texstore, printing "Unsupported format/type"
+for minutes: measured); colour images with UNPACK_SWAP_BYTES on 2- or
+4-byte elements (other than 8_8_8_8(_REV)) and a SKIP_PIXELS / SKIP_ROWS or a
+ROW_LENGTH below the width (Mesa reads undefined memory:
+:func:`_check_swap_skips`); depth, stencil and depth-stencil images under a
+pixel zoom, depth images under GL_FOG; glCopyPixels of depth under a depth scale / bias;
+glCopyPixels of GL_DEPTH_STENCIL (and the
 NV_copy_depth_to_color types), a source rectangle outside the read buffer on
 the draw path (Mesa draws undefined pixels).
 
@@ -712,46 +741,151 @@ def compile_bitmap(ctx, args) -> CompiledBitmap:
 
 _COLOR_FORMATS = {E.GL_RGBA: "RGBA", E.GL_RGB: "RGB", E.GL_LUMINANCE: "L", E.GL_LUMINANCE_ALPHA: "LA",
                   E.GL_ALPHA: "A", E.GL_RED: "R", E.GL_GREEN: "G", E.GL_BLUE: "B", E.GL_BGRA: "BGRA",
-                  E.GL_BGR: "BGR"}
-_TYPES = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_FLOAT: np.float32}
-_NCOMP = {"RGBA": 4, "RGB": 3, "L": 1, "LA": 2, "A": 1, "R": 1, "G": 1, "B": 1, "BGRA": 4, "BGR": 3,
-          "DEPTH": 1, "STENCIL": 1}
+                  E.GL_BGR: "BGR", E.GL_RG: "RG"}
 
 
-def _unpack_image(ctx, width, height, ncomp, dtype, data, what) -> np.ndarray:
-    """(height, width, ncomp) of client values under the unpack state (rows bottom-up)."""
-    from ..core import pixelstore
+# --------------------------------------------------------------------------
+# glDrawPixels: the temporary texture (st_cb_drawpixels.c make_texture)
 
-    size = np.dtype(dtype).itemsize
-    tight = pixelstore.unpack_image(ctx.unpack, data, width, height, 1, ncomp * size, size, 2,
-                                    E.GL_UNSIGNED_BYTE if size == 1 else E.GL_FLOAT, what=what)
-    return np.frombuffer(np.ascontiguousarray(tight).tobytes(), dtype).reshape(height, width, ncomp)
+#: ``internal_format()`` (st_cb_drawpixels.c) for non-integer colour formats, by type; the
+#: default (GL_UNSIGNED_BYTE, 8_8_8_8(_REV) and anything else) is GL_RGBA8
+_COLOR_INTERNAL = {
+    E.GL_UNSIGNED_BYTE_3_3_2: E.GL_R3_G3_B2, E.GL_UNSIGNED_BYTE_2_3_3_REV: E.GL_R3_G3_B2,
+    E.GL_UNSIGNED_SHORT_4_4_4_4: E.GL_RGBA4, E.GL_UNSIGNED_SHORT_4_4_4_4_REV: E.GL_RGBA4,
+    E.GL_UNSIGNED_SHORT_5_6_5: E.GL_RGB565, E.GL_UNSIGNED_SHORT_5_6_5_REV: E.GL_RGB565,
+    E.GL_UNSIGNED_SHORT_5_5_5_1: E.GL_RGB5_A1, E.GL_UNSIGNED_SHORT_1_5_5_5_REV: E.GL_RGB5_A1,
+    E.GL_UNSIGNED_INT_10_10_10_2: E.GL_RGB10_A2, E.GL_UNSIGNED_INT_2_10_10_10_REV: E.GL_RGB10_A2,
+    E.GL_UNSIGNED_SHORT: E.GL_RGBA16, E.GL_UNSIGNED_INT: E.GL_RGBA16,
+    E.GL_BYTE: E.GL_RGBA8_SNORM, E.GL_SHORT: E.GL_RGBA16_SNORM, E.GL_INT: E.GL_RGBA16_SNORM,
+    E.GL_HALF_FLOAT: E.GL_RGBA16F, E.GL_FLOAT: E.GL_RGBA32F,
+    E.GL_UNSIGNED_INT_5_9_9_9_REV: E.GL_RGB9_E5, E.GL_UNSIGNED_INT_10F_11F_11F_REV: E.GL_R11F_G11F_B10F,
+}
+_DEPTH_INTERNAL = {E.GL_UNSIGNED_SHORT: E.GL_DEPTH_COMPONENT16, E.GL_UNSIGNED_INT: E.GL_DEPTH_COMPONENT32,
+                   E.GL_FLOAT: E.GL_DEPTH_COMPONENT32F}
+#: _mesa_swap_bytes_in_type_enum: the types a swapped upload can still match a format for
+_SWAPPED_TYPE = {E.GL_UNSIGNED_INT_8_8_8_8: E.GL_UNSIGNED_INT_8_8_8_8_REV,
+                 E.GL_UNSIGNED_INT_8_8_8_8_REV: E.GL_UNSIGNED_INT_8_8_8_8,
+                 E.GL_BYTE: E.GL_BYTE, E.GL_UNSIGNED_BYTE: E.GL_UNSIGNED_BYTE}
 
 
-def _to_rgba(kind: str, v: np.ndarray) -> np.ndarray:
-    """Texel values (h, w, n) float32 -> RGBA as the temporary texture's format returns them."""
-    h, w, _ = v.shape
-    out = np.zeros((h, w, 4), F32)
-    out[..., 3] = 1
-    if kind == "RGBA":
-        out[...] = v
-    elif kind == "BGRA":
-        out[...] = v[..., [2, 1, 0, 3]]
-    elif kind == "RGB":
-        out[..., :3] = v
-    elif kind == "BGR":
-        out[..., :3] = v[..., ::-1]
-    elif kind == "L":
-        out[..., :3] = v[..., :1]
-    elif kind == "LA":
-        out[..., :3] = v[..., :1]
-        out[..., 3] = v[..., 1]
-    elif kind == "A":
-        out[..., :3] = 0
-        out[..., 3] = v[..., 0]
+def drawpix_format(format: int, type: int, swap_bytes: bool = False):
+    """The :class:`~pygl_soft.formats.internal.InternalFormat` of glDrawPixels' temporary texture.
+
+    ``make_texture``: ``st_choose_matching_format`` first -- the Mesa format
+    that matches (format, type) for a memcpy (``_mesa_format_from_format_and_type``),
+    if llvmpipe samples it; under UNPACK_SWAP_BYTES only 8-bit array types and
+    8_8_8_8(_REV) (swapped) can match -- else ``internal_format()``'s choice
+    through ``st_choose_format`` (e.g. RGB / UNSIGNED_SHORT -> RGBA16, INT ->
+    RGBA16_SNORM, UNSIGNED_INT -> RGBA16). The texture's base format is the
+    chosen Mesa format's.
+    """
+    from ..formats import internal as I
+
+    t = type
+    if swap_bytes:
+        t = _SWAPPED_TYPE.get(type)
+    mf = I.matching_mformat(format, t) if t is not None else None
+    if mf is not None and I._llvmpipe_supported(mf):
+        if mf.name == "S8_UINT_Z24_UNORM":
+            # the same (depth, stencil) values as Z24_UNORM_S8_UINT, the layout pygl_soft's texstore writes
+            return I._make(E.GL_DEPTH24_STENCIL8, "Z24_UNORM_S8_UINT")
+        return I._make(I._NAME_BASES[mf.base], mf.name)
+    if format == E.GL_DEPTH_COMPONENT:
+        intf = _DEPTH_INTERNAL.get(type, E.GL_DEPTH_COMPONENT)
+    elif format == E.GL_DEPTH_STENCIL:
+        intf = E.GL_DEPTH32F_STENCIL8 if type == E.GL_FLOAT_32_UNSIGNED_INT_24_8_REV else E.GL_DEPTH24_STENCIL8
+    elif format == E.GL_STENCIL_INDEX:
+        intf = E.GL_STENCIL_INDEX
     else:
-        out[..., "RGB".index(kind)] = v[..., 0]
-    return out
+        intf = _COLOR_INTERNAL.get(type, E.GL_RGBA8)
+    fmt = I.lookup(intf, format, type)
+    if fmt is None:
+        raise NotImplementedError(f"glDrawPixels: no texture format for format 0x{format:04X} type 0x{type:04X}")
+    return fmt
+
+
+def drawpix_texture(ctx, width, height, format, type, pixels, what="glDrawPixels"):
+    """glDrawPixels' image as its temporary texture stores it: (fmt, stored (height, width, channels)).
+
+    ``_mesa_texstore`` (or the memcpy) from the client data under the unpack
+    state, exactly as glTexImage2D stores into that format, with
+    ``_ImageTransferState`` cleared: colour scale / bias run in the shader
+    afterwards. The depth scale / bias is read by ``_mesa_unpack_depth_span``
+    from the context, not from the transfer state, so a depth image takes it
+    here. Rows bottom-up. Raises ValueError for a short buffer.
+    """
+    from ..core import teximage
+
+    fmt = drawpix_format(format, type, bool(ctx.unpack.swap_bytes))
+    ps = None
+    if fmt.is_depth and format != E.GL_STENCIL_INDEX:
+        ps = teximage.upload_transfer(ctx, fmt, format, what)
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf client floats are valid data
+        return _drawpix_store(ctx, fmt, ps, width, height, format, type, pixels, what)
+
+
+def _drawpix_store(ctx, fmt, ps, width, height, format, type, pixels, what):
+    from ..core import teximage
+    from ..formats import client
+
+    unpack = ctx.unpack
+    raw = teximage._client_values(pixels, format, type, width, height, 1, unpack, 2, what, fmt)
+    dst = np.zeros((1, height, width, fmt.channels), fmt.dtype)
+    if fmt.is_depth and ps is None and unpack.swap_bytes and client.layout(format, type).element_size > 1:
+        # _mesa_texstore_can_use_memcpy refuses swapped data: texstore_z16 / z32 / z24_s8 unpack the
+        # rows through _mesa_unpack_depth_span's float path (measured: Z16 from swapped UNSIGNED_SHORT
+        # loses a code where the memcpy would not)
+        from ..formats import convert
+
+        n = width * height
+        tight = client.encode(raw, format, type)
+        stored = np.array(convert._store_depth(fmt, tight, format, type, n, None, width))
+        if type == E.GL_UNSIGNED_INT_24_8:
+            # _mesa_unpack_depth_span's UNSIGNED_INT_24_8 -> 24-bit special case ignores SwapBytes: the depth
+            # is the *unswapped* word >> 8 (the stencil is swapped; measured)
+            stored[:, 0] = np.frombuffer(tight, "<u4")[:n].byteswap() >> 8
+        dst[0] = stored.reshape(height, width, fmt.channels)
+    else:
+        teximage._store(dst, fmt, raw, format, type, ps)
+    return fmt, dst[0]
+
+
+def _check_swap_skips(ctx, width, format, type) -> None:
+    """Raise NotImplementedError where Mesa 22.3 reads undefined memory for the image.
+
+    ``texstore_rgba`` byte-swaps the client rows into a temporary image of one
+    image stride, starting at the *unskipped* image address, then converts from
+    it at the skipped address: with UNPACK_SWAP_BYTES on 2- or 4-byte
+    elements (the types no swapped format matches), any SKIP_PIXELS /
+    SKIP_ROWS, or a ROW_LENGTH below the width, the last pixels are read from
+    the unswapped row gaps or past the buffer (measured: UNSIGNED_SHORT with
+    SKIP_ROWS 2 turns the top two rows to garbage, SKIP_PIXELS 3 the last
+    three pixels). Depth and stencil images are unpacked row by row and unaffected.
+    """
+    from ..formats import client
+
+    u = ctx.unpack
+    if not u.swap_bytes or format in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX, E.GL_DEPTH_STENCIL):
+        return
+    if type in _SWAPPED_TYPE or client.layout(format, type).element_size not in (2, 4):
+        return
+    if u.skip_pixels or u.skip_rows or (u.row_length and u.row_length < width):
+        raise NotImplementedError("glDrawPixels with UNPACK_SWAP_BYTES and a skip or a row length below the "
+                                  "width: Mesa 22.3 reads undefined memory there (texstore_rgba's swapped copy)")
+
+
+def drawpix_colors(fmt, stored: np.ndarray) -> np.ndarray:
+    """(h, w, 4) float32: the colour the drawpixels shader samples (NEAREST) from ``stored``.
+
+    Formats that fit 8-bit unorm take llvmpipe's AoS path: codes widened to 8
+    bits by bit replication, then ``c * fl(1/255)``; every other format the
+    float path's conversion (``texels_float``).
+    """
+    from ..soft.sampler.texels import fits_8unorm, texels_8bit, texels_float
+
+    if fits_8unorm(fmt):
+        return (texels_8bit(fmt, stored).astype(F32) * _INV255).astype(F32)
+    return texels_float(fmt, stored)
 
 
 def _rect_pixels(ctx, x, y, width, height, zoom):
@@ -858,44 +992,64 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
     rs = raster_state(ctx)
     if not rs.valid or width == 0 or height == 0:
         return
-    if format == E.GL_DEPTH_STENCIL:
-        raise NotImplementedError("glDrawPixels(GL_DEPTH_STENCIL) is not modelled")
-    if type not in _TYPES:
-        raise NotImplementedError(f"glDrawPixels(type=0x{type:04X}): only GL_UNSIGNED_BYTE and GL_FLOAT are "
-                                  "modelled")
+    if format == E.GL_COLOR_INDEX:
+        raise NotImplementedError("glDrawPixels(GL_COLOR_INDEX) is not modelled (colour index data)")
+    if type == E.GL_BITMAP:
+        # measured: Mesa 22.3 accepts it, then prints "Unsupported format/type: GL_STENCIL_INDEX/<garbage>"
+        # for minutes (texstore's stencil unpack has no GL_BITMAP case); no result to match
+        raise NotImplementedError("glDrawPixels(GL_STENCIL_INDEX, GL_BITMAP) is not modelled (Mesa 22.3 fails "
+                                  "on it: no defined result)")
     kind = "DEPTH" if format == E.GL_DEPTH_COMPONENT else "STENCIL" if format == E.GL_STENCIL_INDEX else \
-        _COLOR_FORMATS.get(format)
+        "DEPTH_STENCIL" if format == E.GL_DEPTH_STENCIL else _COLOR_FORMATS.get(format)
     if kind is None:
         raise NotImplementedError(f"glDrawPixels(format=0x{format:04X}) is not modelled")
-    units, modes = _texturing(ctx, "glDrawPixels")
-    vals = _unpack_image(ctx, width, height, _NCOMP[kind], _TYPES[type], pixels, "glDrawPixels")
+    _check_swap_skips(ctx, width, format, type)
+    units, modes = _texturing(ctx, "glDrawPixels") if kind not in ("STENCIL", "DEPTH_STENCIL") else ((), {})
+    fmt, stored = drawpix_texture(ctx, width, height, format, type, pixels)
     flush_bitmap_cache(ctx)
     # lroundf: half away from zero
     x = int(np.copysign(np.floor(abs(float(rs.pos[0])) + 0.5), float(rs.pos[0])))
     y = int(np.copysign(np.floor(abs(float(rs.pos[1])) + 0.5), float(rs.pos[1])))
     if kind == "STENCIL":
-        _draw_stencil(ctx, x, y, vals[..., 0], type)
+        _draw_stencil(ctx, x, y, stored[..., 0], type)
+        return
+    if kind == "DEPTH_STENCIL":
+        _draw_depth_stencil(ctx, x, y, fmt, stored)
         return
     from ..core.pixeltransfer import pixel_state
 
     ps = pixel_state(ctx)
-    texel = (vals.astype(F32) * _INV255).astype(F32) if type == E.GL_UNSIGNED_BYTE else vals.astype(F32)
     zwin = _quad_z(rs.pos[2])
     if kind == "DEPTH":
-        _draw_depth(ctx, x, y, texel[..., 0], type, rs, zwin)
+        from ..soft.sampler.texels import texels_float
+
+        from ..soft.linearf import flush_denormals
+
+        # gl_FragDepth from the sampled texel, denormals flushed (as the ZS path: measured there)
+        d = flush_denormals(texels_float(fmt, stored)[..., 0])
+        _draw_depth(ctx, x, y, d, type, rs, zwin, transfer_done=True)
         return
-    rgba = _to_rgba(kind, texel)
-    if ps.color_transfer:  # the shader's scale and bias: MAD, unfused
-        rgba = ((rgba * ps.scale).astype(F32) + ps.bias).astype(F32)
+    rgba = drawpix_colors(fmt, stored)
+    if ps.color_transfer:
+        from ..soft.linearf import flush_denormals
+
+        # the shader's scale and bias: one vec4 MAD, unfused, with denormals flushed (measured: a denormal
+        # float texel becomes 0 under any scale / bias, in every channel; without one it is drawn as is)
+        with np.errstate(all="ignore"):  # NaN / Inf texels of float and half images
+            prod = flush_denormals((flush_denormals(rgba) * ps.scale).astype(F32))
+            rgba = flush_denormals((prod + ps.bias).astype(F32))
     _draw_image(ctx, x, y, rgba, units, _constant_coords(ctx, modes, "glDrawPixels"), zwin)
 
 
-def _draw_depth(ctx, x, y, d: np.ndarray, type, rs, zwin) -> None:
-    """glDrawPixels(GL_DEPTH_COMPONENT): the raster colour, the image's depth (depth test and write as set)."""
+def _draw_depth(ctx, x, y, d: np.ndarray, type, rs, zwin, transfer_done=False) -> None:
+    """glDrawPixels(GL_DEPTH_COMPONENT): the raster colour, the image's depth (depth test and write as set).
+
+    ``transfer_done``: the depth scale / bias was applied when the texture was stored (glDrawPixels).
+    """
     from ..core.pixeltransfer import pixel_state
 
     ps = pixel_state(ctx)
-    if ps.depth_transfer:
+    if ps.depth_transfer and not transfer_done:
         raise NotImplementedError("glDrawPixels(GL_DEPTH_COMPONENT) with depth scale/bias is not modelled")
     if ps.zoom != (1.0, 1.0):
         raise NotImplementedError("glDrawPixels(GL_DEPTH_COMPONENT) with a pixel zoom is not modelled")
@@ -919,8 +1073,6 @@ def _draw_stencil(ctx, x, y, s: np.ndarray, type) -> None:
     ps = pixel_state(ctx)
     if ps.zoom != (1.0, 1.0):
         raise NotImplementedError("glDrawPixels(GL_STENCIL_INDEX) with a pixel zoom is not modelled")
-    if type == E.GL_FLOAT:
-        raise NotImplementedError("glDrawPixels(GL_STENCIL_INDEX, GL_FLOAT) is not modelled")
     h, w = s.shape
     px, py, col, row = _rect_pixels(ctx, x, y, w, h, (1.0, 1.0))
     cov = scissored(ctx, px, py, (px >= 0) & (px < ctx.width) & (py >= 0) & (py < ctx.height))
@@ -928,6 +1080,43 @@ def _draw_stencil(ctx, x, y, s: np.ndarray, type) -> None:
     mask = np.uint8(stencil_state(ctx).write_mask[0] & 0xFF) if hasattr(stencil_state(ctx), "write_mask") else \
         np.uint8(0xFF)
     val = s[row, col].astype(np.uint8)
+    old = ctx.stencil[py, px]
+    ctx.stencil[py, px] = (old & ~mask) | (val & mask)
+    ctx.draw_surfaces.written()
+
+
+def _draw_depth_stencil(ctx, x, y, fmt, stored: np.ndarray) -> None:
+    """glDrawPixels(GL_DEPTH_STENCIL): the "drawpixels ZS" program with its own depth / stencil state.
+
+    ``draw_textured_quad`` with write_depth and write_stencil: stencil ALWAYS,
+    REPLACE by the sampled stencil under the front write mask; depth enabled
+    with func ALWAYS and the depth write mask (whether GL_DEPTH_TEST is on
+    or not), gl_FragDepth the sampled depth; no colour (a zeroed blend
+    state); the scissor applies (st_cb_drawpixels.c).
+    """
+    from ..core.pixeltransfer import pixel_state
+    from ..soft.linearf import flush_denormals
+    from ..soft.sampler.shadow import stencil_texels
+    from ..soft.sampler.texels import texels_float
+    from .depthstore import depth_values
+    from .geomstate import scissored
+    from .stencil import stencil_state
+
+    if pixel_state(ctx).zoom != (1.0, 1.0):
+        raise NotImplementedError("glDrawPixels(GL_DEPTH_STENCIL) with a pixel zoom is not modelled")
+    h, w = stored.shape[:2]
+    px, py, col, row = _rect_pixels(ctx, x, y, w, h, (1.0, 1.0))
+    cov = scissored(ctx, px, py, (px >= 0) & (px < ctx.width) & (py >= 0) & (py < ctx.height))
+    px, py, col, row = px[cov], py[cov], col[cov], row[cov]
+    if px.size == 0:
+        return
+    texel = stored[row, col]
+    if ctx.ff.depth_mask:
+        # the shader runs with denormals flushed (measured: denormal Z32F texels store 0)
+        ctx.depth[py, px] = depth_values(flush_denormals(texels_float(fmt, texel)[:, 0]), ctx)
+    st = stencil_state(ctx)
+    mask = np.uint8(st.write_mask[0] & 0xFF) if hasattr(st, "write_mask") else np.uint8(0xFF)
+    val = (stencil_texels(fmt, texel)[:, 0] & 0xFF).astype(np.uint8)
     old = ctx.stencil[py, px]
     ctx.stencil[py, px] = (old & ~mask) | (val & mask)
     ctx.draw_surfaces.written()
