@@ -231,3 +231,58 @@ def test_compressed_internal_formats(soft, mesa_clean):
                 getattr(soft, name)(*args)
             assert int(soft.glGetError()) == 0
             assert int(soft.glGetTexLevelParameteriv(E.GL_TEXTURE_2D, 0, E.GL_TEXTURE_WIDTH)) == 0
+
+
+_SWAP_CASES = [  # internal format, format, type, client dtype, read type, read dtype, channels read
+    ("Z16-US", E.GL_DEPTH_COMPONENT16, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_SHORT, np.uint16,
+     E.GL_UNSIGNED_SHORT, np.uint16),
+    ("Z24-UI", E.GL_DEPTH_COMPONENT24, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_INT, np.uint32, E.GL_UNSIGNED_INT, np.uint32),
+    ("Z24-US", E.GL_DEPTH_COMPONENT24, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_SHORT, np.uint16, E.GL_UNSIGNED_INT, np.uint32),
+    ("Z32F-US", E.GL_DEPTH_COMPONENT32F, E.GL_DEPTH_COMPONENT, E.GL_UNSIGNED_SHORT, np.uint16, E.GL_FLOAT, np.float32),
+    ("Z16-F", E.GL_DEPTH_COMPONENT16, E.GL_DEPTH_COMPONENT, E.GL_FLOAT, np.float32, E.GL_UNSIGNED_SHORT, np.uint16),
+    ("D24S8-248", E.GL_DEPTH24_STENCIL8, E.GL_DEPTH_STENCIL, E.GL_UNSIGNED_INT_24_8, np.uint32,
+     E.GL_UNSIGNED_INT_24_8, np.uint32),
+]
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("case", _SWAP_CASES, ids=[c[0] for c in _SWAP_CASES])
+def test_swapped_depth_uploads(mesa_clean, case):
+    """Depth data under UNPACK_SWAP_BYTES: never Mesa's memcpy (teximage._store_swapped_depth)."""
+    from pygl_soft.reference import on_both
+
+    _, internal, fmt, typ, dtype, rtype, rdtype = case
+    rng = np.random.default_rng(5)
+    w, h = 64, 16
+    if dtype is np.float32:
+        data = rng.random(w * h).astype(np.float32)
+    else:
+        data = rng.integers(0, np.iinfo(dtype).max, w * h, dtype=np.uint64, endpoint=True).astype(dtype)
+
+    def fn(g):
+        from pygl_soft import GL
+        from pygl_soft.reference.calls import call, get_tex_image
+
+        soft = g is GL
+        # (PyOpenGL's image wrappers refuse UNSIGNED_INT_24_8: the raw entry points on Mesa)
+        issue = (lambda name, *a: getattr(g, name)(*a)) if soft else (lambda name, *a: call(g, name, a))
+        t = g.glGenTextures(1)
+        g.glBindTexture(E.GL_TEXTURE_2D, t)
+        g.glPixelStorei(E.GL_UNPACK_SWAP_BYTES, 1)
+        g.glPixelStorei(E.GL_UNPACK_ALIGNMENT, 1)
+        issue("glTexImage2D", E.GL_TEXTURE_2D, 0, internal, w, h, 0, fmt, typ, data)
+        issue("glTexSubImage2D", E.GL_TEXTURE_2D, 0, 3, 2, 20, 5, fmt, typ, data[::-1].copy())
+        g.glPixelStorei(E.GL_UNPACK_SWAP_BYTES, 0)
+        if soft:
+            out = np.zeros(w * h, rdtype)
+            g.glGetTexImage(E.GL_TEXTURE_2D, 0, fmt, rtype, out)
+        else:
+            size = w * h * np.dtype(rdtype).itemsize
+            out = np.frombuffer(get_tex_image(g, E.GL_TEXTURE_2D, 0, fmt, rtype, size), rdtype)
+        err = int(g.glGetError())
+        g.glDeleteTextures([t])
+        return out, err
+
+    (ours, e0), (theirs, e1) = on_both(fn, 8)
+    assert (e0, e1) == (0, 0)
+    assert ours.tobytes() == theirs.tobytes(), int((ours != theirs).sum())

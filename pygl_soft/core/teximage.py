@@ -212,7 +212,7 @@ def _store_depth_transfer(dst: np.ndarray, fmt, raw, format, type, ps) -> None:
     dst[...] = np.asarray(stored).reshape(dst.shape)
 
 
-def _store(dst: np.ndarray, fmt, raw, format, type, ps=None) -> None:
+def _store(dst: np.ndarray, fmt, raw, format, type, ps=None, swapped: bool = False) -> None:
     """Convert raw client values into the stored texels ``dst`` (a view).
 
     Components the upload does not carry keep what ``dst`` held, as Mesa's
@@ -226,10 +226,13 @@ def _store(dst: np.ndarray, fmt, raw, format, type, ps=None) -> None:
     client image converted to RGBA float (``_mesa_format_convert`` without a
     rebase: luminance is (L, L, L, 1), alpha (0, 0, 0, A)), scaled and biased
     (``_mesa_apply_rgba_transfer_ops``, no clamp), then stored from
-    GL_RGBA / GL_FLOAT as any float upload is.
+    GL_RGBA / GL_FLOAT as any float upload is. ``swapped``: the unpack state's
+    SWAP_BYTES (``raw`` holds the swapped values): see :func:`_store_swapped_depth`.
     """
     if ps is not None and _is_depth_base(fmt):
         return _store_depth_transfer(dst, fmt, raw, format, type, ps)
+    if swapped and _is_depth_base(fmt) and client.layout(format, type).element_size > 1:
+        return _store_swapped_depth(dst, fmt, raw, format, type)
     prev = dst.reshape(-1, fmt.channels)
     if ps is not None:
         from .pixeltransfer import scale_bias_rgba
@@ -245,6 +248,28 @@ def _store(dst: np.ndarray, fmt, raw, format, type, ps=None) -> None:
     # the width lets a stencil texture given colour pixels read row starts.)
     stored = convert.to_storage(fmt, raw, format, type, prev=prev, width=dst.shape[2])
     dst[...] = np.asarray(stored).reshape(dst.shape)
+
+
+def _store_swapped_depth(dst: np.ndarray, fmt, raw, format, type) -> None:
+    """A depth upload under UNPACK_SWAP_BYTES (elements wider than a byte): never the memcpy.
+
+    ``_mesa_format_matches_format_and_type`` matches no format to swapped
+    multi-byte data, so ``_mesa_texstore_can_use_memcpy`` refuses it and
+    texstore_z16 / z32 / z24_s8 unpack the rows through
+    ``_mesa_unpack_depth_span``'s float path: Z16 from swapped
+    UNSIGNED_SHORT loses a code where the memcpy would not. Its
+    UNSIGNED_INT_24_8 -> 24-bit special case ignores SwapBytes: the depth is
+    the *unswapped* word ``>> 8`` while the stencil is swapped (measured:
+    tests/test_pixelrect.py ``test_drawpixels_depth_stencil_types``,
+    tests/test_teximage.py ``test_swapped_depth_uploads``).
+    """
+    prev = dst.reshape(-1, fmt.channels)
+    n, width = prev.shape[0], dst.shape[2]
+    tight = client.encode(raw, format, type)
+    stored = np.array(convert._store_depth(fmt, tight, format, type, n, prev, width))
+    if type == E.GL_UNSIGNED_INT_24_8:
+        stored[:, 0] = np.frombuffer(tight, "<u4")[:n].byteswap() >> 8
+    dst[...] = stored.reshape(dst.shape)
 
 
 def new_image(tex, target, level, width, height, depth, internalformat, fmt, border=0, proxy=False):
@@ -372,7 +397,7 @@ def _teximage(ctx, dims, target, level, internalformat, width, height, depth, bo
     img = new_image(tex, target, level, width, height, depth, internalformat, fmt)
     if raw is not None:
         # No data leaves whatever the storage held (zeros when it is new).
-        _store(img.data, fmt, raw, format, type, ps)
+        _store(img.data, fmt, raw, format, type, ps, bool(ctx.unpack.swap_bytes))
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
 
@@ -434,7 +459,8 @@ def _texsubimage(ctx, dims, target, level, x, y, z, width, height, depth, format
     ps = upload_transfer(ctx, img.fmt, format, name)
     raw = _client_values(pixels, format, type, width, height, depth, _transfer_unpack(ctx.unpack, ps, img.fmt),
                          dims, name, img.fmt)
-    _store(img.data[z:z + depth, y:y + height, x:x + width], img.fmt, raw, format, type, ps)
+    _store(img.data[z:z + depth, y:y + height, x:x + width], img.fmt, raw, format, type, ps,
+           bool(ctx.unpack.swap_bytes))
     ctx.on_texture_changed(tex, face, level)
     mipmap.auto_generate(ctx, tex, target, level)
 

@@ -826,27 +826,12 @@ def drawpix_texture(ctx, width, height, format, type, pixels, what="glDrawPixels
 
 def _drawpix_store(ctx, fmt, ps, width, height, format, type, pixels, what):
     from ..core import teximage
-    from ..formats import client
 
     unpack = ctx.unpack
     raw = teximage._client_values(pixels, format, type, width, height, 1, unpack, 2, what, fmt)
     dst = np.zeros((1, height, width, fmt.channels), fmt.dtype)
-    if fmt.is_depth and ps is None and unpack.swap_bytes and client.layout(format, type).element_size > 1:
-        # _mesa_texstore_can_use_memcpy refuses swapped data: texstore_z16 / z32 / z24_s8 unpack the
-        # rows through _mesa_unpack_depth_span's float path (measured: Z16 from swapped UNSIGNED_SHORT
-        # loses a code where the memcpy would not)
-        from ..formats import convert
-
-        n = width * height
-        tight = client.encode(raw, format, type)
-        stored = np.array(convert._store_depth(fmt, tight, format, type, n, None, width))
-        if type == E.GL_UNSIGNED_INT_24_8:
-            # _mesa_unpack_depth_span's UNSIGNED_INT_24_8 -> 24-bit special case ignores SwapBytes: the depth
-            # is the *unswapped* word >> 8 (the stencil is swapped; measured)
-            stored[:, 0] = np.frombuffer(tight, "<u4")[:n].byteswap() >> 8
-        dst[0] = stored.reshape(height, width, fmt.channels)
-    else:
-        teximage._store(dst, fmt, raw, format, type, ps)
+    # (a swapped depth image: never the memcpy, as any texstore: teximage._store_swapped_depth)
+    teximage._store(dst, fmt, raw, format, type, ps, bool(unpack.swap_bytes))
     return fmt, dst[0]
 
 
