@@ -11,16 +11,21 @@ import pygl_soft
 
 
 def pytest_collection_modifyitems(session, config, items):
-    """Run the sampler modules (tests/test_sampler_*.py) first, the others after them in their order.
+    """Run the modules that compare denormals with a new process's llvmpipe first, the others after them.
 
-    The sampler tests compare with llvmpipe's sampler as a new process has it.
-    Measured: after some draws into half-float attachments (the alpha test into
-    RGBA16F; conformance/scenes_fbo.py's format-rgba16f-z32f), llvmpipe
-    samples a negative denormal coordinate under CLAMP_TO_BORDER as negative
-    in every context of the process, a new one included, and 190 sampler
-    tests failed when they ran after tests/test_pipeline_fbo*.py.
+    Those are the sampler modules (tests/test_sampler_*.py) and the pixel
+    rectangles' (tests/test_pixelrect*.py: glDrawPixels' denormal float
+    texels and depths). Measured: after some draws into half-float
+    attachments (the alpha test into RGBA16F; conformance/scenes_fbo.py's
+    format-rgba16f-z32f), llvmpipe stops flushing denormals in every context
+    of the process, a new one included: a negative denormal coordinate under
+    CLAMP_TO_BORDER samples as negative (190 sampler tests failed when they
+    ran after tests/test_pipeline_fbo*.py), and glDrawPixels keeps denormal
+    texels and depths (2 pixel-rectangle tests failed there). pygl_soft
+    models a new process, as a program run on its own meets llvmpipe.
     """
-    items.sort(key=lambda item: 0 if Path(str(item.fspath)).name.startswith("test_sampler") else 1)
+    first = ("test_sampler", "test_pixelrect")
+    items.sort(key=lambda item: 0 if Path(str(item.fspath)).name.startswith(first) else 1)
 
 
 @pytest.fixture
