@@ -528,7 +528,7 @@ def _translucent_fog(g):
 
 # ----------------------------------------------------------------------------------------------
 # the colour material and the attribute stack: when Mesa's vbo copies the current colour and the
-# material into the context (core/attrib_calls.py, the vbo model)
+# material into the context (core/vbo_exec.py, the one model of the vbo)
 
 def _light0_settled(g):
     """:func:`_light0`, then its materials copied into the context and the vbo reset (a query, glFlush).

@@ -945,3 +945,182 @@ def test_push_state_pop_random_sweep(mesa):
         if ours != theirs:
             bad.append(seed)
     assert not bad, f"sequences that differ (seeds): {bad}"
+
+
+# --- one model of Mesa's vbo (core/vbo_exec.py): which calls flush, probed through glPopAttrib ----------------
+# glPushAttrib(CURRENT); glColor(green) (FLUSH_UPDATE_CURRENT only); glPopAttrib: its FLUSH_CURRENT copies
+# green and leaves FLUSH_STORED_VERTICES set with green still in the exec vertex, the memcpy restores white.
+# A call X then: green comes back into ctx->Current (glGet answers it) if and only if X ran FLUSH_VERTICES.
+
+def _vbo_settle(g):
+    g.glColor4f(1, 1, 1, 1)
+    g.glGetFloatv(E.GL_CURRENT_COLOR)  # FLUSH_CURRENT, then a real change: NeedFlush = 0
+    g.glDepthFunc(E.GL_GREATER)
+    g.glDepthFunc(E.GL_LESS)
+
+
+def _vbo_color_after(g, call, before_pop: bool) -> float:
+    while g.glGetError():
+        pass
+    _empty_list(g)
+    _vbo_settle(g)
+    g.glPushAttrib(E.GL_CURRENT_BIT)
+    g.glColor4f(0, 1, 0, 1)
+    if before_pop:
+        call(g)
+    g.glPopAttrib()
+    if before_pop:
+        g.glDepthFunc(E.GL_GREATER)  # a flush: whatever the exec vertex still holds comes back
+    else:
+        call(g)
+    red = float(np.asarray(g.glGetFloatv(E.GL_CURRENT_COLOR), np.float32).ravel()[0])
+    while g.glGetError():
+        pass
+    return red
+
+
+_LIST = 77  # an empty list made before the probe (glGenLists itself flushes)
+
+
+def _empty_list(g):
+    g.glNewList(_LIST, E.GL_COMPILE)
+    g.glEndList()
+
+
+_PIX = np.zeros(16, np.uint8)
+#: (id, X, Mesa flushes): red 0 (green came back) when X flushed
+_VBO_FLUSH_CASES = [
+    ("depthfunc-same", lambda g: g.glDepthFunc(E.GL_LESS), False),
+    ("depthfunc-change", lambda g: g.glDepthFunc(E.GL_GREATER), True),
+    ("disable-same", lambda g: g.glDisable(E.GL_DEPTH_TEST), False),
+    ("shademodel-same", lambda g: g.glShadeModel(E.GL_SMOOTH), False),
+    ("linestipple-same", lambda g: g.glLineStipple(1, 0xFFFF), False),
+    ("linestipple-change", lambda g: g.glLineStipple(2, 0xFFFF), True),
+    ("blendcolor-same", lambda g: g.glBlendColor(0, 0, 0, 0), False),
+    ("blendcolor-change", lambda g: g.glBlendColor(0.5, 0, 0, 0), True),
+    ("blendequation-same", lambda g: g.glBlendEquation(0x8006), False),
+    ("blendequation-change", lambda g: g.glBlendEquation(0x8007), True),
+    ("depthrange-same", lambda g: g.glDepthRange(0, 1), False),
+    ("depthrange-out-of-range-same-clamped", lambda g: g.glDepthRange(-1, 2), True),  # compared unclamped
+    ("depthrange-change", lambda g: g.glDepthRange(0.25, 1), True),
+    ("pointparameter-same", lambda g: g.glPointParameterf(0x8128, 1.0), False),
+    ("pointparameter-change", lambda g: g.glPointParameterf(0x8128, 2.0), True),
+    ("pixeltransfer-same", lambda g: g.glPixelTransferf(0x0D14, 1.0), False),
+    ("pixeltransfer-change", lambda g: g.glPixelTransferf(0x0D14, 2.0), True),
+    ("stencilfunc-same", lambda g: g.glStencilFunc(E.GL_ALWAYS, 0, 0xFFFFFFFF), True),
+    ("stencilmask-same", lambda g: g.glStencilMask(0xFFFFFFFF), True),
+    ("scissor", lambda g: g.glScissor(0, 0, 1, 1), True),
+    ("genlists", lambda g: g.glGenLists(1), True),
+    ("gentextures", lambda g: g.glGenTextures(1), False),
+    ("genframebuffers", lambda g: g.glGenFramebuffers(1), False),
+    ("genrenderbuffers", lambda g: g.glGenRenderbuffers(1), False),
+    ("pushclientattrib", lambda g: g.glPushClientAttrib(E.GL_CLIENT_ALL_ATTRIB_BITS), False),
+    ("push-popclientattrib", lambda g: (g.glPushClientAttrib(E.GL_CLIENT_ALL_ATTRIB_BITS),
+                                        g.glPopClientAttrib()), False),
+    ("calllist-empty", lambda g: g.glCallList(_LIST), False),
+    ("calllist-missing", lambda g: g.glCallList(_LIST + 1), False),
+    ("isenabled", lambda g: g.glIsEnabled(E.GL_BLEND), False),
+    ("matrixmode", lambda g: g.glMatrixMode(E.GL_MODELVIEW), False),
+    ("clearcolor", lambda g: g.glClearColor(0, 0, 0, 0), False),
+    ("flush", lambda g: g.glFlush(), True),
+    ("bitmap", lambda g: g.glBitmap(1, 1, 0, 0, 0, 0, _PIX), True),
+    ("activetexture-same", lambda g: g.glActiveTexture(E.GL_TEXTURE0), False),
+    ("bindtexture-same", lambda g: g.glBindTexture(E.GL_TEXTURE_2D, 0), False),
+]
+
+
+@pytest.mark.parametrize("call, flushes", [c[1:] for c in _VBO_FLUSH_CASES], ids=[c[0] for c in _VBO_FLUSH_CASES])
+def test_vbo_flush_after_pop(call, flushes):
+    """A redundant setter does not flush (Mesa compares first: glDepthFunc, glLineStipple, glBlendColor,
+    glBlendEquation, glDepthRange, glPointParameter, glPixelTransfer ...), glStencilFunc / glStencilMask /
+    glScissor always do, glGenLists does, the other name generators and the client stack do not,
+    glCallList only copies (FLUSH_CURRENT); pygl_soft's glPopAttrib / glGet follow the one vbo model."""
+    from pygl_soft.reference import on_both
+
+    ours, theirs = on_both(lambda g: _vbo_color_after(g, call, False), SIZE)
+    assert theirs == (0.0 if flushes else 1.0)
+    assert ours == theirs
+
+
+#: (id, X, Mesa runs FLUSH_CURRENT): then the pop's FLUSH_VERTICES resets the vbo first, white stays
+_VBO_CURRENT_CASES = [
+    ("nothing", lambda g: None, False),
+    ("bitmap", lambda g: g.glBitmap(1, 1, 0, 0, 0, 0, _PIX), False),
+    ("bitmap-empty", lambda g: g.glBitmap(0, 0, 0, 0, 0, 0, None), False),
+    ("drawpixels", lambda g: g.glDrawPixels(1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE, _PIX), False),
+    ("copypixels", lambda g: g.glCopyPixels(0, 0, 1, 1, E.GL_COLOR), False),
+    ("rasterpos", lambda g: g.glRasterPos2f(0, 0), True),
+    ("getmaterial", lambda g: g.glGetMaterialfv(E.GL_FRONT, E.GL_DIFFUSE), True),
+    ("get-current-normal", lambda g: g.glGetFloatv(E.GL_CURRENT_NORMAL), True),
+    ("get-depth-func", lambda g: g.glGetFloatv(E.GL_DEPTH_FUNC), False),
+    ("enable-disable-color-material", lambda g: (g.glEnable(E.GL_COLOR_MATERIAL),
+                                                 g.glDisable(E.GL_COLOR_MATERIAL)), True),
+    ("readpixels", lambda g: g.glReadPixels(0, 0, 1, 1, E.GL_RGBA, E.GL_UNSIGNED_BYTE), False),
+    ("clear", lambda g: g.glClear(E.GL_COLOR_BUFFER_BIT), False),
+    ("calllist-empty", lambda g: g.glCallList(_LIST), True),
+    ("newlist-endlist", lambda g: (g.glNewList(_LIST + 2, E.GL_COMPILE), g.glEndList()), True),
+    ("genlists", lambda g: g.glGenLists(1), False),
+]
+
+
+@pytest.mark.parametrize("call, current", [c[1:] for c in _VBO_CURRENT_CASES], ids=[c[0] for c in _VBO_CURRENT_CASES])
+def test_vbo_flush_current_before_pop(call, current):
+    """glBitmap, glDrawPixels and glCopyPixels run FLUSH_VERTICES only (drawpix.c: FLUSH_CURRENT is in the
+    feedback path); glRasterPos, glGetMaterial, a glGet of a current value, glEnable(GL_COLOR_MATERIAL),
+    glCallList and glNewList run FLUSH_CURRENT."""
+    from pygl_soft.reference import on_both
+
+    ours, theirs = on_both(lambda g: _vbo_color_after(g, call, True), SIZE)
+    assert theirs == (1.0 if current else 0.0)
+    assert ours == theirs
+
+
+# display lists run call by call through the same vbo model: a glColor alone in a list stays in the exec vertex,
+# a vertex list copies its last values into the context (vbo_save_draw.c playback_copy_to_current)
+_VBO_LISTS = {
+    "color": lambda g: g.glColor4f(0, 1, 0, 1),
+    "points-color": lambda g: (g.glBegin(E.GL_POINTS), g.glColor4f(0, 1, 0, 1), g.glVertex2f(0, 0), g.glEnd()),
+    "material": lambda g: g.glMaterialfv(E.GL_FRONT_AND_BACK, E.GL_DIFFUSE, (0, 1, 0, 1)),
+    "push-color-pop": lambda g: (g.glPushAttrib(E.GL_CURRENT_BIT), g.glColor4f(0, 1, 0, 1), g.glPopAttrib()),
+    "color-then-flush": lambda g: (g.glColor4f(0, 1, 0, 1), g.glDepthFunc(E.GL_GREATER), g.glDepthFunc(E.GL_LESS)),
+}
+_VBO_LIST_USES = {
+    "call": lambda g: g.glCallList(5),
+    "push-call-pop-flush": lambda g: (g.glPushAttrib(E.GL_CURRENT_BIT), g.glCallList(5), g.glPopAttrib(),
+                                      g.glDepthFunc(E.GL_GREATER)),
+    "push-call-pop": lambda g: (g.glPushAttrib(E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT), g.glCallList(5),
+                                g.glPopAttrib()),
+    "cm-push-lighting-call-pop": lambda g: (g.glEnable(E.GL_COLOR_MATERIAL), g.glPushAttrib(E.GL_LIGHTING_BIT),
+                                            g.glCallList(5), g.glPopAttrib(), g.glDepthFunc(E.GL_GREATER)),
+    "compile-and-execute": None,
+}
+
+
+@pytest.mark.parametrize("use", sorted(_VBO_LIST_USES))
+@pytest.mark.parametrize("body", sorted(_VBO_LISTS))
+def test_vbo_display_lists(body, use):
+    """The current colour and the front diffuse material after a display list, pushed and popped around it."""
+    from pygl_soft.reference import on_both
+
+    def fn(g):
+        _vbo_settle(g)
+        if use == "compile-and-execute":
+            g.glPushAttrib(E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT)
+            g.glNewList(5, E.GL_COMPILE_AND_EXECUTE)
+            _VBO_LISTS[body](g)
+            g.glEndList()
+            g.glPopAttrib()
+            g.glDepthFunc(E.GL_GREATER)
+        else:
+            g.glNewList(5, E.GL_COMPILE)
+            _VBO_LISTS[body](g)
+            g.glEndList()
+            _VBO_LIST_USES[use](g)
+        color = np.asarray(g.glGetFloatv(E.GL_CURRENT_COLOR), np.float32).ravel().tolist()
+        diffuse = np.asarray(g.glGetMaterialfv(E.GL_FRONT, E.GL_DIFFUSE), np.float32).ravel().tolist()
+        while g.glGetError():
+            pass
+        return color, diffuse
+
+    ours, theirs = on_both(fn, SIZE)
+    assert ours == theirs

@@ -473,7 +473,7 @@ def test_rastpos_lighting_matches_mesa(mesa, name, mv):
 
 
 # ----------------------------------------------------------------------------------------------
-# GL_COLOR_MATERIAL and the attribute stack: the material Mesa's vbo leaves (core/attrib_calls.py's vbo
+# GL_COLOR_MATERIAL and the attribute stack: the material Mesa's vbo leaves (core/vbo_exec.py, the vbo
 # model), seen through the lit colours of a draw with GL_COLOR_MATERIAL off
 
 def _settled(g):

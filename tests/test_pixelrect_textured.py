@@ -282,7 +282,7 @@ def _stale_list_quad(g):
 @pytest.mark.parametrize("body", [_stale_1, _stale_2, _stale_3, _stale_4, _stale_5, _stale_6, _stale_7, _stale_8,
                                   _stale_list_attribute, _stale_list_quad], ids=lambda f: f.__name__)
 def test_current_coordinate_when_copied(body, mesa):
-    """A constant coordinate is ``ctx->Current``'s, which the vbo updates lazily (vbo_shadow._VboShadow)."""
+    """A constant coordinate is ``ctx->Current``'s, which the vbo updates lazily (core/vbo_exec.py VboExec)."""
     def fn(g):
         _float_target(g)
         _coord_texture(g, 0)
@@ -505,7 +505,7 @@ def test_textured_scenes_listed():
     assert {c.window for c in S.cases() if c.name.startswith("textured-")} == {False, True}
 
 
-# --- which state calls flush (vbo_shadow._RULES) -----------------------------------------------------------------
+# --- which state calls flush (core/vbo_exec.py _RULES) -----------------------------------------------------------
 # After glRasterPos's FLUSH_CURRENT, NeedFlush keeps FLUSH_STORED_VERTICES: glTexCoord(B); X; glTexCoord(C);
 # glBitmap samples B when X flushed (the copy of B, then C only marked FLUSH_UPDATE_CURRENT), C when it did not.
 
@@ -625,6 +625,21 @@ _FLUSH_CASES = [  # (id, setup, X, Mesa flushes)
     ("getinteger", _nothing, lambda g: g.glGetIntegerv(E.GL_DEPTH_FUNC), False),
     ("isenabled", _nothing, lambda g: g.glIsEnabled(E.GL_BLEND), False),
     ("getmaterial", _nothing, lambda g: g.glGetMaterialfv(E.GL_FRONT, E.GL_DIFFUSE), True),
+    # compared first too (core/vbo_exec.py; the same calls probed through glPopAttrib: tests/test_attrib.py)
+    ("linestipple-same", _nothing, lambda g: g.glLineStipple(1, 0xFFFF), False),
+    ("linestipple-change", _nothing, lambda g: g.glLineStipple(3, 0xFFFF), True),
+    ("blendcolor-same", _nothing, lambda g: g.glBlendColor(0, 0, 0, 0), False),
+    ("blendequation-same", _nothing, lambda g: g.glBlendEquation(0x8006), False),
+    ("depthrange-same", _nothing, lambda g: g.glDepthRange(0, 1), False),
+    ("pointparameter-same", _nothing, lambda g: g.glPointParameterf(0x8128, 1.0), False),
+    ("pixeltransfer-same", _nothing, lambda g: g.glPixelTransferf(0x0D14, 1.0), False),
+    ("genframebuffers", _nothing, lambda g: g.glGenFramebuffers(1), False),
+    ("bindframebuffer-same", _nothing,
+     lambda g: g.glBindFramebuffer(E.GL_FRAMEBUFFER, int(np.ravel(g.glGetIntegerv(E.GL_FRAMEBUFFER_BINDING))[0])),
+     False),
+    ("popclientattrib", lambda g: g.glPushClientAttrib(E.GL_CLIENT_PIXEL_STORE_BIT),
+     lambda g: g.glPopClientAttrib(), False),
+    ("calllist-empty", lambda g: (g.glNewList(77, E.GL_COMPILE), g.glEndList()), lambda g: g.glCallList(77), False),
 ]
 
 

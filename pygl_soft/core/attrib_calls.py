@@ -19,11 +19,12 @@ As Mesa 22.3's ``src/mesa/main/attrib.c`` (facts measured on llvmpipe):
   the group is forgotten by the outer pop: glPushAttrib(ALL),
   glPushAttrib(CURRENT), glEnable(BLEND), glPopAttrib x2 leaves BLEND
   enabled (measured). Here ``PopAttribState`` is kept as Mesa keeps it,
-  from the calls made (:func:`_changed`): the setters followed call by call
-  (:class:`_Vbo`: glEnable / glDisable outside the texture units,
-  glMatrixMode, glShadeModel, glColorMaterial, glBlendFunc, the texture and
-  framebuffer bindings) mark their groups on every real change, so a value
-  set and set back still marks it and a redundant call does not; the clear
+  from the calls made (:func:`_changed`): the setters whose values the vbo
+  replay compares (:mod:`pygl_soft.core.vbo_exec` ``_RULES``: enables,
+  glMatrixMode, glShadeModel, glColorMaterial, glBlendFunc, the texture
+  bindings and environment, glDepthFunc, glLineStipple ...) mark their groups
+  on every real change, so a value set and set back still marks it and a
+  redundant call does not; the clear
   values, raster positions, glBitmap, glDrawBuffer(s), glReadBuffer and
   glMatrixMode(GL_TEXTURE) mark without comparing (clear.c, depth.c,
   stencil.c, rastpos.c, drawpix.c, buffers.c, matrix.c); the vbo's copies
@@ -51,9 +52,11 @@ As Mesa 22.3's ``src/mesa/main/attrib.c`` (facts measured on llvmpipe):
   glColor / glMaterial write its buffer, and the context's copy (what a push
   saves and a pop restores, what marks the group changed, where
   GL_COLOR_MATERIAL takes its colour from) is updated when the vbo is
-  flushed. :class:`_Vbo` replays Mesa's ``NeedFlush`` flags over the calls
-  (``FLUSH_CURRENT`` copies and keeps the attributes, ``FLUSH_VERTICES``
-  copies and resets them, after a current-only flush any state change does),
+  flushed. The context's one replay of Mesa's vbo exec module
+  (:class:`pygl_soft.core.vbo_exec.VboExec`, which the pixel rectangles read
+  too) follows ``NeedFlush`` over the calls (``FLUSH_CURRENT`` copies and
+  keeps the attributes, ``FLUSH_VERTICES`` copies and resets them, after a
+  current-only flush any state call that changes its state does),
   so that e.g. glPushAttrib(CURRENT | LIGHTING), glMaterial, glPopAttrib
   keeps the new material (the pop's FLUSH_CURRENT marks the group, the
   memcpy restores the old one, the next flush copies the new one back), and
@@ -84,7 +87,6 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import re
 from dataclasses import dataclass
 from typing import Callable
 
@@ -93,6 +95,7 @@ import numpy as np
 from . import enums as E
 from .entry import entry
 from .errors import GLErrorSignal, invalid_value
+from .vbo_exec import _in_list
 
 __all__ = ["glPushAttrib", "glPopAttrib", "glPushClientAttrib", "glPopClientAttrib", "glPolygonStipple",
            "glGetPolygonStipple"]
@@ -146,7 +149,7 @@ def register_field(bit: int, name: str, save: Callable, restore: Callable | None
     deferred : bool
         A vertex attribute the vbo module keeps in its own buffer (the
         current colour, normal, ..., the material): a change marks the group
-        only when the vbo copies it into the context (:class:`_Vbo`), and one
+        only when the vbo copies it into the context (core/vbo_exec.py), and one
         still in the vbo at a pop wins over the value the pop restores (the
         next flush copies it back; measured with glMaterial and glColor).
     """
@@ -245,40 +248,13 @@ def _dirty(ctx, ref: dict, now: dict, deferred: bool = False) -> int:
 
 # ----------------------------------------------------------------------------------------------
 # Mesa's vbo: the current values and the material as the context holds them (``ctx->Current``,
-# ``ctx->Light.Material``), and when they are copied from the vbo's own buffer
-
-#: ``ctx->Driver.NeedFlush`` bits (dd.h)
-FLUSH_STORED_VERTICES, FLUSH_UPDATE_CURRENT = 0x1, 0x2
-
-#: calls that set a deferred field and are not hooked (glColor*, glMaterial*, glTexCoord*, glMultiTexCoord*,
-#: glNormal3* call :func:`vbo_attr`: their values at each copy are exact; these ones' are the latest),
-#: with the keys' names they set (a function of the arguments)
-_ATTR_CALLS = ((re.compile(r"glSecondaryColor3"), lambda args: ("secondary color",)),
-               (re.compile(r"glFogCoord[fd]"), lambda args: ("fog coord",)),
-               (re.compile(r"glArrayElement$"), lambda args: None))  # None: any current value
-_HOOKED = re.compile(r"gl(Color[34]|Material[fi]|TexCoord[1-4]|MultiTexCoord[1-4]|Normal3)")
-_VERTEX = re.compile(r"gl(Vertex[234]|EvalCoord|EvalPoint)")
-#: glGet pnames with ``extra_flush_current`` (get_hash_params.py): FLUSH_CURRENT
-_FLUSH_PNAMES = {E.GL_CURRENT_COLOR, E.GL_CURRENT_NORMAL, E.GL_CURRENT_TEXTURE_COORDS, E.GL_CURRENT_INDEX,
-                 E.GL_EDGE_FLAG, E.GL_CURRENT_SECONDARY_COLOR, E.GL_CURRENT_FOG_COORD}
-#: calls that change nothing and flush nothing (queries, name generation)
-_INERT = re.compile(r"gl(Get|Is|Gen[A-Z]|CreateShader|EdgeFlag|Index[a-z]|PushClientAttrib|PopClientAttrib"
-                    r"|ClientActiveTexture|(Enable|Disable)ClientState|\w+Pointer$|InterleavedArrays)")
-#: calls that FLUSH_VERTICES then FLUSH_CURRENT: raster positions (rastpos.c), glBitmap, glDrawPixels,
-#: glCopyPixels (drawpix.c), glGetMaterial (light.c)
-_FV_FC = ("glRasterPos", "glWindowPos", "glBitmap", "glDrawPixels", "glCopyPixels", "glGetMaterial")
+# ``ctx->Light.Material``), and when they are copied from the vbo's own buffer: the context's one replay
+# of Mesa's vbo exec module, :class:`pygl_soft.core.vbo_exec.VboExec` (its copies, its change marks)
 
 
 def _dup(value):
     """A deep copy (the "absent" marker stays itself)."""
     return value if value is _MISSING else copy.deepcopy(value)
-
-
-def _as_int(v) -> int | None:
-    try:
-        return int(v)
-    except (TypeError, ValueError):
-        return None
 
 
 _FIELDS_CACHE: dict = {}
@@ -305,73 +281,9 @@ def _default_current() -> dict:
     return {k: _dup(v) for k, v in _DEFAULTS["values"].items()}
 
 
-class _Vbo:
-    """The vbo exec module's flush state and the context's copy of the current values.
-
-    pygl_soft keeps each current value where glColor, glNormal, glMaterial...
-    put it (``V``, what a draw uses: every draw flushes first). Mesa's vbo
-    keeps them in its buffer and copies them into ``ctx->Current`` /
-    ``ctx->Light.Material`` (``C``, :attr:`cref`) in ``vbo_exec_copy_to_current``
-    when flushed (vbo_exec_api.c):
-
-    * an attribute call makes the attribute active and sets
-      FLUSH_UPDATE_CURRENT in ``NeedFlush``;
-    * ``FLUSH_CURRENT`` (a glGet of a current value, glGetMaterial, a push of
-      CURRENT or LIGHTING, a pop of CURRENT, glEnable(COLOR_MATERIAL), a
-      glColorMaterial while it is on) copies when UPDATE is set, leaves the
-      attributes active and ``NeedFlush = ~FLUSH_UPDATE_CURRENT``;
-    * ``FLUSH_VERTICES`` (every state call that changes something, glPopAttrib
-      first of all, glGetMaterial, raster positions) copies and resets the
-      active attributes when STORED is set (after a current-only flush, after
-      glEnd), ``NeedFlush = 0``;
-    * a draw flushes with ``NeedFlush`` (llvmpipe does not draw out of
-      order); glBegin first copies and resets when attributes but not the
-      position are active.
-
-    A copy marks GL_CURRENT_BIT (GL_LIGHTING_BIT for a material) in
-    ``PopAttribState`` for each value that differs from ``C``, and when the
-    colour changed with GL_COLOR_MATERIAL on it runs
-    ``_mesa_update_color_material``: the tracked material components take
-    ``C``'s colour (marking nothing). glEnable(GL_COLOR_MATERIAL) runs it at
-    once; so does glColorMaterial while enabled (with the new components).
-
-    The calls are read from the call log as they come (:func:`_advance`);
-    glColor and glMaterial call :func:`vbo_attr` themselves. Not modelled:
-    which state calls are redundant (Mesa returns before FLUSH_VERTICES for
-    those; here every state call but a query flushes), and the attributes a
-    display list sets (copied after glCallList, the list's calls unseen).
-    """
-
-    def __init__(self, ctx):
-        from .light_calls import light_state
-
-        self.need = 0
-        self.active: set = set()
-        self.pos_active = False
-        #: the vbo's own values of the active material rows (the context's copy is the material array)
-        self.vals: dict = {}
-        self.cref = _default_current()
-        lst = light_state(ctx)
-        # the state seen by the calls read so far (a new context's until the log's first call)
-        self.cm_on = False
-        self.cm_mask, self.cm_face, self.cm_mode = 0xF, E.GL_FRONT_AND_BACK, E.GL_AMBIENT_AND_DIFFUSE
-        #: the context's call log (glCallList and compile-and-execute swap in a temporary one while they
-        #: run: its calls are not read) and the position read up to
-        self.log, self.log_pos = _main_log(ctx), 0
-        #: the values of the capabilities, glMatrixMode and glShadeModel the calls read so far leave (a new
-        #: context's until the log's first call): their setters' redundancy filter
-        self.sim = _default_sim()
-        if self.log is not None and not self.log:  # no call logged yet: start from the context as it is
-            self.cm_on = E.GL_COLOR_MATERIAL in ctx.ff.enables
-            self.cm_mask, self.cm_face, self.cm_mode = lst.cm_bitmask, lst.cm_face, lst.cm_mode
-            self.sim = _live_sim(ctx)
-            self.sim.update({"fbs seen": {0, self.sim["draw fb"], self.sim["read fb"]}, "fbs stale": set()})
-        #: PopAttribState bits the copies and the followed setters set since the last push or pop
-        self.marks = 0
-
-
 def _sim_caps() -> dict:
-    """``{cap: group bits}`` of the capabilities followed call by call (not the per-unit texture ones)."""
+    """``{cap: group bits}`` of the capabilities whose enable fields the groups hold (not the per-unit texture
+    ones): the PopAttribState bits their change sets (core/vbo_exec.py)."""
     if "caps" not in _DEFAULTS:
         caps = {}
         for bit in GROUP_BITS:
@@ -379,378 +291,25 @@ def _sim_caps() -> dict:
                 if f.name.startswith("enable 0x"):
                     cap = int(f.name[9:], 16)
                     caps[cap] = caps.get(cap, 0) | bit
-        caps.pop(E.GL_COLOR_MATERIAL, None)  # followed by cm_on
+        caps.pop(E.GL_COLOR_MATERIAL, None)  # GL_LIGHTING_BIT | GL_ENABLE_BIT (enable.c)
         _DEFAULTS["caps"] = caps
     return _DEFAULTS["caps"]
 
 
-def _default_sim() -> dict:
-    from .state_calls import DEFAULT_ON
+def _vbo(ctx):
+    """The context's :class:`pygl_soft.core.vbo_exec.VboExec`."""
+    from .vbo_exec import context_engine
 
-    sim = {cap: cap in DEFAULT_ON for cap in _sim_caps()}
-    sim.update({"matrix mode": E.GL_MODELVIEW, "shade model": E.GL_SMOOTH, "draw fb": 0, "read fb": 0,
-                "unit": 0, "textures": {}, "fbs seen": {0}, "fbs stale": set(),
-                "blend func": (E.GL_ONE, E.GL_ZERO, E.GL_ONE, E.GL_ZERO)})
-    return sim
+    return context_engine(ctx)
 
 
-def _live_sim(ctx) -> dict:
-    from .fbo_objects import fbo_state
-
-    fs = fbo_state(ctx)
-    sim = {cap: _cap_get(ctx, cap) for cap in _sim_caps()}
-    sim.update({"matrix mode": ctx.ff.matrices.mode, "shade model": ctx.ff.shade_model,
-                "draw fb": fs.draw.name if fs.draw is not None else 0,
-                "read fb": fs.read.name if fs.read is not None else 0, "unit": ctx.active_unit,
-                "textures": {(u, t): tex.name for u, unit in enumerate(ctx.units) for t, tex in unit.bound.items()},
-                "blend func": tuple(int(getattr(_blend(ctx), a)) for a in ("src_rgb", "dst_rgb", "src_a", "dst_a"))})
-    return sim
-
-
-def _fb_events(v: "_Vbo", name: str, args) -> None:
-    """Framebuffer objects whose completeness Mesa will test again (a new object, changed attachments).
-
-    ``_mesa_test_framebuffer_completeness`` starts with FLUSH_VERTICES; it runs from
-    ``_mesa_update_state`` at the next validation (:data:`_VALIDATES`) while the bound object's status is
-    stale (measured: glRasterPos right after a new object's set-up flushes the vbo fully).
-    """
-    sim = v.sim
-    if name in ("glBindFramebuffer", "glBindFramebufferEXT") and len(args) == 2:
-        fb = _as_int(args[1])
-        if fb is not None and fb not in sim["fbs seen"]:
-            sim["fbs seen"].add(fb)
-            sim["fbs stale"].add(fb)
-    elif name.startswith(("glFramebufferTexture", "glFramebufferRenderbuffer")) and args:
-        target = _as_int(args[0])
-        for key, targets in (("draw fb", (E.GL_FRAMEBUFFER, E.GL_DRAW_FRAMEBUFFER)),
-                             ("read fb", (E.GL_READ_FRAMEBUFFER,))):
-            if target in targets and sim[key]:
-                sim["fbs stale"].add(sim[key])
-    elif name.startswith("glRenderbufferStorage"):
-        sim["fbs stale"] |= sim["fbs seen"] - {0}
-
-
-#: calls that run ``_mesa_update_state`` (where a stale framebuffer object is tested): draws, glBegin,
-#: glRasterPos, glClear, the pixel rectangles, glReadPixels, glCopyTex*, glCheckFramebufferStatus
-_VALIDATES = ("glBegin", "glDraw", "glMultiDraw", "glRasterPos", "glClear", "glBitmap", "glCopyPixels",
-              "glReadPixels", "glCopyTex", "glCheckFramebufferStatus", "glBlitFramebuffer")
-
-
-def _validate(ctx, v: "_Vbo", name: str) -> None:
-    if not name.startswith(_VALIDATES) or name.startswith(("glClearColor", "glClearDepth", "glClearStencil",
-                                                           "glClearIndex", "glClearAccum", "glDrawBuffer")):
-        return
-    stale = v.sim["fbs stale"]
-    if v.sim["draw fb"] in stale or v.sim["read fb"] in stale:
-        _flush_vertices(ctx, v)
-        stale.discard(v.sim["draw fb"])
-        stale.discard(v.sim["read fb"])
-
-
-def _redundant_binding(v: "_Vbo", name: str, args) -> bool | None:
-    """Whether a binding call binds what is bound, or glBlendFunc sets what is set (no FLUSH_VERTICES then:
-    fbobject.c, texobj.c, texstate.c, blend.c); a real change of a texture binding or the blend function marks
-    its group.
-
-    None: not a call followed here.
-    """
-    sim = v.sim
-    if name in ("glBindFramebuffer", "glBindFramebufferEXT") and len(args) == 2:
-        target, fb = _as_int(args[0]), _as_int(args[1])
-        keys = {E.GL_FRAMEBUFFER: ("draw fb", "read fb"), E.GL_DRAW_FRAMEBUFFER: ("draw fb",),
-                E.GL_READ_FRAMEBUFFER: ("read fb",)}.get(target)
-        if keys is None or fb is None:
-            return False
-        same = all(sim[k] == fb for k in keys)
-        sim.update({k: fb for k in keys})
-        return same
-    if name in ("glActiveTexture", "glActiveTextureARB") and args:
-        unit = (_as_int(args[0]) or 0) - E.GL_TEXTURE0
-        same = unit == sim["unit"]
-        if 0 <= unit < 32:
-            sim["unit"] = unit
-        if not same:
-            v.marks |= E.GL_TEXTURE_BIT
-        return same
-    if name in ("glBlendFunc", "glBlendFuncSeparate") and len(args) in (2, 4):
-        funcs = tuple(_as_int(a) for a in (args * 2 if len(args) == 2 else args))
-        same = funcs == sim["blend func"]  # blend.c skip_blend_state_update (an invalid call changes nothing)
-        if None not in funcs:
-            sim["blend func"] = funcs
-        if not same:
-            v.marks |= E.GL_COLOR_BUFFER_BIT
-        return same
-    if name in ("glBindTexture", "glBindTextureEXT") and len(args) == 2:
-        key = (sim["unit"], _as_int(args[0]))
-        tex = _as_int(args[1])
-        same = sim["textures"].get(key, 0) == tex
-        sim["textures"][key] = tex
-        if not same:
-            v.marks |= E.GL_TEXTURE_BIT
-        return same
-    return None
-
-
-def _vbo(ctx) -> _Vbo:
-    st = _stacks(ctx)
-    if st.vbo is None:
-        _wrap_current_queries()  # (the modules registering them are imported by now)
-        st.vbo = _Vbo(ctx)
-    return st.vbo
-
-
-def _copy(ctx, v: _Vbo, keys) -> None:
-    """``vbo_exec_copy_to_current`` of ``keys``: mark what changed, update the colour material."""
-    fields = _deferred_fields()
-    color_changed = False
-    for key in list(keys):
-        f = fields.get(key)
-        if f is None:
-            continue
-        now = v.vals[key] if key in v.vals else f.save(ctx)
-        if not _same(now, v.cref.get(key, _MISSING)):
-            v.cref[key] = _dup(now)
-            v.marks |= key[0]
-            color_changed |= key == (E.GL_CURRENT_BIT, "color")
-            if key in v.vals:
-                f.restore(ctx, _dup(now))
-    if color_changed and v.cm_on:
-        _update_color_material(ctx, v)
-
-
-def _update_color_material(ctx, v: _Vbo) -> None:
-    """``_mesa_update_color_material``: the tracked components of ``C``'s material take ``C``'s colour."""
-    from .light_calls import light_state
-
-    mat = light_state(ctx).material
-    color = np.asarray(v.cref[(E.GL_CURRENT_BIT, "color")], np.float32)
-    for i in range(8):
-        if v.cm_mask >> i & 1:
-            v.cref[(E.GL_LIGHTING_BIT, f"material {i}")] = color.copy()
-            # (a glMaterial of that row still in the vbo comes back at the next full flush: measured)
-            mat[i] = color
-
-
-def _flush_current(ctx, v: _Vbo) -> None:
-    """``FLUSH_CURRENT``."""
-    if v.need & FLUSH_UPDATE_CURRENT:
-        _copy(ctx, v, v.active)
-        v.need = ~FLUSH_UPDATE_CURRENT & 0xFFFFFFFF
-
-
-def _flush_vertices(ctx, v: _Vbo) -> None:
-    """``FLUSH_VERTICES``: a full flush when FLUSH_STORED_VERTICES is set."""
-    if v.need & FLUSH_STORED_VERTICES:
-        _full_flush(ctx, v)
-
-
-def _full_flush(ctx, v: _Vbo) -> None:
-    _copy(ctx, v, v.active)
-    v.active = set()
-    v.vals = {}
-    v.pos_active = False
-    v.need = 0
-
-
-def _set_active(v: _Vbo, keys) -> None:
-    if keys:  # a glMaterial of tracked components only stores nothing (no MAT_ATTR): nothing to flush
-        v.active |= set(keys)
-        v.need |= FLUSH_UPDATE_CURRENT
-
-
-_QUIET: dict = {}
-
-
-def _quiet(name: str) -> int:
-    """1: a hooked attribute call, 2: a vertex, 0: another call (cached per name: the common calls are quick)."""
-    kind = _QUIET.get(name)
-    if kind is None:
-        kind = _QUIET[name] = 1 if _HOOKED.match(name) else 2 if _VERTEX.match(name) else 0
-    return kind
-
-
-def _event(ctx, v: _Vbo, name: str, args) -> None:
-    """What call ``name(*args)`` did to the vbo's state (read from the call log)."""
-    quiet = _quiet(name)
-    if quiet:
-        if quiet == 2:
-            v.pos_active = True
-        return
-    if name == "glBegin":
-        _validate(ctx, v, name)  # vbo_exec_Begin: _mesa_update_state before the attribute flush
-    _event_core(ctx, v, name, args)
-    if name != "glBegin":
-        _validate(ctx, v, name)
-    _fb_events(v, name, args)
-
-
-def _event_core(ctx, v: _Vbo, name: str, args) -> None:
-    if _HOOKED.match(name) or name in ("glPushAttrib", "glPopAttrib", "glGetError"):
-        return
-    if _VERTEX.match(name):
-        v.pos_active = True
-        return
-    for pattern, keys in _ATTR_CALLS:
-        if pattern.match(name):
-            names = keys(args)
-            if names is None:
-                _set_active(v, [k for k in _deferred_fields() if k[0] == E.GL_CURRENT_BIT])
-                v.pos_active = True
-            else:
-                _set_active(v, [(E.GL_CURRENT_BIT, n) for n in names])
-            return
-    if name == "glBegin":
-        if v.active and not v.pos_active:  # vbo_exec_Begin: attributes outside begin/end isolated
-            _full_flush(ctx, v)
-        return
-    if name == "glEnd":
-        v.need |= FLUSH_STORED_VERTICES
-        return
-    if name.startswith(("glDraw", "glMultiDraw")) and not name.startswith(("glDrawBuffer", "glDrawPixels")):
-        if v.need & FLUSH_STORED_VERTICES:  # FLUSH_FOR_DRAW: vbo_exec_FlushVertices(ctx, NeedFlush)
-            _full_flush(ctx, v)
-        elif v.need & FLUSH_UPDATE_CURRENT:
-            _flush_current(ctx, v)
-        return
-    if name.startswith(_FV_FC):
-        if name.startswith(("glRasterPos", "glWindowPos", "glBitmap")):
-            v.marks |= E.GL_CURRENT_BIT  # the raster position is set (moved) without comparing
-        _flush_vertices(ctx, v)
-        _flush_current(ctx, v)
-        return
-    if name in ("glEnable", "glDisable") and args and _as_int(args[0]) == E.GL_COLOR_MATERIAL:
-        on = name == "glEnable"
-        if v.cm_on != on:  # enable.c: FLUSH_VERTICES, FLUSH_CURRENT, then _mesa_update_color_material
-            _flush_vertices(ctx, v)
-            v.marks |= E.GL_LIGHTING_BIT | E.GL_ENABLE_BIT
-            _flush_current(ctx, v)
-            v.cm_on = on
-            if on:
-                _update_color_material(ctx, v)
-        return
-    if name in ("glEnable", "glDisable") and args:
-        cap = _as_int(args[0])
-        bits = _sim_caps().get(cap)
-        if bits is not None:
-            on = name == "glEnable"
-            if v.sim.get(cap) != on:  # _mesa_set_enable returns for a capability already so
-                _flush_vertices(ctx, v)
-                v.marks |= bits | E.GL_ENABLE_BIT
-                v.sim[cap] = on
-            return
-    if name == "glMatrixMode":
-        mode = _as_int(args[0]) if args else None
-        if mode in _MATRIX_MODES and (mode != v.sim["matrix mode"] or mode == E.GL_TEXTURE):
-            v.marks |= E.GL_TRANSFORM_BIT  # matrix.c: no FLUSH_VERTICES, the bit set directly
-            v.sim["matrix mode"] = mode
-        return
-    if name == "glShadeModel":
-        mode = _as_int(args[0]) if args else None
-        if mode in (E.GL_FLAT, E.GL_SMOOTH) and mode != v.sim["shade model"]:
-            _flush_vertices(ctx, v)
-            v.marks |= E.GL_LIGHTING_BIT
-            v.sim["shade model"] = mode
-        return
-    bit = _ALWAYS_MARK.get(name)
-    if bit is not None:
-        v.marks |= bit
-        return  # the clear values: set without FLUSH_VERTICES (clear.c, depth.c, stencil.c)
-    if name in ("glDrawBuffer", "glDrawBuffers"):
-        v.marks |= E.GL_COLOR_BUFFER_BIT  # FLUSH_VERTICES(ctx, 0, GL_COLOR_BUFFER_BIT) before any check
-    elif name == "glReadBuffer":
-        v.marks |= E.GL_PIXEL_MODE_BIT
-    if name == "glColorMaterial":
-        from .light_calls import _bitmask
-
-        try:
-            bits = _bitmask(int(args[0]), int(args[1]), 0xFF)
-        except (GLErrorSignal, TypeError, ValueError, IndexError):
-            return
-        if (bits, int(args[0]), int(args[1])) == (v.cm_mask, v.cm_face, v.cm_mode):
-            return
-        _flush_vertices(ctx, v)
-        v.marks |= E.GL_LIGHTING_BIT
-        v.cm_mask, v.cm_face, v.cm_mode = bits, int(args[0]), int(args[1])
-        if v.cm_on:
-            _flush_current(ctx, v)
-            _update_color_material(ctx, v)
-        return
-    if name.startswith("glGet") and name.endswith("v") and name[5:-1] in ("Float", "Integer", "Double",
-                                                                          "Boolean"):
-        if args and _as_int(args[0]) in _FLUSH_PNAMES:
-            _flush_current(ctx, v)
-        return
-    if name.startswith("glCallList"):
-        # the list's calls are not logged: flush, then copy what they left (vbo_save_draw.c)
-        _flush_vertices(ctx, v)
-        _copy(ctx, v, _deferred_fields())
-        return
-    if _INERT.match(name):
-        return
-    if _redundant_binding(v, name, args):
-        return
-    _flush_vertices(ctx, v)  # any other state call (redundancy not modelled)
-
-
-def _advance(ctx, v: _Vbo, skip_last: bool = False) -> None:
-    """Read the calls logged since the last look (all but the call running now with ``skip_last``)."""
-    log = ctx.call_log
-    if v.log is None:  # created while a display list ran: the context's log is the next one outside
-        v.log = _main_log(ctx)
-    if log is not v.log:
-        return  # a display list runs (its calls are not in the context's log)
-    end = len(log) - (1 if skip_last else 0)
-    for i in range(v.log_pos, max(end, v.log_pos)):
-        name, args = log[i]
-        _event(ctx, v, name, args)
-    v.log_pos = max(v.log_pos, end)
-
-
-def _main_log(ctx):
-    """The context's call log, or None while a display list runs (glCallList and compile-and-execute
-    swap in a temporary one, core/list_calls.py)."""
-    lists = getattr(ctx, "lists", None)
-    if lists is not None and (lists.replaying or lists.current is not None):
-        return None
-    return ctx.call_log
-
-
-def _consumed_last(ctx, v: _Vbo) -> None:
-    if ctx.call_log is v.log:
-        v.log_pos = max(v.log_pos, len(ctx.call_log))
-
-
-def vbo_attr(ctx, keys, rows=None) -> None:
-    """glColor / glMaterial hook, before the value is stored: the calls before are read, then ``keys`` are active.
-
-    ``keys``: ``"color"`` or MAT_ATTRIB row numbers (ints); ``rows``: for the
-    material, ``{row: (4,) values}`` (the vbo's values; pygl_soft's material
-    array holds the context's copy once a flush has run).
-    """
-    st = getattr(ctx, "attrib", None)
-    v = st.vbo if st is not None and st.vbo is not None else _vbo(ctx)
-    log = ctx.call_log
-    if log is v.log and v.log_pos >= len(log) - 1:
-        v.log_pos = len(log)  # nothing logged in between (the common case: only this call)
-    else:
-        _advance(ctx, v, skip_last=True)
-        _consumed_last(ctx, v)
-    if keys:
-        v.active.update(_attr_key(k) for k in keys)
-        v.need |= FLUSH_UPDATE_CURRENT
-    for row, value in (rows or {}).items():
-        v.vals[_attr_key(row)] = np.array(value, np.float32)
-
-
-_ATTR_KEYS: dict = {}
-
-
-def _attr_key(k):
-    key = _ATTR_KEYS.get(k)
-    if key is None:
-        key = _ATTR_KEYS[k] = ((E.GL_CURRENT_BIT, k) if isinstance(k, str)
-                               else (E.GL_LIGHTING_BIT, f"material {int(k)}"))
-    return key
+def vbo_attr(ctx, rows=None) -> None:
+    """glColor / glNormal / glTexCoord / glMaterial hook, before the value is stored: the replay reads the calls
+    before and the call itself (which attributes it sets it reads from the call's name and arguments);
+    ``rows``: glMaterial's new rows, ``{row: (4,) values}`` (the vbo's values; pygl_soft's material array
+    holds the context's copy once a flush has run)."""
+    eng = getattr(ctx.ff, "vbo_exec", None)
+    (eng if eng is not None else _vbo(ctx)).attribute_call(ctx, rows)
 
 
 def _current_keys(ctx, pname: int) -> tuple:
@@ -769,7 +328,7 @@ def _context_copy_getter(pname: int, getter):
     """
     def answer(ctx):
         v = _vbo(ctx)
-        _advance(ctx, v)
+        v.advance(ctx)
         fields = _deferred_fields()
         swapped = []
         for key in _current_keys(ctx, pname):
@@ -806,18 +365,7 @@ def vbo_sync(ctx) -> None:
     Called where pygl_soft reads the material: at a draw's lighting, a raster
     position, glGetMaterial (their own log entries flush as Mesa's do).
     """
-    _advance(ctx, _vbo(ctx))
-
-
-# ----------------------------------------------------------------------------------------------
-# Mesa's PopAttribState: the groups changed since the last push or pop
-
-#: calls that set their group's bit without comparing (clear.c, depth.c, stencil.c, rastpos.c, drawpix.c
-#: glBitmap; matrix.c glMatrixMode(GL_TEXTURE) is never redundant)
-_ALWAYS_MARK = {"glClearColor": E.GL_COLOR_BUFFER_BIT, "glClearIndex": E.GL_COLOR_BUFFER_BIT,
-                "glClearDepth": E.GL_DEPTH_BUFFER_BIT, "glClearDepthf": E.GL_DEPTH_BUFFER_BIT,
-                "glClearStencil": E.GL_STENCIL_BUFFER_BIT}
-_MATRIX_MODES = (E.GL_MODELVIEW, E.GL_PROJECTION, E.GL_TEXTURE, E.GL_COLOR)
+    _vbo(ctx).advance(ctx)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -846,7 +394,7 @@ class _AttribState:
         #: Mesa's ``PopAttribState`` bits found so far, and the values changes are detected against
         self.flags = 0
         self.ref: dict | None = None
-        #: the vbo model (:class:`_Vbo`)
+        #: the vbo model (:class:`pygl_soft.core.vbo_exec.VboExec`, once a push or pop used it)
         self.vbo = None
 
 
@@ -862,10 +410,6 @@ def _changed(ctx, st, now: dict) -> int:
 def _mark_point(ctx, st) -> None:
     st.ref = _snapshot(ctx, _GROUPS, GROUP_BITS)
     st.vbo.marks = 0
-    keep = {k: st.vbo.sim[k] for k in ("fbs seen", "fbs stale")}
-    st.vbo.sim = _live_sim(ctx)  # a pop may have changed them
-    st.vbo.sim.update(keep)
-    st.vbo.cm_on = E.GL_COLOR_MATERIAL in ctx.ff.enables
 
 
 @entry()
@@ -873,15 +417,21 @@ def glPushAttrib(ctx, mask):
     """Push the server attribute groups of ``mask`` (GL_STACK_OVERFLOW at depth 16)."""
     mask = int(mask) & 0xFFFFFFFF
     st = _stacks(ctx)
+    v = st.vbo = _vbo(ctx)
+    v.advance(ctx, skip_last=True)
     if len(st.server) >= MAX_ATTRIB_STACK_DEPTH:
+        if not _in_list(ctx):
+            v.consume(ctx)  # attrib.c: the error before anything else
         raise GLErrorSignal(E.GL_STACK_OVERFLOW, "glPushAttrib")
-    v = _vbo(ctx)
-    _advance(ctx, v, skip_last=True)
     now = _snapshot(ctx, _GROUPS, GROUP_BITS)
     old = _changed(ctx, st, now) if st.server else 0  # OldPopAttribStateMask (before the flushes below)
-    if mask & (E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT):
-        _flush_current(ctx, v)  # attrib.c FLUSH_CURRENT (its bits are dropped with the rest below)
-    _consumed_last(ctx, v)
+    in_list = _in_list(ctx)
+    if in_list:  # the replay reads the list's glPushAttrib at its glCallList: only the flush here
+        if mask & (E.GL_CURRENT_BIT | E.GL_LIGHTING_BIT):
+            v.flush_current()
+    else:
+        v.push_attrib(mask)  # attrib.c FLUSH_CURRENT (its bits are dropped with the rest below)
+        v.consume(ctx)
     # the context's copy of the vbo's values is what Mesa's push memcpys
     saved = {k: (_dup(v.cref[k]) if k in _DEFERRED and k in v.cref else val)
              for k, val in now.items() if k[0] & mask}
@@ -894,27 +444,33 @@ def glPushAttrib(ctx, mask):
 def glPopAttrib(ctx):
     """Restore the groups of the last push that changed since (GL_STACK_UNDERFLOW on an empty stack)."""
     st = _stacks(ctx)
-    v = _vbo(ctx)
-    _advance(ctx, v, skip_last=True)
-    _flush_vertices(ctx, v)  # attrib.c: FLUSH_VERTICES(ctx, 0, 0) first, even on an empty stack
-    _consumed_last(ctx, v)
+    v = st.vbo = _vbo(ctx)
+    v.advance(ctx, skip_last=True)
+    in_list = _in_list(ctx)
+    v.flush_vertices()  # attrib.c: FLUSH_VERTICES(ctx, 0, 0) first, even on an empty stack
+    if not in_list:
+        v.consume(ctx)
     if not st.server:
         raise GLErrorSignal(E.GL_STACK_UNDERFLOW, "glPopAttrib")
     node = st.server.pop()
     if node.mask & E.GL_CURRENT_BIT:  # attrib.c: FLUSH_CURRENT before the change bits are read
-        _flush_current(ctx, v)
+        v.flush_current()
     now = _snapshot(ctx, _GROUPS, GROUP_BITS)
     mask = node.mask & _changed(ctx, st, now)
+    # (the replay reads a list's glPopAttrib at its glCallList)
+    tc_saved = None if in_list else v.pop_current_stack()
     for bit in GROUP_BITS:
         if not mask & bit:
             continue
+        if bit == E.GL_CURRENT_BIT and tc_saved is not None:
+            v.current, v.sec_copied = tc_saved, -2  # the memcpy of ctx->Current (the replay's coordinates)
         for f in _pop_order(bit):
             key = (bit, f.name)
             if f.restore is None or key not in node.saved:
                 continue
             if key in _DEFERRED:
                 v.cref[key] = _dup(node.saved[key])  # the context's copy takes the pushed value
-                if key in v.active and key not in v.vals:
+                if key in v.active and key not in v.mvals:
                     # the vbo's value stays where pygl_soft draws from (the current colour, normal...):
                     # its next copy puts it back over the restored one (glGet answers the copy)
                     continue
@@ -924,6 +480,8 @@ def glPopAttrib(ctx):
                 f.restore(ctx, node.saved[key])
             except GLErrorSignal as signal:  # e.g. a pushed draw buffer illegal now (attrib.c)
                 ctx.record_error(signal.code, f"glPopAttrib: {signal.message}")
+    if not in_list:
+        v.pop_attrib_values(mask)  # the values the replay compares, as the restored groups left them
     st.flags = node.old_flags
     _mark_point(ctx, st)
 
@@ -952,7 +510,7 @@ def _pop_order(bit: int) -> list:
     return fields
 
 
-def _pop_setter_flushes(ctx, v: _Vbo, key, f, saved: dict) -> None:
+def _pop_setter_flushes(ctx, v, key, f, saved: dict) -> None:
     """The vbo side of the setter the pop calls for field ``key`` (before it is restored).
 
     A setter that changes something runs FLUSH_VERTICES; glReadBuffer and glDrawBuffer(s) (when
@@ -964,20 +522,20 @@ def _pop_setter_flushes(ctx, v: _Vbo, key, f, saved: dict) -> None:
     bit, name = key
     if name == "light state":
         light = saved[key]
-        _event(ctx, v, "glColorMaterial", (light["cm_face"], light["cm_mode"]))
+        v.step(ctx, "glColorMaterial", (light["cm_face"], light["cm_mode"]), v.pos)
         return
     if name == _CM_KEY:
-        _event(ctx, v, "glEnable" if saved[key] else "glDisable", (E.GL_COLOR_MATERIAL,))
+        v.step(ctx, "glEnable" if saved[key] else "glDisable", (E.GL_COLOR_MATERIAL,), v.pos)
         return
     if name in _MEMCPY_FIELDS or key in _NO_FLUSH_SETTERS:
         return
     if name == "read buffer":
-        _flush_vertices(ctx, v)
+        v.flush_vertices()
     elif name == "draw buffer":
         if not getattr(ctx.window, "flip_y", False) or _padded(saved[key]) != _window_draw_buffers(ctx):
-            _flush_vertices(ctx, v)
+            v.flush_vertices()
     elif not _same(saved[key], f.save(ctx)):  # the value now (an earlier restore may have set it)
-        _flush_vertices(ctx, v)
+        v.flush_vertices()
 
 
 def _padded(bufs) -> tuple:

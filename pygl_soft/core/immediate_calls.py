@@ -203,7 +203,7 @@ def _set_texcoord(ctx, unit, values):
     from .attrib_calls import vbo_attr
 
     _upgrade(ctx, ("tc", unit), len(values))
-    vbo_attr(ctx, (f"texcoord {int(unit) & 7}",))  # the vbo's value (copied into the context at a flush)
+    vbo_attr(ctx)  # the vbo's value (copied into the context at a flush: core/vbo_exec.py)
     ctx.ff.texcoord[unit] = _pad(values, (0, 0, 0, 1))
 
 
@@ -284,10 +284,10 @@ def _set_color(ctx, values, t):
     vals = [_color_float(v, t) for v in values]
     _upgrade(ctx, "color", len(vals))
     # the vbo's colour: with GL_COLOR_MATERIAL on, the material takes it when the vbo copies it into the
-    # context (core/attrib_calls.py vbo_attr: at the next flush, with the glColorMaterial mode of then)
+    # context (core/vbo_exec.py: at the next flush, with the glColorMaterial mode of then)
     from .attrib_calls import vbo_attr
 
-    vbo_attr(ctx, ("color",))
+    vbo_attr(ctx)
     ctx.ff.color = _pad(vals, (0, 0, 0, 1))
 
 
@@ -297,7 +297,7 @@ def _set_normal(ctx, values, t):
     _upgrade(ctx, "normal", 3)
     from .attrib_calls import vbo_attr
 
-    vbo_attr(ctx, ("normal",))
+    vbo_attr(ctx)
     with np.errstate(all="ignore"):  # glNormal3d: a double past the float range becomes +-Inf
         ctx.ff.normal = np.array([_color_float(v, t) for v in values], F32)
 

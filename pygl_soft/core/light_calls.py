@@ -110,7 +110,8 @@ def sync_color_material(ctx) -> None:
     With GL_COLOR_MATERIAL on, the tracked components take the current colour
     when Mesa's vbo copies it into the context (a flush), with the
     glColorMaterial mode of that moment, and at glEnable(GL_COLOR_MATERIAL)
-    itself: :func:`pygl_soft.core.attrib_calls.vbo_sync` follows the calls.
+    itself: :func:`pygl_soft.core.attrib_calls.vbo_sync` advances the context's replay of Mesa's vbo
+    (:mod:`pygl_soft.core.vbo_exec`) over the calls.
     """
     from .attrib_calls import vbo_sync
 
@@ -391,8 +392,8 @@ def _materialfv(ctx, face, pname, p: np.ndarray):
         rows[a] = row
     from .attrib_calls import vbo_attr
 
-    # the vbo's values: copied into the context (marking GL_LIGHTING_BIT) at the next flush
-    vbo_attr(ctx, attribs, rows)
+    # the vbo's values: copied into the context (marking GL_LIGHTING_BIT) at the next flush (core/vbo_exec.py)
+    vbo_attr(ctx, rows=rows)
     for a, row in rows.items():
         st.material[a] = row
 

@@ -94,7 +94,7 @@ on float targets with texels holding their coordinates:
   colour, clamped, when the last draw's vertices carried none, else zero
   (:func:`secondary_mode`).
 * "Current" is Mesa's ``ctx->Current``, which the vbo module updates lazily
-  (:class:`.vbo_shadow._VboShadow`, which replays its flush flags over the call log): a
+  (:class:`pygl_soft.core.vbo_exec.VboExec`, which replays its flush flags over the call log): a
   glTexCoord right before a glBitmap is often not seen.
 * A batch of bitmaps draws with the program (modes), sampler states and, for
   glReadPixels / glClear / glFlush / glFinish flushes, textures of the last
@@ -122,11 +122,10 @@ glCopyPixels of GL_DEPTH_STENCIL (and the
 NV_copy_depth_to_color types), a source rectangle outside the read buffer on
 the draw path (Mesa draws undefined pixels).
 
-Approximations: the shadow treats every call other than glGet / glIs /
-glGetError as a FLUSH_VERTICES, a redundant state change too (Mesa returns
-before flushing there); glPopClientAttrib of GL_CLIENT_VERTEX_ARRAY_BIT
-(measured) and glBindVertexArray (from the source) clear the varying inputs
-(``_mesa_set_draw_vao(EmptyVAO)``).
+Which calls copy the current values, and the approximations left there:
+:mod:`pygl_soft.core.vbo_exec`. glPopClientAttrib of
+GL_CLIENT_VERTEX_ARRAY_BIT (measured) and glBindVertexArray (from the
+source) clear the varying inputs (``_mesa_set_draw_vao(EmptyVAO)``).
 """
 from __future__ import annotations
 
