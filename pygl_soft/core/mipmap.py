@@ -66,9 +66,7 @@ def generate(ctx, tex, faces) -> None:
                 img = TextureImage(w, h, d, 0, src.internal_format, src.fmt, level, face, tex)
                 tex.images[face][level] = img
                 residency.allocate(tex, img, full=True)
-        before = bugs.snapshot(tex, [face], base, last)
-        residency.finalize(tex, last)
-        kept = bugs.keep_unpulled_levels(tex, before)  # Mesa's stale 1-D array levels
+        residency.finalize(tex, last)  # (a mutable 1-D array's level > 0 images may stay outside: stale)
         srgb_decode = tex.sampler.srgb_decode != E.GL_SKIP_DECODE_EXT
         # The device filters the chain; where each level lands (the stale
         # 1-D array levels above) is decided here from the residency, so the
@@ -78,8 +76,6 @@ def generate(ctx, tex, faces) -> None:
         cpu = bugs.uses_cpu_fallback(src.fmt, srgb_decode)
         for offset, data in enumerate(levels, start=1):
             img = tex.images[face][base + offset]
-            if (face, base + offset) not in kept:
-                img.resource = tex.resource
             # in order: the CPU path's levels may share memory (mipmap_mesa_bugs)
             bugs.store_level(tex, img, data, cpu)
         ctx.on_texture_changed(tex, face, None)

@@ -14,7 +14,8 @@ The two differ when a level's image does not live in ``stObj->pt``:
 Mesa 22.3 bug (measured, tests/test_mipgen_mesa.py): for a GL_TEXTURE_1D_ARRAY,
 ``st_finalize_texture`` pulls a level > 0 image into the object's resource
 only if ``stImage->Depth == ptLayers``; a 1-D array image's depth is 1, so
-with several layers its levels are never pulled in.  They stay where
+with several layers its levels are never pulled in (``residency.finalize``
+follows that test, :func:`pygl_soft.core.residency._fits_level`).  They stay where
 ``_mesa_prepare_mipmap_levels`` put them.  For a mutable 1-D array whose
 level 0 was allocated without a mip chain (``allocate_full_mipmap`` false:
 default MIN_FILTER, MAX_LEVEL unset) and whose width is odd, that is a stale
@@ -40,7 +41,7 @@ import numpy as np
 
 from . import enums as E
 
-__all__ = ["uses_cpu_fallback", "snapshot", "keep_unpulled_levels", "store_level", "stale_1d_array_readback"]
+__all__ = ["uses_cpu_fallback", "store_level", "stale_1d_array_readback"]
 
 # Formats util_gen_mipmap refuses on llvmpipe, so that st_generate_mipmap
 # falls back to _mesa_generate_mipmap: sRGB formats with fewer than three
@@ -70,38 +71,6 @@ def uses_cpu_fallback(fmt, srgb_decode: bool = True) -> bool:
     return fmt.kind == "srgb" and srgb_decode and fmt.pipe in _CPU_SRGB_PIPES
 
 
-def keep_unpulled_levels(tex, before: dict) -> set:
-    """Undo what ``residency.finalize`` pulled in that Mesa's finalize does not.
-
-    ``st_finalize_texture`` copies a level > 0 image into the object's
-    resource only if its depth equals the resource's layer count
-    (``stImage->Depth == depth`` with ``depth = ptLayers`` for every target
-    but 3-D and cube maps).  A 1-D array image's depth is 1: with more than
-    one layer its level > 0 images keep their resource.
-
-    Parameters
-    ----------
-    tex : TextureObject
-        The texture just finalized.
-    before : dict
-        ``{(face, level): resource}`` of the images at levels > 0 before
-        ``residency.finalize`` ran (see :func:`snapshot`).
-
-    Returns
-    -------
-    set
-        The ``(face, level)`` keys of the images left outside the object's
-        resource.
-    """
-    kept = set()
-    if tex.target != E.GL_TEXTURE_1D_ARRAY or tex.resource is None or tex.resource.layers <= 1:
-        return kept
-    for (face, level), resource in before.items():
-        img = tex.images[face][level]
-        if img is not None and resource is not tex.resource:
-            img.resource = resource
-            kept.add((face, level))
-    return kept
 
 
 def store_level(tex, img, data: np.ndarray, cpu: bool) -> None:
@@ -159,9 +128,3 @@ def stale_1d_array_readback(levels: list) -> list:
         rows[:, :, :lv.shape[2]] = lv
     return [rows[:, :, :lv.shape[2]].copy() for lv in levels]
 
-
-def snapshot(tex, faces, base: int, last: int) -> dict:
-    """``{(face, level): resource}`` of the level > 0 images about to be finalized."""
-    return {(face, level): tex.images[face][level].resource
-            for face in faces for level in range(max(base, 1), last + 1)
-            if tex.images[face][level] is not None}

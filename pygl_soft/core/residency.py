@@ -189,6 +189,20 @@ def view(tex, image) -> np.ndarray:
     return data[:image.depth, :image.height, :image.width]
 
 
+def _fits_level(tex, img, res, level: int) -> bool:
+    """``st_finalize_texture``'s test for pulling a level > 0 image into ``res``.
+
+    The image must have the resource's size at its level, and its depth must
+    be the resource's layer count for every target but 3-D and cube maps
+    (``depth = ptLayers``). A 1-D array image's depth is 1, so with more than
+    one layer its level > 0 images are never pulled in (Mesa 22.3; measured:
+    tests/test_mipgen_mesa.py ``test_emulator_1d_array_levels``).
+    """
+    if (img.width, img.height, img.depth) != res.level_size(level):
+        return False
+    return tex.target != E.GL_TEXTURE_1D_ARRAY or res.layers == img.depth
+
+
 def finalize(tex, last_level: int) -> None:
     """``st_finalize_texture`` for levels base..``last_level``: gather images into one resource.
 
@@ -223,7 +237,7 @@ def finalize(tex, last_level: int) -> None:
             img = tex.image(face, level)
             if img is None or img.resource is res:
                 continue
-            if level == 0 or (img.width, img.height, img.depth) == res.level_size(level):
+            if level == 0 or _fits_level(tex, img, res, level):
                 # copy_image_data_to_texture: from level 0 of a single-level
                 # resource, else from the image's own level.
                 if img.resource is not None:
