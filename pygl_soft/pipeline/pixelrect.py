@@ -834,28 +834,30 @@ def _drawpix_store(ctx, fmt, ps, width, height, format, type, pixels, what):
     return fmt, dst[0]
 
 
-def _check_swap_skips(ctx, width, format, type) -> None:
+def _check_swap_skips(ctx, width, height, format, type) -> None:
     """Raise NotImplementedError where Mesa 22.3 reads undefined memory for the image.
 
-    ``texstore_rgba`` byte-swaps the client rows into a temporary image of one
-    image stride, starting at the *unskipped* image address, then converts from
-    it at the skipped address: with UNPACK_SWAP_BYTES on 2- or 4-byte
-    elements (the types no swapped format matches), any SKIP_PIXELS /
-    SKIP_ROWS, or a ROW_LENGTH below the width, the last pixels are read from
-    the unswapped row gaps or past the buffer (measured: UNSIGNED_SHORT with
-    SKIP_ROWS 2 turns the top two rows to garbage, SKIP_PIXELS 3 the last
-    three pixels). Depth and stencil images are unpacked row by row and unaffected.
+    glDrawPixels stores its image with ``_mesa_texstore`` as glTexImage2D
+    does, so ``texstore_rgba``'s swapped copy breaks it alike
+    (:func:`pygl_soft.core.pixelstore.mesa_swap_unpack_broken`: with
+    UNPACK_SWAP_BYTES on 2- or 4-byte elements, any SKIP_PIXELS / SKIP_ROWS,
+    or rows that do not fit one image stride; measured here: UNSIGNED_SHORT
+    with SKIP_ROWS 2 turns the top two rows to garbage, SKIP_PIXELS 3 the
+    last three pixels). The 8-bit and 8_8_8_8(_REV) types are copied whole
+    (a swapped format matches them), and depth and stencil images are
+    unpacked row by row: unaffected.
     """
+    from ..core.pixelstore import mesa_swap_unpack_broken
     from ..formats import client
 
-    u = ctx.unpack
-    if not u.swap_bytes or format in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX, E.GL_DEPTH_STENCIL):
+    if format in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX, E.GL_DEPTH_STENCIL):
         return
-    if type in _SWAPPED_TYPE or client.layout(format, type).element_size not in (2, 4):
-        return
-    if u.skip_pixels or u.skip_rows or (u.row_length and u.row_length < width):
-        raise NotImplementedError("glDrawPixels with UNPACK_SWAP_BYTES and a skip or a row length below the "
-                                  "width: Mesa 22.3 reads undefined memory there (texstore_rgba's swapped copy)")
+    lay = client.layout(format, type)
+    if mesa_swap_unpack_broken(ctx.unpack, width, height, lay.bytes_per_pixel, lay.element_size, 2,
+                               memcpy=type in _SWAPPED_TYPE):
+        raise NotImplementedError("glDrawPixels with UNPACK_SWAP_BYTES and a skip or rows that do not fit one "
+                                  "image stride: Mesa 22.3 reads undefined memory there (texstore_rgba's "
+                                  "swapped copy)")
 
 
 def drawpix_colors(fmt, stored: np.ndarray) -> np.ndarray:
@@ -987,7 +989,7 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
         "DEPTH_STENCIL" if format == E.GL_DEPTH_STENCIL else _COLOR_FORMATS.get(format)
     if kind is None:
         raise NotImplementedError(f"glDrawPixels(format=0x{format:04X}) is not modelled")
-    _check_swap_skips(ctx, width, format, type)
+    _check_swap_skips(ctx, width, height, format, type)
     units, modes = _texturing(ctx, "glDrawPixels") if kind not in ("STENCIL", "DEPTH_STENCIL") else ((), {})
     fmt, stored = drawpix_texture(ctx, width, height, format, type, pixels)
     flush_bitmap_cache(ctx)
